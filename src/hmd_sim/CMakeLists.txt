@@ -1,0 +1,89 @@
+cmake_minimum_required(VERSION 3.16)
+project(hmd_sim)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS
+  hmd_msgs roscpp rosbag rosgraph_msgs std_msgs geometry_msgs visualization_msgs tf2_ros)
+find_package(Eigen3 REQUIRED)
+find_package(mujoco REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(Threads REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES hmd_sim hmd_sim_dataset
+  CATKIN_DEPENDS hmd_msgs roscpp rosbag
+  DEPENDS EIGEN3)
+
+# ROS-free core: scenes, MuJoCo env, expert, collection, statistics and plots.
+add_library(hmd_sim
+  src/maze_layout.cpp
+  src/scene_spec.cpp
+  src/mujoco_model.cpp
+  src/env.cpp
+  src/maze2d_env.cpp
+  src/waypoint_controller.cpp
+  src/trajectory_record.cpp
+  src/collector.cpp
+  src/dataset_stats.cpp
+  src/maze_plot.cpp
+  src/reference_scores.cpp
+  src/progress.cpp
+  src/cli_args.cpp)
+target_include_directories(hmd_sim PUBLIC include ${EIGEN3_INCLUDE_DIR})
+target_compile_definitions(hmd_sim PRIVATE
+  HMD_SIM_SCENE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models/maze2d")
+target_link_libraries(hmd_sim PUBLIC mujoco::mujoco yaml-cpp ${OpenCV_LIBS} Threads::Threads)
+
+# Datasets as rosbags of hmd_msgs/Trajectory (needs rosbag, not a running ROS master).
+add_library(hmd_sim_dataset src/dataset_bag.cpp)
+target_include_directories(hmd_sim_dataset PUBLIC include ${catkin_INCLUDE_DIRS})
+target_link_libraries(hmd_sim_dataset PUBLIC hmd_sim ${catkin_LIBRARIES})
+add_dependencies(hmd_sim_dataset ${catkin_EXPORTED_TARGETS})
+
+foreach(tool hmd_collect hmd_dataset_stats hmd_reference_scores)
+  add_executable(${tool} tools/${tool}.cpp)
+  target_link_libraries(${tool} hmd_sim_dataset)
+endforeach()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/nodes/sim_loop_bench.cpp) # TEMP
+add_library(hmd_sim_ros src/sim_node.cpp)
+target_link_libraries(hmd_sim_ros PUBLIC hmd_sim ${catkin_LIBRARIES})
+add_dependencies(hmd_sim_ros ${catkin_EXPORTED_TARGETS})
+add_executable(sim_node nodes/sim_node_main.cpp)
+target_link_libraries(sim_node hmd_sim_ros)
+add_executable(sim_loop_bench nodes/sim_loop_bench.cpp)
+target_link_libraries(sim_loop_bench ${catkin_LIBRARIES})
+add_dependencies(sim_loop_bench ${catkin_EXPORTED_TARGETS})
+endif() # TEMP
+
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(hmd_sim_bench bench/env_step_bench.cpp)
+  target_link_libraries(hmd_sim_bench hmd_sim benchmark::benchmark)
+endif()
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_hmd_sim
+    test/test_maze_layout.cpp
+    test/test_maze2d_env.cpp
+    test/test_collector.cpp
+    test/test_dataset_stats.cpp)
+  target_link_libraries(test_hmd_sim hmd_sim GTest::gtest_main)
+  catkin_add_gtest(test_hmd_sim_dataset test/test_dataset_bag.cpp)
+  target_link_libraries(test_hmd_sim_dataset hmd_sim_dataset GTest::gtest_main)
+
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/test_sim_node.cpp) # TEMP
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(test_sim_node test/sim_node.test test/test_sim_node.cpp)
+  target_link_libraries(test_sim_node ${catkin_LIBRARIES})
+  add_dependencies(test_sim_node sim_node ${catkin_EXPORTED_TARGETS})
+  endif() # TEMP
+endif()

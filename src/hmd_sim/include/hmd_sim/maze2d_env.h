@@ -1,0 +1,73 @@
+#pragma once
+
+
+#include "hmd_sim/env.h"
+#include "hmd_sim/mujoco_model.h"
+
+namespace hmd_sim {
+
+//! Physical constants of D4RL's point mass.
+struct Maze2dPhysics {
+  static constexpr double kTimestep = 0.01;
+  static constexpr double kRadius = 0.1;
+  static constexpr double kDensity = 1000.0;
+  static constexpr double kDamping = 1.0;
+  static constexpr double kGear = 100.0;
+  static constexpr double kMaxSpeed = 5.0;  //!< qvel is clipped to this before each step
+  static constexpr double kGoalRadius = 0.5;
+  static constexpr double kWallHalfHeight = 0.2;
+  //! Deepest overlap of sphere and wall the soft contacts allow at full speed (measured: 0.049).
+  static constexpr double kMaxContactPenetration = 0.06;
+};
+
+//! Builds the MJCF of a maze: D4RL's point mass and one box per maximal rectangle of wall cells.
+std::string buildMaze2dMjcf(const SceneSpec& spec);
+
+//! D4RL Maze2D: a point mass (x, y) driven by two motors, obs (x, y, vx, vy), sparse reward
+//! ||xy - goal|| <= 0.5. Coordinates follow cellAt()/cellCenter().
+class Maze2dEnv : public Env {
+ public:
+  explicit Maze2dEnv(SceneSpec spec);
+  //! Loads the shipped scene file of that name.
+  explicit Maze2dEnv(const std::string& scene);
+
+  const std::string& name() const override { return spec_.name; }
+  int obsDim() const override { return 4; }
+  int actionDim() const override { return 2; }
+  int stateDim() const override { return 4; }
+  double dt() const override { return model_->opt.timestep; }
+  int episodeSteps() const override { return spec_.episode_steps; }
+  Bounds observationBounds() const override;
+  Bounds actionBounds() const override;
+  ReferenceScores referenceScores() const override { return spec_.reference; }
+
+  //! Start: empty (random free cell + U(+-0.1), velocity N(0, 0.1^2)), (x, y) or (x, y, vx, vy).
+  //! Goal: empty (the layout's 'G' cell centre) or (x, y). Both must lie in free space.
+  Eigen::VectorXd reset(const ResetRequest& request) override;
+  StepResult step(const Eigen::VectorXd& action) override;
+
+  Eigen::VectorXd observation() const override;
+  double reward() const override;
+  bool done() const override { return step_ >= spec_.episode_steps; }
+  int stepIndex() const override { return step_; }
+  Eigen::VectorXd goal() const override { return goal_; }
+
+  Eigen::VectorXd state() const override { return observation(); }
+  void setState(const Eigen::VectorXd& state) override;
+
+  const SceneSpec& spec() const { return spec_; }
+  const MazeLayout& layout() const { return spec_.layout; }
+  const mjModel* model() const { return model_.get(); }
+
+  //! Throws std::invalid_argument naming `field` and the cell unless the agent fits at xy.
+  void requireFreePosition(const Eigen::Vector2d& xy, const std::string& field) const;
+
+ private:
+  SceneSpec spec_;
+  MjModelPtr model_;
+  MjDataPtr data_;
+  Eigen::VectorXd goal_;
+  int step_ = 0;
+};
+
+}  // namespace hmd_sim

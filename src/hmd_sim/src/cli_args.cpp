@@ -1,0 +1,82 @@
+#include "hmd_sim/cli_args.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+
+namespace hmd_sim {
+
+CliArgs::CliArgs(int argc, char** argv, const std::set<std::string>& known_flags) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg.rfind("--", 0) != 0) {
+      positional_.push_back(arg);
+      continue;
+    }
+    const std::string flag = arg.substr(2);
+    if (known_flags.count(flag) == 0) {
+      std::string known;
+      for (const auto& k : known_flags) known += " --" + k;
+      throw std::invalid_argument("unknown flag " + arg + "; expected one of:" + known);
+    }
+    if (i + 1 >= argc) throw std::invalid_argument("flag " + arg + " needs a value");
+    values_[flag] = argv[++i];
+  }
+}
+
+std::string CliArgs::text(const std::string& flag, const std::string& fallback) const {
+  const auto it = values_.find(flag);
+  return it == values_.end() ? fallback : it->second;
+}
+
+std::string CliArgs::requiredText(const std::string& flag) const {
+  const auto it = values_.find(flag);
+  if (it == values_.end() || it->second.empty()) {
+    throw std::invalid_argument("flag --" + flag + " is required");
+  }
+  return it->second;
+}
+
+int64_t CliArgs::integer(const std::string& flag, int64_t fallback, int64_t min,
+                         int64_t max) const {
+  const auto it = values_.find(flag);
+  if (it == values_.end()) return fallback;
+  char* end = nullptr;
+  errno = 0;
+  const long long value = std::strtoll(it->second.c_str(), &end, 10);
+  if (errno != 0 || end == it->second.c_str() || *end != '\0' || value < min || value > max) {
+    throw std::invalid_argument("flag --" + flag + ": '" + it->second +
+                                "' is not an integer in [" + std::to_string(min) + ", " +
+                                std::to_string(max) + "]");
+  }
+  return value;
+}
+
+uint64_t CliArgs::unsignedInteger(const std::string& flag, uint64_t fallback) const {
+  const auto it = values_.find(flag);
+  if (it == values_.end()) return fallback;
+  char* end = nullptr;
+  errno = 0;
+  const unsigned long long value = std::strtoull(it->second.c_str(), &end, 10);
+  if (errno != 0 || end == it->second.c_str() || *end != '\0' || it->second[0] == '-') {
+    throw std::invalid_argument("flag --" + flag + ": '" + it->second +
+                                "' is not a non-negative integer");
+  }
+  return value;
+}
+
+double CliArgs::real(const std::string& flag, double fallback, double min, double max) const {
+  const auto it = values_.find(flag);
+  if (it == values_.end()) return fallback;
+  char* end = nullptr;
+  const double value = std::strtod(it->second.c_str(), &end);
+  if (end == it->second.c_str() || *end != '\0' || !std::isfinite(value) || value < min ||
+      value > max) {
+    throw std::invalid_argument("flag --" + flag + ": '" + it->second + "' is not a number in [" +
+                                std::to_string(min) + ", " + std::to_string(max) + "]");
+  }
+  return value;
+}
+
+}  // namespace hmd_sim
