@@ -10,7 +10,7 @@ N ?= 1000000
 SEED ?= 0
 OUT ?= $(ROOT)/data/$(SCENE)-$(KIND).bag
 
-.PHONY: deps build test bench collect stats reference-scores docs clean
+.PHONY: deps build test demo bench collect stats reference-scores docs clean
 
 deps:
 	@bash $(ROOT)/scripts/install-deps
@@ -20,6 +20,12 @@ build: deps
 
 test: build
 	@bash $(ROOT)/scripts/run-tests
+
+# Until the planner lands (issue 4), the demo shows the simulator and its data pipeline.
+demo: build
+	@mkdir -p $(ROOT)/data
+	@$(ENV) && $(DEVEL)/hmd_sim/hmd_collect --scene maze2d-large --kind base --n 100000 --seed 0 --out $(ROOT)/data/demo-large-base.bag
+	@$(ENV) && $(DEVEL)/hmd_sim/hmd_dataset_stats $(ROOT)/data/demo-large-base.bag --png $(ROOT)/data/demo-large-base.png
 
 bench: build
 	@$(ENV) && bash $(ROOT)/scripts/bench

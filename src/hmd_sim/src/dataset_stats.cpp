@@ -23,6 +23,10 @@ DatasetStats computeDatasetStats(const std::vector<TrajectoryRecord>& records,
   stats.mean_length = static_cast<double>(stats.transitions) / static_cast<double>(records.size());
 
   LengthHistogram& hist = stats.histogram;
+  if (bin_width <= 0) {
+    const int span = stats.max_length - stats.min_length + 1;
+    bin_width = std::max(10, (span + 199) / 200 * 10);
+  }
   hist.bin_width = bin_width;
   hist.first_bin = stats.min_length / bin_width * bin_width;
   hist.counts.assign(static_cast<size_t>((stats.max_length - hist.first_bin) / bin_width + 1), 0);

@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
                         "max-length", "max-cells"});
     CollectConfig config;
     config.scene = args.text("scene", config.scene);
-    const SceneSpec spec = loadSceneSpec(config.scene);
+    const SceneSpec spec = loadSceneSpec(config.scene);  // fails early on an unknown scene
     config.kind = parseCollectKind(args.text("kind", "base"));
     config.transitions = args.integer("n", config.transitions, 1, 1'000'000'000);
     config.seed = args.unsignedInteger("seed", 0);
@@ -37,8 +37,9 @@ int main(int argc, char** argv) {
     line.finish(total);
     const double collect_seconds = line.elapsedSeconds();
     writeDatasetBag(out, records);
-    std::cout << formatDatasetStats(computeDatasetStats(records, spec.layout));
-    std::cout << "collected in " << collect_seconds << " s; wrote " << out << "\n";
+    const DatasetStats stats = computeDatasetStats(records, spec.layout);
+    std::cout << "collected in " << collect_seconds << " s: " << stats.trajectories
+              << " trajectories, mean length " << stats.mean_length << "; wrote " << out << "\n";
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "hmd_collect: " << e.what() << "\n";

@@ -29,8 +29,9 @@ struct DatasetStats {
   int64_t total_pairs = 0;
 };
 
+//! bin_width <= 0 picks a multiple of 10 that keeps the histogram within 20 bins.
 DatasetStats computeDatasetStats(const std::vector<TrajectoryRecord>& records,
-                                 const MazeLayout& layout, int bin_width = 10);
+                                 const MazeLayout& layout, int bin_width = 0);
 
 //! Human-readable report (counts, lengths, histogram bars, coverage).
 std::string formatDatasetStats(const DatasetStats& stats);
