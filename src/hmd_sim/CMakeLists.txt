@@ -16,6 +16,9 @@ find_package(yaml-cpp REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(Threads REQUIRED)
 
+# Generated message headers (devel/include) for the ROS-facing targets.
+include_directories(include ${catkin_INCLUDE_DIRS})
+
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES hmd_sim hmd_sim_dataset
@@ -53,7 +56,6 @@ foreach(tool hmd_collect hmd_dataset_stats hmd_reference_scores)
   target_link_libraries(${tool} hmd_sim_dataset)
 endforeach()
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/nodes/sim_loop_bench.cpp) # TEMP
 add_library(hmd_sim_ros src/sim_node.cpp)
 target_link_libraries(hmd_sim_ros PUBLIC hmd_sim ${catkin_LIBRARIES})
 add_dependencies(hmd_sim_ros ${catkin_EXPORTED_TARGETS})
@@ -62,7 +64,6 @@ target_link_libraries(sim_node hmd_sim_ros)
 add_executable(sim_loop_bench nodes/sim_loop_bench.cpp)
 target_link_libraries(sim_loop_bench ${catkin_LIBRARIES})
 add_dependencies(sim_loop_bench ${catkin_EXPORTED_TARGETS})
-endif() # TEMP
 
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
@@ -80,10 +81,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_hmd_sim_dataset test/test_dataset_bag.cpp)
   target_link_libraries(test_hmd_sim_dataset hmd_sim_dataset GTest::gtest_main)
 
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/test_sim_node.cpp) # TEMP
   find_package(rostest REQUIRED)
   add_rostest_gtest(test_sim_node test/sim_node.test test/test_sim_node.cpp)
   target_link_libraries(test_sim_node ${catkin_LIBRARIES})
   add_dependencies(test_sim_node sim_node ${catkin_EXPORTED_TARGETS})
-  endif() # TEMP
-endif()
+  endif()

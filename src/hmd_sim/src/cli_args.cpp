@@ -7,7 +7,8 @@
 
 namespace hmd_sim {
 
-CliArgs::CliArgs(int argc, char** argv, const std::set<std::string>& known_flags) {
+CliArgs::CliArgs(int argc, char** argv, const std::set<std::string>& known_flags,
+                 const std::set<std::string>& known_switches) {
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg.rfind("--", 0) != 0) {
@@ -15,9 +16,14 @@ CliArgs::CliArgs(int argc, char** argv, const std::set<std::string>& known_flags
       continue;
     }
     const std::string flag = arg.substr(2);
+    if (known_switches.count(flag) > 0) {
+      switches_.insert(flag);
+      continue;
+    }
     if (known_flags.count(flag) == 0) {
       std::string known;
-      for (const auto& k : known_flags) known += " --" + k;
+      for (const auto& k : known_flags) known += " --" + k + " VALUE";
+      for (const auto& k : known_switches) known += " --" + k;
       throw std::invalid_argument("unknown flag " + arg + "; expected one of:" + known);
     }
     if (i + 1 >= argc) throw std::invalid_argument("flag " + arg + " needs a value");

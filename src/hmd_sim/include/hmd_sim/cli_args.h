@@ -8,13 +8,15 @@
 
 namespace hmd_sim {
 
-//! `--name value` command-line flags. Unknown flags, missing values and malformed numbers throw
-//! std::invalid_argument naming the flag and what it expects.
+//! `--name value` command-line flags and bare `--switch`es. Unknown flags, missing values and
+//! malformed numbers throw std::invalid_argument naming the flag and what it expects.
 class CliArgs {
  public:
-  CliArgs(int argc, char** argv, const std::set<std::string>& known_flags);
+  CliArgs(int argc, char** argv, const std::set<std::string>& known_flags,
+          const std::set<std::string>& known_switches = {});
 
   bool has(const std::string& flag) const { return values_.count(flag) > 0; }
+  bool isSet(const std::string& switch_name) const { return switches_.count(switch_name) > 0; }
   const std::vector<std::string>& positional() const { return positional_; }
 
   std::string text(const std::string& flag, const std::string& fallback) const;
@@ -25,6 +27,7 @@ class CliArgs {
 
  private:
   std::map<std::string, std::string> values_;
+  std::set<std::string> switches_;
   std::vector<std::string> positional_;
 };
 

@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.16)
+project(hmd_planner)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS hmd_msgs hmd_sim roscpp)
+find_package(Torch REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES hmd_diffusion
+  CATKIN_DEPENDS hmd_msgs hmd_sim roscpp)
+
+# ROS-free diffusion core (LibTorch). Reads datasets through hmd_sim_dataset (rosbag, no master).
+add_library(hmd_diffusion
+  src/temporal_unet.cpp
+  src/diffusion_schedule.cpp
+  src/inpainting.cpp
+  src/gaussian_diffusion.cpp
+  src/normalizer.cpp
+  src/trajectory_dataset.cpp
+  src/mlp_heads.cpp
+  src/model_files.cpp
+  src/training_objective.cpp
+  src/trainer.cpp
+  src/trained_models.cpp
+  src/training_recipe.cpp)
+target_include_directories(hmd_diffusion PUBLIC include ${catkin_INCLUDE_DIRS})
+target_link_libraries(hmd_diffusion PUBLIC ${TORCH_LIBRARIES} yaml-cpp ${catkin_LIBRARIES})
+add_dependencies(hmd_diffusion ${catkin_EXPORTED_TARGETS})
+
+add_executable(hmd_train tools/hmd_train.cpp)
+target_compile_definitions(hmd_train PRIVATE HMD_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(hmd_train hmd_diffusion)
+
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(hmd_diffusion_bench bench/diffusion_bench.cpp)
+  target_link_libraries(hmd_diffusion_bench hmd_diffusion benchmark::benchmark)
+endif()
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_hmd_diffusion
+    test/test_temporal_unet.cpp
+    test/test_gaussian_diffusion.cpp
+    test/test_normalizer_dataset.cpp
+    test/test_trainer.cpp
+    test/test_model_files.cpp)
+  target_link_libraries(test_hmd_diffusion hmd_diffusion GTest::gtest_main)
+endif()

@@ -1,0 +1,76 @@
+#pragma once
+
+#include <torch/torch.h>
+
+#include <string>
+#include <vector>
+
+namespace hmd_planner {
+
+//! Shape of Diffuser's temporal U-Net (reference/diffusion-planners.md section 1).
+struct UNetConfig {
+  int transition_dim = 6;              //!< channels of one time step (actions first, then obs)
+  int base_dim = 32;                   //!< channels of the first level; also the time embedding
+  std::vector<int> dim_mults{1, 4, 8};  //!< channel multiplier of each resolution level
+  int kernel_size = 5;
+  int num_levels = 0;  //!< > 0: HM-Diffuser level conditioning over this many plan levels
+};
+
+//! Conv1d(k) -> GroupNorm(8) -> Mish.
+class Conv1dBlockImpl : public torch::nn::Module {
+ public:
+  Conv1dBlockImpl(int in_channels, int out_channels, int kernel_size);
+  torch::Tensor forward(const torch::Tensor& x);
+
+ private:
+  torch::nn::Conv1d conv_{nullptr};
+  torch::nn::GroupNorm norm_{nullptr};
+};
+TORCH_MODULE(Conv1dBlock);
+
+//! Two Conv1d blocks with the (time [+ level]) embedding added after the first, plus a residual.
+class ResidualTemporalBlockImpl : public torch::nn::Module {
+ public:
+  ResidualTemporalBlockImpl(int in_channels, int out_channels, int embed_dim, int kernel_size);
+  torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& embedding);
+
+ private:
+  Conv1dBlock block1_{nullptr};
+  Conv1dBlock block2_{nullptr};
+  torch::nn::Linear embed_{nullptr};
+  torch::nn::Conv1d residual_{nullptr};
+};
+TORCH_MODULE(ResidualTemporalBlock);
+
+//! Diffuser's temporal U-Net: input and output [B, H, transition_dim], diffusion step t [B]
+//! (integer), optional plan level [B] (1-based) when num_levels > 0.
+class TemporalUNetImpl : public torch::nn::Module {
+ public:
+  explicit TemporalUNetImpl(const UNetConfig& config);
+
+  torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& t,
+                        const torch::Tensor& level = {});
+
+  const UNetConfig& config() const { return config_; }
+  //! Horizons must be multiples of this (one factor 2 per downsampling).
+  int lengthMultiple() const;
+  //! Throws std::invalid_argument naming the nearest accepted lengths unless `length` is one.
+  void requireLength(int64_t length) const;
+  int64_t parameterCount() const;
+
+ private:
+  torch::Tensor timeEmbedding(const torch::Tensor& t) const;
+
+  UNetConfig config_;
+  torch::nn::Sequential time_mlp_{nullptr};
+  torch::nn::Sequential level_mlp_{nullptr};
+  torch::nn::ModuleList downs_;
+  torch::nn::ModuleList ups_;
+  ResidualTemporalBlock mid1_{nullptr};
+  ResidualTemporalBlock mid2_{nullptr};
+  Conv1dBlock final_block_{nullptr};
+  torch::nn::Conv1d final_conv_{nullptr};
+};
+TORCH_MODULE(TemporalUNet);
+
+}  // namespace hmd_planner

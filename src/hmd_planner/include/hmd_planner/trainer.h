@@ -1,0 +1,86 @@
+#pragma once
+
+#include <torch/torch.h>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "hmd_planner/normalizer.h"
+#include "hmd_planner/training_objective.h"
+
+namespace hmd_planner {
+
+struct TrainerConfig {
+  int64_t steps = 100000;
+  int64_t batch = 32;
+  double learning_rate = 2e-4;
+  double ema_decay = 0.995;  //!< Diffuser: 0.995, updated every 10 steps from step 2000
+  int64_t ema_start = 2000;
+  int64_t ema_every = 10;
+  double grad_clip = 0.0;  //!< max gradient norm; 0 disables clipping
+  int64_t log_every = 100;
+  int64_t checkpoint_every = 1000;
+  uint64_t seed = 0;
+  int threads = 2;
+};
+
+TrainerConfig parseTrainerConfig(const YAML::Node& node, const std::string& where);
+void emitConfig(YAML::Emitter& out, const TrainerConfig& config);
+
+//! Where the model came from, written into config.yaml.
+struct Provenance {
+  std::string scene;
+  int obs_dim = 0;
+  int action_dim = 0;
+  std::vector<std::string> datasets;
+  std::string git_commit;
+};
+
+//! One row of the training log.
+struct TrainLogRow {
+  int64_t step = 0;
+  double loss = 0.0;
+  double steps_per_second = 0.0;
+  double seconds = 0.0;
+};
+
+//! Adam + EMA + gradient clipping over a TrainingObjective. Writes into `model_dir`:
+//! config.yaml and weights.pt (the EMA network, what planners sample with), train_log.csv, and
+//! checkpoint/ (raw and EMA weights, optimiser, RNG states) from which resume() continues the
+//! exact run. Every file is replaced atomically.
+class Trainer {
+ public:
+  Trainer(TrainingObjective& objective, const Normalizer& normalizer, TrainerConfig config,
+          Provenance provenance, std::string model_dir);
+
+  //! Trains up to config.steps. With resume, continues from checkpoint/ (fails if absent).
+  //! `on_log` sees every logged row (for progress lines).
+  void run(bool resume, const std::function<void(const TrainLogRow&)>& on_log = {});
+
+  int64_t step() const { return step_; }
+  const std::vector<TrainLogRow>& log() const { return log_; }
+  //! Writes config.yaml and weights.pt for the current EMA network.
+  void exportModel() const;
+
+ private:
+  void updateEma();
+  void saveCheckpoint() const;
+  void loadCheckpoint();
+  void writeLog() const;
+
+  TrainingObjective& objective_;
+  Normalizer normalizer_;
+  TrainerConfig config_;
+  Provenance provenance_;
+  std::string dir_;
+  std::shared_ptr<torch::nn::Module> model_;
+  std::shared_ptr<torch::nn::Module> ema_;
+  std::unique_ptr<torch::optim::Adam> optimizer_;
+  at::Generator generator_;
+  int64_t step_ = 0;
+  double seconds_ = 0.0;
+  std::vector<TrainLogRow> log_;
+};
+
+}  // namespace hmd_planner

@@ -1,0 +1,97 @@
+#pragma once
+
+#include <ATen/core/Generator.h>
+#include <torch/torch.h>
+#include <yaml-cpp/yaml.h>
+
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "hmd_planner/gaussian_diffusion.h"
+#include "hmd_planner/mlp_heads.h"
+#include "hmd_planner/trajectory_dataset.h"
+
+namespace hmd_planner {
+
+//! What one network learns from a dataset: its module, how a batch's loss is drawn, and the
+//! `network` section of the model's config.yaml that rebuilds it.
+class TrainingObjective {
+ public:
+  virtual ~TrainingObjective() = default;
+  virtual std::string kind() const = 0;
+  virtual std::shared_ptr<torch::nn::Module> module() = 0;
+  //! A fresh module of the same architecture (the trainer's EMA copy).
+  virtual std::shared_ptr<torch::nn::Module> makeTwin() const = 0;
+  //! Samples a batch from the dataset and returns its mean loss.
+  virtual torch::Tensor loss(int64_t batch, at::Generator& generator) = 0;
+  virtual void describe(YAML::Emitter& out) const = 0;
+  virtual std::string samplerState() const = 0;
+  virtual void setSamplerState(const std::string& state) = 0;
+};
+
+//! How training windows are conditioned (inpainted observations).
+enum class ConditionMode { kNone, kStart, kStartGoal };
+ConditionMode parseConditionMode(const std::string& text);
+std::string toString(ConditionMode mode);
+
+//! One plan level's training windows. Level 0 means "not level-conditioned".
+struct LevelWindow {
+  int level = 0;
+  WindowSpec window;
+};
+
+//! The observation-column conditioning a planner applies for a window's first (and last) state.
+Inpainting conditionFromWindow(const torch::Tensor& x0, int obs_first_column, ConditionMode mode);
+
+//! Trains the diffusion model on windows of every level, drawing one level per batch uniformly.
+class DiffusionObjective : public TrainingObjective {
+ public:
+  DiffusionObjective(const TrajectoryDataset& dataset, UNetConfig unet, DiffusionConfig diffusion,
+                     std::vector<LevelWindow> levels, ConditionMode condition, uint64_t seed);
+
+  std::string kind() const override { return "diffusion"; }
+  std::shared_ptr<torch::nn::Module> module() override { return diffusion_.model().ptr(); }
+  std::shared_ptr<torch::nn::Module> makeTwin() const override;
+  torch::Tensor loss(int64_t batch, at::Generator& generator) override;
+  void describe(YAML::Emitter& out) const override;
+  std::string samplerState() const override;
+  void setSamplerState(const std::string& state) override;
+
+  GaussianDiffusion& diffusion() { return diffusion_; }
+
+ private:
+  UNetConfig unet_;
+  GaussianDiffusion diffusion_;
+  std::vector<LevelWindow> levels_;
+  ConditionMode condition_;
+  int obs_first_column_;
+  std::vector<WindowSampler> samplers_;
+  std::mt19937_64 level_rng_;
+};
+
+//! Inverse dynamics (s_t, s_t+1) -> a_t or reward (s_t, a_t) -> r_t, MSE in normalised units.
+class HeadObjective : public TrainingObjective {
+ public:
+  enum class Head { kInverseDynamics, kReward };
+  HeadObjective(const TrajectoryDataset& dataset, Head head, std::vector<int> hidden,
+                uint64_t seed);
+
+  std::string kind() const override;
+  std::shared_ptr<torch::nn::Module> module() override { return mlp_.ptr(); }
+  std::shared_ptr<torch::nn::Module> makeTwin() const override;
+  torch::Tensor loss(int64_t batch, at::Generator& generator) override;
+  void describe(YAML::Emitter& out) const override;
+  std::string samplerState() const override { return sampler_.rngState(); }
+  void setSamplerState(const std::string& state) override { sampler_.setRngState(state); }
+
+ private:
+  Head head_;
+  int obs_dim_;
+  int action_dim_;
+  Mlp mlp_;
+  WindowSampler sampler_;
+};
+
+}  // namespace hmd_planner

@@ -1,0 +1,32 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hmd_planner/trainer.h"
+#include "hmd_planner/training_objective.h"
+
+namespace hmd_planner {
+
+//! A training config file (`hmd_train --config FILE.yaml`): what to train, on which bags, into
+//! which model directory. See config/*.yaml for examples.
+struct TrainingRecipe {
+  std::string kind;  //!< diffusion, inverse_dynamics or reward
+  std::string out;
+  std::vector<std::string> datasets;
+  Normalizer::Kind normalizer = Normalizer::Kind::kLimits;
+  YAML::Node network;
+  TrainerConfig trainer;
+};
+
+//! Throws ModelError naming the file and field at fault. Paths inside are used as written
+//! (relative ones from the caller's working directory).
+TrainingRecipe loadTrainingRecipe(const std::string& path);
+
+//! The objective a recipe describes, on a dataset already loaded with the recipe's normaliser.
+std::unique_ptr<TrainingObjective> makeObjective(const TrainingRecipe& recipe,
+                                                 const TrajectoryDataset& dataset,
+                                                 const std::string& where);
+
+}  // namespace hmd_planner

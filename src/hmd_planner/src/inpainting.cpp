@@ -1,0 +1,51 @@
+#include "hmd_planner/inpainting.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace hmd_planner {
+
+Inpainting::Inpainting(int64_t batch, int64_t horizon, int64_t channels)
+    : mask_(torch::zeros({batch, horizon, channels}, torch::kBool)),
+      values_(torch::zeros({batch, horizon, channels})) {}
+
+void Inpainting::requireShape(const char* what, int64_t t0, int64_t steps, int64_t first,
+                              int64_t width) const {
+  if (!mask_.defined()) throw std::logic_error("inpainting: not sized");
+  if (t0 < 0 || t0 + steps > mask_.size(1) || first < 0 || first + width > mask_.size(2)) {
+    throw std::invalid_argument(std::string("inpainting: ") + what + " at time " +
+                                std::to_string(t0) + " (+" + std::to_string(steps) +
+                                "), columns " + std::to_string(first) + "+" +
+                                std::to_string(width) + " falls outside [" +
+                                std::to_string(mask_.size(1)) + " x " +
+                                std::to_string(mask_.size(2)) + "]");
+  }
+}
+
+Inpainting& Inpainting::set(int64_t t, int64_t first_column, const torch::Tensor& values) {
+  const torch::Tensor v = values.dim() == 1 ? values.unsqueeze(0).expand({mask_.size(0), -1})
+                                            : values;
+  requireShape("condition", t, 1, first_column, v.size(-1));
+  if (v.size(0) != mask_.size(0)) throw std::invalid_argument("inpainting: batch size mismatch");
+  const int64_t width = v.size(-1);
+  mask_.select(1, t).narrow(1, first_column, width).fill_(true);
+  values_.select(1, t).narrow(1, first_column, width).copy_(v);
+  return *this;
+}
+
+Inpainting& Inpainting::setWindow(int64_t t0, int64_t first_column, const torch::Tensor& window) {
+  if (window.dim() != 3 || window.size(0) != mask_.size(0)) {
+    throw std::invalid_argument("inpainting: window must be [B, k, n] with the mask's batch size");
+  }
+  requireShape("window", t0, window.size(1), first_column, window.size(2));
+  mask_.narrow(1, t0, window.size(1)).narrow(2, first_column, window.size(2)).fill_(true);
+  values_.narrow(1, t0, window.size(1)).narrow(2, first_column, window.size(2)).copy_(window);
+  return *this;
+}
+
+torch::Tensor Inpainting::apply(const torch::Tensor& x) const {
+  if (!mask_.defined()) return x;
+  return torch::where(mask_, values_, x);
+}
+
+}  // namespace hmd_planner

@@ -1,0 +1,192 @@
+#include "hmd_planner/training_objective.h"
+
+#include <sstream>
+#include <stdexcept>
+
+#include "hmd_planner/model_files.h"
+
+namespace hmd_planner {
+namespace {
+
+// Initial weights come from the torch generator; seeding it here makes them depend on the
+// objective's seed alone, not on whatever ran before in the process.
+TemporalUNet seededUNet(const UNetConfig& config, uint64_t seed) {
+  torch::manual_seed(seed);
+  return TemporalUNet(config);
+}
+
+Mlp seededMlp(const MlpConfig& config, uint64_t seed) {
+  torch::manual_seed(seed);
+  return Mlp(config);
+}
+
+}  // namespace
+
+ConditionMode parseConditionMode(const std::string& text) {
+  if (text == "none") return ConditionMode::kNone;
+  if (text == "start") return ConditionMode::kStart;
+  if (text == "start_goal") return ConditionMode::kStartGoal;
+  throw std::invalid_argument("condition: '" + text +
+                              "' is not a mode, expected none, start or start_goal");
+}
+
+std::string toString(ConditionMode mode) {
+  switch (mode) {
+    case ConditionMode::kNone:
+      return "none";
+    case ConditionMode::kStart:
+      return "start";
+    case ConditionMode::kStartGoal:
+      return "start_goal";
+  }
+  return "none";
+}
+
+Inpainting conditionFromWindow(const torch::Tensor& x0, int obs_first_column, ConditionMode mode) {
+  Inpainting condition(x0.size(0), x0.size(1), x0.size(2));
+  const int64_t obs = x0.size(2) - obs_first_column;
+  if (mode != ConditionMode::kNone) {
+    condition.set(0, obs_first_column, x0.select(1, 0).narrow(1, obs_first_column, obs));
+  }
+  if (mode == ConditionMode::kStartGoal) {
+    condition.set(x0.size(1) - 1, obs_first_column,
+                  x0.select(1, x0.size(1) - 1).narrow(1, obs_first_column, obs));
+  }
+  return condition;
+}
+
+DiffusionObjective::DiffusionObjective(const TrajectoryDataset& dataset, UNetConfig unet,
+                                       DiffusionConfig diffusion, std::vector<LevelWindow> levels,
+                                       ConditionMode condition, uint64_t seed)
+    : unet_(unet),
+      diffusion_(seededUNet(unet, seed), diffusion),
+      levels_(std::move(levels)),
+      condition_(condition),
+      obs_first_column_(diffusion.action_dim),
+      level_rng_(seed ^ 0x4C45564CULL) {
+  if (levels_.empty()) throw std::invalid_argument("diffusion objective: no level windows");
+  for (size_t i = 0; i < levels_.size(); ++i) {
+    const WindowSpec& w = levels_[i].window;
+    const int channels = w.channels(dataset.actionDim(), dataset.obsDim());
+    if (channels != unet.transition_dim) {
+      throw std::invalid_argument("diffusion objective: level " + std::to_string(i) + " windows have " +
+                                  std::to_string(channels) + " channels, unet.transition_dim is " +
+                                  std::to_string(unet.transition_dim));
+    }
+    if (w.include_actions != (diffusion.action_dim > 0) ||
+        (w.include_actions && diffusion.action_dim != dataset.actionDim())) {
+      throw std::invalid_argument(
+          "diffusion objective: diffusion.action_dim must equal the dataset's action_dim when "
+          "windows include actions, and 0 otherwise");
+    }
+    if ((levels_[i].level > 0) != (unet.num_levels > 0) || levels_[i].level > unet.num_levels) {
+      throw std::invalid_argument("diffusion objective: window level " +
+                                  std::to_string(levels_[i].level) +
+                                  " does not fit unet.num_levels " +
+                                  std::to_string(unet.num_levels));
+    }
+    diffusion_.model()->requireLength(w.horizon);
+    samplers_.emplace_back(dataset, w, seed + 7919 * (i + 1));
+  }
+}
+
+std::shared_ptr<torch::nn::Module> DiffusionObjective::makeTwin() const {
+  return TemporalUNet(unet_).ptr();
+}
+
+torch::Tensor DiffusionObjective::loss(int64_t batch, at::Generator& generator) {
+  std::uniform_int_distribution<size_t> pick(0, levels_.size() - 1);
+  const size_t i = pick(level_rng_);
+  const torch::Tensor x0 = samplers_[i].sample(batch);
+  torch::Tensor level;
+  if (levels_[i].level > 0) level = torch::full({batch}, levels_[i].level, torch::kLong);
+  return diffusion_.loss(x0, conditionFromWindow(x0, obs_first_column_, condition_), level,
+                         generator);
+}
+
+void DiffusionObjective::describe(YAML::Emitter& out) const {
+  out << YAML::BeginMap;
+  out << YAML::Key << "unet" << YAML::Value;
+  emitConfig(out, unet_);
+  out << YAML::Key << "diffusion" << YAML::Value;
+  emitConfig(out, diffusion_.config());
+  out << YAML::Key << "condition" << YAML::Value << toString(condition_);
+  out << YAML::Key << "levels" << YAML::Value << YAML::BeginSeq;
+  for (const auto& level : levels_) {
+    out << YAML::BeginMap << YAML::Key << "level" << YAML::Value << level.level << YAML::Key
+        << "window" << YAML::Value;
+    emitConfig(out, level.window);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq << YAML::EndMap;
+}
+
+std::string DiffusionObjective::samplerState() const {
+  std::ostringstream out;
+  out << level_rng_ << "\n";
+  for (const auto& sampler : samplers_) out << sampler.rngState() << "\n";
+  return out.str();
+}
+
+void DiffusionObjective::setSamplerState(const std::string& state) {
+  std::istringstream in(state);
+  std::string line;
+  if (!std::getline(in, line)) throw std::invalid_argument("diffusion objective: empty state");
+  std::istringstream(line) >> level_rng_;
+  for (auto& sampler : samplers_) {
+    if (!std::getline(in, line)) throw std::invalid_argument("diffusion objective: short state");
+    sampler.setRngState(line);
+  }
+}
+
+namespace {
+
+MlpConfig headConfig(HeadObjective::Head head, int obs_dim, int action_dim,
+                     std::vector<int> hidden) {
+  MlpConfig config = head == HeadObjective::Head::kInverseDynamics
+                         ? inverseDynamicsConfig(obs_dim, action_dim)
+                         : rewardConfig(obs_dim, action_dim);
+  config.hidden = std::move(hidden);
+  return config;
+}
+
+}  // namespace
+
+HeadObjective::HeadObjective(const TrajectoryDataset& dataset, Head head, std::vector<int> hidden,
+                             uint64_t seed)
+    : head_(head),
+      obs_dim_(dataset.obsDim()),
+      action_dim_(dataset.actionDim()),
+      mlp_(seededMlp(headConfig(head, dataset.obsDim(), dataset.actionDim(), std::move(hidden)),
+                     seed)),
+      sampler_(dataset, WindowSpec{2, 1, true}, seed) {}
+
+std::string HeadObjective::kind() const {
+  return head_ == Head::kInverseDynamics ? "inverse_dynamics" : "reward";
+}
+
+std::shared_ptr<torch::nn::Module> HeadObjective::makeTwin() const {
+  return Mlp(mlp_->config()).ptr();
+}
+
+torch::Tensor HeadObjective::loss(int64_t batch, at::Generator& /*generator*/) {
+  using torch::indexing::Slice;
+  const torch::Tensor rows = sampler_.sampleRows(batch);  // [B, 2, Da + Do + 1]
+  const torch::Tensor actions = rows.index({Slice(), 0, Slice(0, action_dim_)});
+  const torch::Tensor s0 = rows.index({Slice(), 0, Slice(action_dim_, action_dim_ + obs_dim_)});
+  if (head_ == Head::kInverseDynamics) {
+    const torch::Tensor s1 =
+        rows.index({Slice(), 1, Slice(action_dim_, action_dim_ + obs_dim_)});
+    return torch::mse_loss(mlp_->forward(torch::cat({s0, s1}, 1)), actions);
+  }
+  const torch::Tensor reward = rows.index({Slice(), 0, Slice(action_dim_ + obs_dim_)});
+  return torch::mse_loss(mlp_->forward(torch::cat({s0, actions}, 1)), reward);
+}
+
+void HeadObjective::describe(YAML::Emitter& out) const {
+  out << YAML::BeginMap << YAML::Key << "mlp" << YAML::Value;
+  emitConfig(out, mlp_->config());
+  out << YAML::EndMap;
+}
+
+}  // namespace hmd_planner

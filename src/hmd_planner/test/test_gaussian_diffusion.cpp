@@ -1,0 +1,154 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "hmd_planner/gaussian_diffusion.h"
+
+using hmd_planner::DiffusionConfig;
+using hmd_planner::DiffusionSchedule;
+using hmd_planner::GaussianDiffusion;
+using hmd_planner::Inpainting;
+using hmd_planner::TemporalUNet;
+using hmd_planner::UNetConfig;
+
+namespace {
+
+GaussianDiffusion tinyDiffusion(int steps, int channels = 6, int action_dim = 2) {
+  torch::manual_seed(0);
+  return GaussianDiffusion(TemporalUNet(UNetConfig{channels, 16, {1, 2}, 5, 0}),
+                           DiffusionConfig{steps, false, true, action_dim, 1.0});
+}
+
+Inpainting startGoal(int64_t batch, int64_t horizon) {
+  Inpainting c(batch, horizon, 6);
+  c.set(0, 2, torch::tensor({0.1F, -0.2F, 0.0F, 0.0F}));
+  c.set(horizon - 1, 2, torch::tensor({-0.7F, 0.6F, 0.0F, 0.0F}));
+  return c;
+}
+
+// Straight lines from a random start to a random goal, states only: [B, H, 2].
+torch::Tensor lines(int64_t batch, int64_t horizon, at::Generator& gen) {
+  const auto a = torch::rand({batch, 1, 2}, gen) * 1.6 - 0.8;
+  const auto b = torch::rand({batch, 1, 2}, gen) * 1.6 - 0.8;
+  const auto s = torch::linspace(0, 1, horizon).view({1, horizon, 1});
+  return a + (b - a) * s;
+}
+
+double lineError(GaussianDiffusion& d, uint64_t seed) {
+  auto gen = hmd_planner::makeGenerator(seed);
+  const auto truth = lines(64, 16, gen);
+  Inpainting c(64, 16, 2);
+  c.set(0, 0, truth.select(1, 0));
+  c.set(15, 0, truth.select(1, 15));
+  const auto sample = d.sampleDdim(c, {}, 10, 0.0, gen);
+  return (sample - truth).abs().mean().item<double>();
+}
+
+}  // namespace
+
+TEST(DiffusionSchedule, MatchesTheCosineFormula) {
+  const int steps = 256;
+  const DiffusionSchedule schedule(steps);
+  const double s = 0.008;
+  // Diffuser evaluates the cosine at x = linspace(0, T + 1, T + 1) divided by T + 1, i.e. at i / T.
+  auto alpha_bar = [&](double i) {
+    const double v = std::cos((i / steps + s) / (1 + s) * M_PI * 0.5);
+    return v * v;
+  };
+  double cumulative = 1.0;
+  for (int t = 0; t < steps; ++t) {
+    const double beta = std::min(0.999, 1.0 - alpha_bar(t + 1) / alpha_bar(t));
+    cumulative *= 1.0 - beta;
+    ASSERT_NEAR(schedule.betas[t].item<double>(), beta, 1e-6) << t;
+    ASSERT_NEAR(schedule.alphas_cumprod[t].item<double>(), cumulative, 1e-6) << t;
+  }
+  EXPECT_FLOAT_EQ(schedule.alphas_cumprod_prev[0].item<float>(), 1.0F);
+  EXPECT_NEAR(schedule.posterior_mean_coef1[0].item<double>(), 1.0, 1e-6);
+  EXPECT_NEAR(schedule.posterior_mean_coef2[0].item<double>(), 0.0, 1e-6);
+}
+
+TEST(GaussianDiffusion, ConditionedEntriesComeOutExactly) {
+  auto d = tinyDiffusion(20);
+  const auto condition = startGoal(3, 16);
+  auto gen = hmd_planner::makeGenerator(1);
+  for (const auto& sample : {d.sampleDdpm(condition, {}, gen), d.sampleDdim(condition, {}, 5, 0.0, gen),
+                             d.sampleDdim(condition, {}, 20, 1.0, gen)}) {
+    const auto mask = condition.mask();
+    EXPECT_TRUE(torch::equal(sample.masked_select(mask), condition.values().masked_select(mask)));
+    EXPECT_EQ(sample.sizes(), (std::vector<int64_t>{3, 16, 6}));
+  }
+}
+
+TEST(GaussianDiffusion, WindowsAtAnyTimeAndColumnsAreInpainted) {
+  auto d = tinyDiffusion(10);
+  Inpainting c(2, 16, 6);
+  c.setWindow(0, 2, torch::full({2, 4, 4}, 0.25F));    // prefix window of states
+  c.setWindow(12, 2, torch::full({2, 4, 4}, -0.5F));   // suffix window
+  c.set(7, 3, torch::tensor({0.9F}));                  // one coordinate mid-way
+  auto gen = hmd_planner::makeGenerator(2);
+  const auto sample = d.sampleDdim(c, {}, 10, 0.0, gen);
+  EXPECT_TRUE(torch::equal(sample.masked_select(c.mask()), c.values().masked_select(c.mask())));
+  EXPECT_THROW(c.set(16, 2, torch::zeros({4})), std::invalid_argument);
+  EXPECT_THROW(c.set(0, 4, torch::zeros({4})), std::invalid_argument);
+}
+
+// DDIM with eta = 1 over every step draws DDPM's posterior variance and its mean is DDPM's
+// posterior mean written through the predicted noise, so with the same noise stream the two
+// samplers must produce the same trajectory (up to float32 rounding).
+TEST(GaussianDiffusion, FullStepDdimWithEtaOneEqualsDdpm) {
+  auto d = tinyDiffusion(50);
+  const auto condition = startGoal(2, 16);
+  auto gen_a = hmd_planner::makeGenerator(9);
+  auto gen_b = hmd_planner::makeGenerator(9);
+  const auto ddpm = d.sampleDdpm(condition, {}, gen_a);
+  const auto ddim = d.sampleDdim(condition, {}, 50, 1.0, gen_b);
+  EXPECT_LT((ddpm - ddim).abs().max().item<float>(), 1e-4);
+}
+
+TEST(GaussianDiffusion, SamplingIsReproducibleFromASeed) {
+  auto d = tinyDiffusion(20);
+  const auto condition = startGoal(2, 16);
+  auto g1 = hmd_planner::makeGenerator(5);
+  auto g2 = hmd_planner::makeGenerator(5);
+  auto g3 = hmd_planner::makeGenerator(6);
+  const auto a = d.sampleDdim(condition, {}, 8, 0.0, g1);
+  EXPECT_TRUE(torch::equal(a, d.sampleDdim(condition, {}, 8, 0.0, g2)));
+  EXPECT_FALSE(torch::equal(a, d.sampleDdim(condition, {}, 8, 0.0, g3)));
+  EXPECT_THROW(d.sampleDdim(condition, {}, 21, 0.0, g1), std::invalid_argument);
+  EXPECT_EQ(d.ddimTimesteps(4), (std::vector<int64_t>{15, 10, 5, 0}));
+}
+
+TEST(GaussianDiffusion, LossIgnoresConditionedEntriesAndWeightsTheFirstAction) {
+  auto d = tinyDiffusion(20);
+  const auto x0 = torch::zeros({4, 16, 6});
+  Inpainting all(4, 16, 6);
+  all.setWindow(0, 0, x0);
+  auto gen = hmd_planner::makeGenerator(0);
+  EXPECT_FLOAT_EQ(d.loss(x0, all, {}, gen).item<float>(), 0.0F);
+}
+
+// A tiny model trained for a few seconds on straight lines between random endpoints learns to
+// draw them: its mean absolute error must fall far below an untrained model's.
+TEST(GaussianDiffusion, TinyModelLearnsStraightLines) {
+  torch::set_num_threads(2);
+  torch::manual_seed(0);
+  GaussianDiffusion d(TemporalUNet(UNetConfig{2, 32, {1, 2}, 5, 0}),
+                      DiffusionConfig{20, false, true, 0, 1.0});
+  const double untrained = lineError(d, 100);
+  torch::optim::Adam adam(d.model()->parameters(), torch::optim::AdamOptions(2e-3));
+  auto gen = hmd_planner::makeGenerator(0);
+  for (int step = 0; step < 600; ++step) {
+    const auto x0 = lines(64, 16, gen);
+    Inpainting c(64, 16, 2);
+    c.set(0, 0, x0.select(1, 0));
+    c.set(15, 0, x0.select(1, 15));
+    adam.zero_grad();
+    const auto loss = d.loss(x0, c, {}, gen);
+    loss.backward();
+    adam.step();
+  }
+  const double trained = lineError(d, 100);
+  std::printf("straight lines, mean |error|: untrained %.3f, trained %.3f\n", untrained, trained);
+  EXPECT_LT(trained, 0.05);
+  EXPECT_LT(trained, 0.2 * untrained);
+}

@@ -1,0 +1,81 @@
+#include <gtest/gtest.h>
+
+#include "hmd_planner/trajectory_dataset.h"
+#include "hmd_sim/collector.h"
+
+using hmd_planner::Normalizer;
+using hmd_planner::TrajectoryDataset;
+using hmd_planner::WindowSampler;
+using hmd_planner::WindowSpec;
+
+namespace {
+
+std::vector<hmd_sim::TrajectoryRecord> smallData() {
+  hmd_sim::CollectConfig config;
+  config.scene = "maze2d-umaze";
+  config.kind = hmd_sim::CollectKind::kStandard;
+  config.transitions = 4000;
+  return hmd_sim::collect(config);
+}
+
+}  // namespace
+
+TEST(Normalizer, LimitsMapToMinusOneOneAndBack) {
+  const auto data = torch::tensor({{0.0F, 10.0F}, {2.0F, 20.0F}, {1.0F, 15.0F}});
+  const auto n = Normalizer::fit(Normalizer::Kind::kLimits, data);
+  const auto x = n.normalize(data);
+  EXPECT_TRUE(torch::allclose(x, torch::tensor({{-1.0F, -1.0F}, {1.0F, 1.0F}, {0.0F, 0.0F}})));
+  EXPECT_TRUE(torch::allclose(n.unnormalize(x), data));
+  EXPECT_TRUE(torch::allclose(n.unnormalize(torch::tensor({{3.0F, -4.0F}})),
+                              torch::tensor({{2.0F, 10.0F}})));  // clamped to the range first
+}
+
+TEST(Normalizer, GaussianUsesPopulationStdAndSurvivesYaml) {
+  const auto data = torch::tensor({{1.0F, 5.0F}, {3.0F, 5.0F}});
+  const auto n = Normalizer::fit(Normalizer::Kind::kGaussian, data);
+  EXPECT_TRUE(torch::allclose(n.normalize(data), torch::tensor({{-1.0F, 0.0F}, {1.0F, 0.0F}})));
+  YAML::Emitter out;
+  n.save(out);
+  const auto back = Normalizer::load(YAML::Load(out.c_str()), "test");
+  EXPECT_TRUE(torch::allclose(back.normalize(data), n.normalize(data)));
+  EXPECT_THROW(Normalizer::load(YAML::Load("{kind: limits, offset: [0], scale: [0]}"), "test"),
+               std::invalid_argument);
+  EXPECT_THROW(Normalizer::parseKind("minmax"), std::invalid_argument);
+}
+
+TEST(WindowSampler, WindowsAreContiguousRowsAtTheirStride) {
+  const auto records = smallData();
+  const TrajectoryDataset dataset(records, Normalizer::Kind::kLimits);
+  EXPECT_EQ(dataset.transitions(), 4000);
+  WindowSampler sampler(dataset, WindowSpec{5, 3, false}, 0);
+  const auto windows = sampler.sample(64);
+  ASSERT_EQ(windows.sizes(), (std::vector<int64_t>{64, 5, 4}));
+  // Unnormalised, consecutive states of a stride-3 window are at most 3 steps of motion apart.
+  const auto states = dataset.normalizer().unnormalizeColumns(windows, 2);
+  const auto step = (states.slice(1, 1) - states.slice(1, 0, -1)).narrow(2, 0, 2).norm(2, 2);
+  EXPECT_LE(step.max().item<float>(), 3 * 0.05F * std::sqrt(2.0F) + 1e-4F);
+  EXPECT_LE(windows.abs().max().item<float>(), 1.0F + 1e-6F);
+  const auto with_actions = WindowSampler(dataset, WindowSpec{8, 1, true}, 0).sample(2);
+  EXPECT_EQ(with_actions.size(2), 6);
+  EXPECT_THROW(WindowSampler(dataset, WindowSpec{100000, 1, true}, 0), std::invalid_argument);
+}
+
+TEST(WindowSampler, StateRestoresTheSameDraws) {
+  const auto records = smallData();
+  const TrajectoryDataset dataset(records, Normalizer::Kind::kLimits);
+  WindowSampler a(dataset, WindowSpec{4, 1, true}, 11);
+  a.sample(10);
+  const std::string state = a.rngState();
+  const auto next = a.sample(10);
+  WindowSampler b(dataset, WindowSpec{4, 1, true}, 0);
+  b.setRngState(state);
+  EXPECT_TRUE(torch::equal(next, b.sample(10)));
+}
+
+TEST(TrajectoryDataset, RejectsMixedDims) {
+  auto records = smallData();
+  records[1].obs_dim = 2;
+  records[1].observations.resize(records[1].rewards.size() * 2);
+  EXPECT_THROW(TrajectoryDataset(records, Normalizer::Kind::kLimits), std::invalid_argument);
+  EXPECT_THROW(TrajectoryDataset({}, Normalizer::Kind::kLimits), std::invalid_argument);
+}

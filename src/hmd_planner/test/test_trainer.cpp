@@ -1,0 +1,128 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "hmd_planner/trainer.h"
+#include "hmd_planner/model_files.h"
+#include "hmd_planner/trained_models.h"
+#include "hmd_sim/collector.h"
+
+namespace fs = std::filesystem;
+using namespace hmd_planner;
+
+namespace {
+
+class TrainerTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("hmd_trainer_test_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    hmd_sim::CollectConfig config;
+    config.scene = "maze2d-umaze";
+    config.kind = hmd_sim::CollectKind::kStandard;
+    config.transitions = 3000;
+    records_ = hmd_sim::collect(config);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::unique_ptr<DiffusionObjective> objective(const TrajectoryDataset& dataset) const {
+    return std::make_unique<DiffusionObjective>(
+        dataset, UNetConfig{6, 16, {1, 2}, 5, 0}, DiffusionConfig{10, false, true, 2, 1.0},
+        std::vector<LevelWindow>{{0, WindowSpec{8, 1, true}}}, ConditionMode::kStartGoal, 3);
+  }
+
+  static TrainerConfig config(int64_t steps) {
+    TrainerConfig c;
+    c.steps = steps;
+    c.batch = 8;
+    c.learning_rate = 1e-3;
+    c.ema_start = 4;
+    c.ema_every = 2;
+    c.log_every = 1;
+    c.checkpoint_every = 5;
+    c.grad_clip = 1.0;
+    c.seed = 4;
+    return c;
+  }
+
+  Provenance provenance() const { return {"maze2d-umaze", 4, 2, {"memory"}, "test"}; }
+
+  fs::path dir_;
+  std::vector<hmd_sim::TrajectoryRecord> records_;
+};
+
+}  // namespace
+
+TEST_F(TrainerTest, ResumeContinuesTheSameLossCurve) {
+  const TrajectoryDataset dataset(records_, Normalizer::Kind::kLimits);
+  auto straight_objective = objective(dataset);
+  Trainer straight(*straight_objective, dataset.normalizer(), config(20), provenance(),
+                   (dir_ / "straight").string());
+  straight.run(false);
+
+  auto first_objective = objective(dataset);
+  Trainer first(*first_objective, dataset.normalizer(), config(10), provenance(),
+                (dir_ / "split").string());
+  first.run(false);
+  auto second_objective = objective(dataset);  // a new process would start from scratch
+  Trainer second(*second_objective, dataset.normalizer(), config(20), provenance(),
+                 (dir_ / "split").string());
+  second.run(true);
+
+  ASSERT_EQ(second.log().size(), straight.log().size());
+  for (size_t i = 0; i < straight.log().size(); ++i) {
+    EXPECT_EQ(second.log()[i].step, straight.log()[i].step);
+    EXPECT_DOUBLE_EQ(second.log()[i].loss, straight.log()[i].loss) << "step " << i + 1;
+  }
+  EXPECT_TRUE(fs::exists(dir_ / "split" / "train_log.csv"));
+  EXPECT_FALSE(fs::exists(dir_ / "split" / "checkpoint.tmp"));
+}
+
+TEST_F(TrainerTest, ExportedModelLoadsAndSamplesLikeTheTrainedEma) {
+  const TrajectoryDataset dataset(records_, Normalizer::Kind::kLimits);
+  auto obj = objective(dataset);
+  Trainer trainer(*obj, dataset.normalizer(), config(6), provenance(), dir_.string());
+  trainer.run(false);
+  const DiffusionModel a = loadDiffusionModel(dir_.string());
+  const DiffusionModel b = loadDiffusionModel(dir_.string());
+  EXPECT_EQ(a.header.scene, "maze2d-umaze");
+  ASSERT_EQ(a.levels.size(), 1U);
+  EXPECT_EQ(a.levels[0].window.horizon, 8);
+  Inpainting c(2, 8, 6);
+  c.set(0, 2, torch::zeros({4}));
+  auto g1 = makeGenerator(1);
+  auto g2 = makeGenerator(1);
+  EXPECT_TRUE(torch::equal(a.diffusion->sampleDdim(c, {}, 5, 0.0, g1),
+                           b.diffusion->sampleDdim(c, {}, 5, 0.0, g2)));
+}
+
+TEST_F(TrainerTest, ResumeWithoutCheckpointFailsClearly) {
+  const TrajectoryDataset dataset(records_, Normalizer::Kind::kLimits);
+  auto obj = objective(dataset);
+  Trainer trainer(*obj, dataset.normalizer(), config(3), provenance(), (dir_ / "none").string());
+  try {
+    trainer.run(true);
+    FAIL();
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("no checkpoint"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(TrainerTest, InverseDynamicsHeadLearnsTheExpertsActions) {
+  const TrajectoryDataset dataset(records_, Normalizer::Kind::kLimits);
+  HeadObjective head(dataset, HeadObjective::Head::kInverseDynamics, {64, 64}, 0);
+  auto gen = makeGenerator(0);
+  const double before = head.loss(256, gen).item<double>();
+  auto c = config(300);
+  c.batch = 64;
+  c.log_every = 300;
+  c.checkpoint_every = 300;
+  Trainer trainer(head, dataset.normalizer(), c, provenance(), (dir_ / "inv").string());
+  trainer.run(false);
+  const double after = head.loss(256, gen).item<double>();
+  std::printf("inverse dynamics MSE (normalised actions): %.4f -> %.4f\n", before, after);
+  EXPECT_LT(after, 0.5 * before);
+  const HeadModel loaded = loadHeadModel((dir_ / "inv").string(), "inverse_dynamics");
+  EXPECT_EQ(loaded.mlp->config().input_dim, 8);
+  EXPECT_THROW(loadHeadModel((dir_ / "inv").string(), "reward"), ModelError);
+}

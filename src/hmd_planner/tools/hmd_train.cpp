@@ -1,0 +1,69 @@
+// Trains one network from a recipe: `hmd_train --config FILE.yaml [--resume] [--steps N]`.
+// Prints a progress line (step rate, loss, ETA) and writes the model directory named by `out`.
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "hmd_planner/model_files.h"
+#include "hmd_planner/trainer.h"
+#include "hmd_planner/training_recipe.h"
+#include "hmd_sim/cli_args.h"
+
+namespace {
+
+std::string gitCommit() {
+  const std::string command = std::string("git -C ") + HMD_SOURCE_DIR +
+                              " rev-parse --short HEAD 2>/dev/null";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return "unknown";
+  char buffer[64] = {0};
+  const bool ok = std::fgets(buffer, sizeof(buffer), pipe) != nullptr;
+  pclose(pipe);
+  std::string commit = ok ? buffer : "unknown";
+  while (!commit.empty() && (commit.back() == '\n' || commit.back() == '\r')) commit.pop_back();
+  return commit;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace hmd_planner;
+  try {
+    const hmd_sim::CliArgs args(argc, argv, {"config", "steps", "out"}, {"resume"});
+    const std::string config_path = args.requiredText("config");
+    TrainingRecipe recipe = loadTrainingRecipe(config_path);
+    recipe.out = args.text("out", recipe.out);
+    recipe.trainer.steps = args.integer("steps", recipe.trainer.steps, 1, int64_t{1} << 40);
+    const bool resume = args.isSet("resume");
+    if (!resume && std::filesystem::exists(recipe.out + "/checkpoint")) {
+      throw std::invalid_argument(recipe.out +
+                                  " already holds a checkpoint: pass --resume to continue it, "
+                                  "or choose another out");
+    }
+    std::cout << "loading " << recipe.datasets.size() << " dataset bag(s)\n";
+    const auto records = TrajectoryDataset::readBags(recipe.datasets);
+    const TrajectoryDataset dataset(records, recipe.normalizer);
+    std::cout << dataset.trajectories() << " trajectories, " << dataset.transitions()
+              << " transitions (" << dataset.scene() << ")\n";
+    auto objective = makeObjective(recipe, dataset, config_path);
+    Trainer trainer(*objective, dataset.normalizer(), recipe.trainer,
+                    {dataset.scene(), dataset.obsDim(), dataset.actionDim(), recipe.datasets,
+                     gitCommit()},
+                    recipe.out);
+    trainer.run(resume, [&](const TrainLogRow& row) {
+      const double eta = row.steps_per_second > 0
+                             ? static_cast<double>(recipe.trainer.steps - row.step) /
+                                   row.steps_per_second
+                             : 0.0;
+      std::printf("\rstep %lld/%lld  loss %.5f  %.1f steps/s  ETA %.0f s   ",
+                  static_cast<long long>(row.step), static_cast<long long>(recipe.trainer.steps),
+                  row.loss, row.steps_per_second, eta);
+      std::fflush(stdout);
+    });
+    std::printf("\nwrote %s (config.yaml, weights.pt, train_log.csv)\n", recipe.out.c_str());
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "hmd_train: " << e.what() << "\n";
+    return 1;
+  }
+}
