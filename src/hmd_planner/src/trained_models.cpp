@@ -68,6 +68,13 @@ DiffusionModel loadDiffusionModel(const std::string& dir) {
     LevelWindow level;
     level.level = requireField<int>(levels[i], "level", where);
     level.window = parseWindowSpec(levels[i]["window"], where + ".window");
+    level.conditions =
+        optionalField<std::vector<std::vector<int>>>(levels[i], "conditions", {}, where);
+    try {
+      requireConditionIndices(level);
+    } catch (const std::invalid_argument& e) {
+      throw ModelError(where + ": " + e.what());
+    }
     const int channels = level.window.channels(model.header.action_dim, model.header.obs_dim);
     if (channels != unet.transition_dim) {
       throw ModelError(where + ": windows have " + std::to_string(channels) +

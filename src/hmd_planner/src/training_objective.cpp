@@ -1,5 +1,6 @@
 #include "hmd_planner/training_objective.h"
 
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
@@ -55,6 +56,29 @@ Inpainting conditionFromWindow(const torch::Tensor& x0, int obs_first_column, Co
   return condition;
 }
 
+Inpainting conditionAtIndices(const torch::Tensor& x0, int obs_first_column,
+                              const std::vector<int>& indices) {
+  Inpainting condition(x0.size(0), x0.size(1), x0.size(2));
+  const int64_t obs = x0.size(2) - obs_first_column;
+  for (int index : indices) {
+    condition.set(index, obs_first_column, x0.select(1, index).narrow(1, obs_first_column, obs));
+  }
+  return condition;
+}
+
+void requireConditionIndices(const LevelWindow& level) {
+  for (const auto& pattern : level.conditions) {
+    if (pattern.empty()) throw std::invalid_argument("level conditions: empty index pattern");
+    for (int index : pattern) {
+      if (index < 0 || index >= level.window.horizon) {
+        throw std::invalid_argument("level conditions: index " + std::to_string(index) +
+                                    " lies outside a window of " +
+                                    std::to_string(level.window.horizon) + " states");
+      }
+    }
+  }
+}
+
 DiffusionObjective::DiffusionObjective(const TrajectoryDataset& dataset, UNetConfig unet,
                                        DiffusionConfig diffusion, std::vector<LevelWindow> levels,
                                        ConditionMode condition, uint64_t seed)
@@ -86,6 +110,7 @@ DiffusionObjective::DiffusionObjective(const TrajectoryDataset& dataset, UNetCon
                                   std::to_string(unet.num_levels));
     }
     diffusion_.model()->requireLength(w.horizon);
+    requireConditionIndices(levels_[i]);
     samplers_.emplace_back(dataset, w, seed + 7919 * (i + 1));
   }
 }
@@ -100,8 +125,14 @@ torch::Tensor DiffusionObjective::loss(int64_t batch, at::Generator& generator) 
   const torch::Tensor x0 = samplers_[i].sample(batch);
   torch::Tensor level;
   if (levels_[i].level > 0) level = torch::full({batch}, levels_[i].level, torch::kLong);
-  return diffusion_.loss(x0, conditionFromWindow(x0, obs_first_column_, condition_), level,
-                         generator);
+  const auto& patterns = levels_[i].conditions;
+  if (patterns.empty()) {
+    return diffusion_.loss(x0, conditionFromWindow(x0, obs_first_column_, condition_), level,
+                           generator);
+  }
+  std::uniform_int_distribution<size_t> pick_pattern(0, patterns.size() - 1);
+  return diffusion_.loss(x0, conditionAtIndices(x0, obs_first_column_, patterns[pick_pattern(level_rng_)]),
+                         level, generator);
 }
 
 void DiffusionObjective::describe(YAML::Emitter& out) const {
@@ -116,7 +147,9 @@ void DiffusionObjective::describe(YAML::Emitter& out) const {
     out << YAML::BeginMap << YAML::Key << "level" << YAML::Value << level.level << YAML::Key
         << "window" << YAML::Value;
     emitConfig(out, level.window);
-    out << YAML::EndMap;
+    out << YAML::Key << "conditions" << YAML::Value << YAML::BeginSeq;
+    for (const auto& pattern : level.conditions) out << YAML::Flow << pattern;
+    out << YAML::EndSeq << YAML::EndMap;
   }
   out << YAML::EndSeq << YAML::EndMap;
 }
@@ -187,6 +220,77 @@ void HeadObjective::describe(YAML::Emitter& out) const {
   out << YAML::BeginMap << YAML::Key << "mlp" << YAML::Value;
   emitConfig(out, mlp_->config());
   out << YAML::EndMap;
+}
+
+}  // namespace hmd_planner
+
+namespace hmd_planner {
+
+DepthObjective::DepthObjective(const TrajectoryDataset& dataset, std::vector<int> level_spans,
+                               std::vector<int> hidden, uint64_t seed)
+    : dataset_(dataset),
+      spans_(std::move(level_spans)),
+      mlp_(seededMlp({4, std::move(hidden), static_cast<int>(spans_.size())}, seed)),
+      rng_(seed) {
+  if (spans_.empty() || !std::is_sorted(spans_.begin(), spans_.end()) || spans_.front() < 1) {
+    throw std::invalid_argument("depth objective: level_spans must be positive and increasing");
+  }
+  if (dataset.obsDim() < 2) throw std::invalid_argument("depth objective: needs (x, y) states");
+}
+
+std::shared_ptr<torch::nn::Module> DepthObjective::makeTwin() const {
+  return Mlp(mlp_->config()).ptr();
+}
+
+int DepthObjective::levelFor(int distance) const {
+  for (size_t i = 0; i < spans_.size(); ++i) {
+    if (spans_[i] >= distance) return static_cast<int>(i) + 1;
+  }
+  return static_cast<int>(spans_.size());
+}
+
+torch::Tensor DepthObjective::loss(int64_t batch, at::Generator& /*generator*/) {
+  torch::Tensor inputs = torch::empty({batch, 4});
+  torch::Tensor labels = torch::empty({batch}, torch::kLong);
+  float* in = inputs.data_ptr<float>();
+  int64_t* label = labels.data_ptr<int64_t>();
+  std::uniform_int_distribution<int64_t> pick(0, dataset_.trajectories() - 1);
+  const int position = dataset_.actionDim();  // x, y are the first observation columns
+  for (int64_t b = 0; b < batch; ++b) {
+    int64_t trajectory = pick(rng_);
+    while (dataset_.length(trajectory) < 2) trajectory = pick(rng_);
+    const int length = dataset_.length(trajectory);
+    std::uniform_int_distribution<int> distance(1, std::min(length - 1, spans_.back()));
+    const int d = distance(rng_);
+    std::uniform_int_distribution<int> start(0, length - 1 - d);
+    const int t = start(rng_);
+    const float* s0 = dataset_.row(trajectory, t) + position;
+    const float* sg = dataset_.row(trajectory, t + d) + position;
+    in[4 * b + 0] = s0[0];
+    in[4 * b + 1] = s0[1];
+    in[4 * b + 2] = sg[0];
+    in[4 * b + 3] = sg[1];
+    label[b] = levelFor(d) - 1;
+  }
+  return torch::cross_entropy_loss(mlp_->forward(inputs), labels);
+}
+
+void DepthObjective::describe(YAML::Emitter& out) const {
+  out << YAML::BeginMap << YAML::Key << "mlp" << YAML::Value;
+  emitConfig(out, mlp_->config());
+  out << YAML::Key << "level_spans" << YAML::Value << YAML::Flow << spans_ << YAML::EndMap;
+}
+
+std::string DepthObjective::samplerState() const {
+  std::ostringstream out;
+  out << rng_;
+  return out.str();
+}
+
+void DepthObjective::setSamplerState(const std::string& state) {
+  std::istringstream in(state);
+  in >> rng_;
+  if (!in) throw std::invalid_argument("depth objective: malformed sampler state");
 }
 
 }  // namespace hmd_planner

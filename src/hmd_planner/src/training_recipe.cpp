@@ -8,9 +8,10 @@ TrainingRecipe loadTrainingRecipe(const std::string& path) {
   const YAML::Node root = loadYamlFile(path);
   TrainingRecipe recipe;
   recipe.kind = requireField<std::string>(root, "kind", path);
-  if (recipe.kind != "diffusion" && recipe.kind != "inverse_dynamics" && recipe.kind != "reward") {
+  if (recipe.kind != "diffusion" && recipe.kind != "inverse_dynamics" && recipe.kind != "reward" &&
+      recipe.kind != "depth") {
     throw ModelError(path + ": field 'kind' is '" + recipe.kind +
-                     "', expected diffusion, inverse_dynamics or reward");
+                     "', expected diffusion, inverse_dynamics, reward or depth");
   }
   recipe.out = requireField<std::string>(root, "out", path);
   recipe.datasets = requireField<std::vector<std::string>>(root, "datasets", path);
@@ -30,6 +31,17 @@ std::unique_ptr<TrainingObjective> makeObjective(const TrainingRecipe& recipe,
                                                  const TrajectoryDataset& dataset,
                                                  const std::string& where) {
   const YAML::Node& network = recipe.network;
+  if (recipe.kind == "depth") {
+    const auto hidden =
+        optionalField<std::vector<int>>(network, "hidden", std::vector<int>{256, 256}, where);
+    try {
+      return std::make_unique<DepthObjective>(
+          dataset, requireField<std::vector<int>>(network, "level_spans", where), hidden,
+          recipe.trainer.seed);
+    } catch (const std::invalid_argument& e) {
+      throw ModelError(where + ": " + e.what());
+    }
+  }
   if (recipe.kind != "diffusion") {
     const auto hidden =
         optionalField<std::vector<int>>(network, "hidden", std::vector<int>{256, 256}, where);
@@ -45,7 +57,9 @@ std::unique_ptr<TrainingObjective> makeObjective(const TrainingRecipe& recipe,
   for (size_t i = 0; i < levels.size(); ++i) {
     const std::string at = where + ": network.levels[" + std::to_string(i) + "]";
     windows.push_back({optionalField<int>(levels[i], "level", 0, at),
-                       parseWindowSpec(levels[i]["window"], at + ".window")});
+                       parseWindowSpec(levels[i]["window"], at + ".window"),
+                       optionalField<std::vector<std::vector<int>>>(levels[i], "conditions", {},
+                                                                    at)});
   }
   const WindowSpec& first = windows.front().window;
   YAML::Node unet_node = network["unet"] ? YAML::Clone(network["unet"]) : YAML::Node();

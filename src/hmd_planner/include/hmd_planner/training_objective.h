@@ -37,13 +37,23 @@ ConditionMode parseConditionMode(const std::string& text);
 std::string toString(ConditionMode mode);
 
 //! One plan level's training windows. Level 0 means "not level-conditioned".
+//! `conditions` lists the patterns of window indices whose observations are inpainted, one
+//! drawn uniformly per batch: e.g. {0, 26} for a top-level plan from start to goal and
+//! {0, 5, 10, ..., 25} for refining five parent segments at once. Empty: the objective's
+//! ConditionMode.
 struct LevelWindow {
   int level = 0;
   WindowSpec window;
+  std::vector<std::vector<int>> conditions;
 };
 
 //! The observation-column conditioning a planner applies for a window's first (and last) state.
 Inpainting conditionFromWindow(const torch::Tensor& x0, int obs_first_column, ConditionMode mode);
+//! Inpaints the observations of x0 at the given window indices.
+Inpainting conditionAtIndices(const torch::Tensor& x0, int obs_first_column,
+                              const std::vector<int>& indices);
+//! Throws std::invalid_argument unless every index lies inside the window.
+void requireConditionIndices(const LevelWindow& level);
 
 //! Trains the diffusion model on windows of every level, drawing one level per batch uniformly.
 class DiffusionObjective : public TrainingObjective {
@@ -68,7 +78,7 @@ class DiffusionObjective : public TrainingObjective {
   ConditionMode condition_;
   int obs_first_column_;
   std::vector<WindowSampler> samplers_;
-  std::mt19937_64 level_rng_;
+  std::mt19937_64 level_rng_;  // draws the level, then the conditioning pattern
 };
 
 //! Inverse dynamics (s_t, s_t+1) -> a_t or reward (s_t, a_t) -> r_t, MSE in normalised units.
@@ -92,6 +102,32 @@ class HeadObjective : public TrainingObjective {
   int action_dim_;
   Mlp mlp_;
   WindowSampler sampler_;
+};
+
+//! Adaptive Plan Pondering's depth predictor: (start xy, goal xy) -> the lowest level whose
+//! top-level plan spans the steps between them. Pairs are drawn from the data at a uniform
+//! distance d in [1, max span]; the label is the first level with level_spans[l] >= d.
+class DepthObjective : public TrainingObjective {
+ public:
+  DepthObjective(const TrajectoryDataset& dataset, std::vector<int> level_spans,
+                 std::vector<int> hidden, uint64_t seed);
+
+  std::string kind() const override { return "depth"; }
+  std::shared_ptr<torch::nn::Module> module() override { return mlp_.ptr(); }
+  std::shared_ptr<torch::nn::Module> makeTwin() const override;
+  torch::Tensor loss(int64_t batch, at::Generator& generator) override;
+  void describe(YAML::Emitter& out) const override;
+  std::string samplerState() const override;
+  void setSamplerState(const std::string& state) override;
+
+  //! Label for a distance in steps (1-based level).
+  int levelFor(int distance) const;
+
+ private:
+  const TrajectoryDataset& dataset_;
+  std::vector<int> spans_;
+  Mlp mlp_;
+  std::mt19937_64 rng_;
 };
 
 }  // namespace hmd_planner

@@ -1,0 +1,33 @@
+# HM-Diffuser for maze2d-large: ONE level-conditioned U-Net for three levels with strides
+# (1, 5, 15). Every plan window holds 28 states; a top-level plan uses indices 0..26 (26 x 15 = 390
+# steps) with the goal at 26, and a refinement window pins the parent subgoals at every m-th index
+# (m = 5 at level 1, 3 at level 2). See README "HM-Diffuser refinement".
+kind: diffusion
+out: models/maze2d-large-hmd/diffusion
+datasets: [data/maze2d-large-standard.bag]
+normalizer: limits
+network:
+  unet: {base_dim: 32, dim_mults: [1, 2, 4], kernel_size: 5, num_levels: 3}
+  diffusion: {n_steps: 256, predict_epsilon: false, clip_denoised: true}
+  levels:
+    - level: 1
+      window: {horizon: 28, stride: 1, include_actions: false}
+      conditions: [[0, 26], [0, 5, 10, 15, 20, 25]]
+    - level: 2
+      window: {horizon: 28, stride: 5, include_actions: false}
+      conditions: [[0, 26], [0, 3, 6, 9, 12, 15, 18, 21, 24, 27]]
+    - level: 3
+      window: {horizon: 28, stride: 15, include_actions: false}
+      conditions: [[0, 26]]
+trainer:
+  steps: 200000
+  batch: 64
+  learning_rate: 5.0e-4
+  ema_decay: 0.995
+  ema_start: 1000
+  ema_every: 10
+  grad_clip: 1.0
+  log_every: 100
+  checkpoint_every: 2000
+  seed: 0
+  threads: 2
