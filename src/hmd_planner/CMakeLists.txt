@@ -30,7 +30,8 @@ add_library(hmd_diffusion
   src/training_objective.cpp
   src/trainer.cpp
   src/trained_models.cpp
-  src/training_recipe.cpp)
+  src/training_recipe.cpp
+  src/data_parallel.cpp)
 target_include_directories(hmd_diffusion PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(hmd_diffusion PUBLIC ${TORCH_LIBRARIES} yaml-cpp ${catkin_LIBRARIES})
 add_dependencies(hmd_diffusion ${catkin_EXPORTED_TARGETS})
@@ -51,6 +52,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_gaussian_diffusion.cpp
     test/test_normalizer_dataset.cpp
     test/test_trainer.cpp
-    test/test_model_files.cpp)
+    test/test_model_files.cpp
+    test/test_data_parallel.cpp)
   target_link_libraries(test_hmd_diffusion hmd_diffusion GTest::gtest_main)
 endif()

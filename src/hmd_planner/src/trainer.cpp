@@ -84,7 +84,7 @@ void emitConfig(YAML::Emitter& out, const TrainerConfig& c) {
 }
 
 Trainer::Trainer(TrainingObjective& objective, const Normalizer& normalizer, TrainerConfig config,
-                 Provenance provenance, std::string model_dir)
+                 Provenance provenance, std::string model_dir, DataParallelConfig parallel)
     : objective_(objective),
       normalizer_(normalizer),
       config_(config),
@@ -92,9 +92,14 @@ Trainer::Trainer(TrainingObjective& objective, const Normalizer& normalizer, Tra
       dir_(std::move(model_dir)),
       model_(objective.module()),
       ema_(objective.makeTwin()),
-      generator_(makeGenerator(config.seed)) {
+      averager_(parallel),
+      generator_(makeGenerator(config.seed + static_cast<uint64_t>(parallel.rank))) {
   torch::set_num_threads(config_.threads);
   torch::manual_seed(config_.seed);
+  {
+    torch::NoGradGuard no_grad;
+    for (auto& p : model_->parameters()) averager_.averageTensor(p);
+  }
   copyModuleState(*model_, *ema_);
   optimizer_ = std::make_unique<torch::optim::Adam>(
       model_->parameters(), torch::optim::AdamOptions(config_.learning_rate));
@@ -114,7 +119,7 @@ void Trainer::updateEma() {
 }
 
 void Trainer::run(bool resume, const std::function<void(const TrainLogRow&)>& on_log) {
-  fs::create_directories(dir_);
+  if (averager_.config().rank == 0) fs::create_directories(dir_);
   if (resume) loadCheckpoint();
   model_->train();
   auto last = std::chrono::steady_clock::now();
@@ -125,6 +130,7 @@ void Trainer::run(bool resume, const std::function<void(const TrainLogRow&)>& on
     optimizer_->zero_grad();
     const torch::Tensor loss = objective_.loss(config_.batch, generator_);
     loss.backward();
+    averager_.average(*model_);
     if (config_.grad_clip > 0) {
       torch::nn::utils::clip_grad_norm_(model_->parameters(), config_.grad_clip);
     }
@@ -146,7 +152,8 @@ void Trainer::run(bool resume, const std::function<void(const TrainLogRow&)>& on
       loss_sum = 0.0;
       loss_count = 0;
     }
-    if (step_ % config_.checkpoint_every == 0 || step_ == config_.steps) {
+    const bool writer = averager_.config().rank == 0;
+    if (writer && (step_ % config_.checkpoint_every == 0 || step_ == config_.steps)) {
       saveCheckpoint();
       exportModel();
     }

@@ -40,6 +40,9 @@ int main(int argc, char** argv) {
                                   " already holds a checkpoint: pass --resume to continue it, "
                                   "or choose another out");
     }
+    const DataParallelConfig parallel = DataParallelConfig::fromEnvironment();
+    // Each rank draws its own batches; the trainer averages the initial weights.
+    recipe.trainer.seed += static_cast<uint64_t>(parallel.rank);
     std::cout << "loading " << recipe.datasets.size() << " dataset bag(s)\n";
     const auto records = TrajectoryDataset::readBags(recipe.datasets);
     const TrajectoryDataset dataset(records, recipe.normalizer);
@@ -49,7 +52,7 @@ int main(int argc, char** argv) {
     Trainer trainer(*objective, dataset.normalizer(), recipe.trainer,
                     {dataset.scene(), dataset.obsDim(), dataset.actionDim(), recipe.datasets,
                      gitCommit()},
-                    recipe.out);
+                    recipe.out, parallel);
     trainer.run(resume, [&](const TrainLogRow& row) {
       const double eta = row.steps_per_second > 0
                              ? static_cast<double>(recipe.trainer.steps - row.step) /

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "hmd_planner/data_parallel.h"
 #include "hmd_planner/normalizer.h"
 #include "hmd_planner/training_objective.h"
 
@@ -49,10 +50,14 @@ struct TrainLogRow {
 //! config.yaml and weights.pt (the EMA network, what planners sample with), train_log.csv, and
 //! checkpoint/ (raw and EMA weights, optimiser, RNG states) from which resume() continues the
 //! exact run. Every file is replaced atomically.
+//!
+//! Data parallel (world_size > 1): ranks start from the average of their initial weights,
+//! average gradients after every backward, and only rank 0 writes files. Resume restores rank
+//! 0's sampler exactly; other ranks continue with their own generator states.
 class Trainer {
  public:
   Trainer(TrainingObjective& objective, const Normalizer& normalizer, TrainerConfig config,
-          Provenance provenance, std::string model_dir);
+          Provenance provenance, std::string model_dir, DataParallelConfig parallel = {});
 
   //! Trains up to config.steps. With resume, continues from checkpoint/ (fails if absent).
   //! `on_log` sees every logged row (for progress lines).
@@ -77,6 +82,7 @@ class Trainer {
   std::shared_ptr<torch::nn::Module> model_;
   std::shared_ptr<torch::nn::Module> ema_;
   std::unique_ptr<torch::optim::Adam> optimizer_;
+  GradientAverager averager_;
   at::Generator generator_;
   int64_t step_ = 0;
   double seconds_ = 0.0;
