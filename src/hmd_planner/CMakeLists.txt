@@ -31,7 +31,11 @@ add_library(hmd_diffusion
   src/trainer.cpp
   src/trained_models.cpp
   src/training_recipe.cpp
-  src/data_parallel.cpp)
+  src/data_parallel.cpp
+  src/planner.cpp
+  src/recursive_planner.cpp
+  src/planner_loader.cpp
+  src/evaluation.cpp)
 target_include_directories(hmd_diffusion PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(hmd_diffusion PUBLIC ${TORCH_LIBRARIES} yaml-cpp ${catkin_LIBRARIES})
 add_dependencies(hmd_diffusion ${catkin_EXPORTED_TARGETS})
@@ -39,6 +43,8 @@ add_dependencies(hmd_diffusion ${catkin_EXPORTED_TARGETS})
 add_executable(hmd_train tools/hmd_train.cpp)
 target_compile_definitions(hmd_train PRIVATE HMD_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(hmd_train hmd_diffusion)
+add_executable(hmd_eval tools/hmd_eval.cpp)
+target_link_libraries(hmd_eval hmd_diffusion)
 
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
@@ -53,6 +59,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_normalizer_dataset.cpp
     test/test_trainer.cpp
     test/test_model_files.cpp
-    test/test_data_parallel.cpp)
+    test/test_data_parallel.cpp
+    test/test_planners.cpp)
   target_link_libraries(test_hmd_diffusion hmd_diffusion GTest::gtest_main)
 endif()

@@ -33,6 +33,15 @@ Inpainting& Inpainting::set(int64_t t, int64_t first_column, const torch::Tensor
   return *this;
 }
 
+Inpainting& Inpainting::setSample(int64_t b, int64_t t, int64_t first_column,
+                                  const torch::Tensor& values) {
+  requireShape("condition", t, 1, first_column, values.size(-1));
+  if (b < 0 || b >= mask_.size(0)) throw std::invalid_argument("inpainting: sample out of range");
+  mask_[b][t].narrow(0, first_column, values.size(-1)).fill_(true);
+  values_[b][t].narrow(0, first_column, values.size(-1)).copy_(values);
+  return *this;
+}
+
 Inpainting& Inpainting::setWindow(int64_t t0, int64_t first_column, const torch::Tensor& window) {
   if (window.dim() != 3 || window.size(0) != mask_.size(0)) {
     throw std::invalid_argument("inpainting: window must be [B, k, n] with the mask's batch size");

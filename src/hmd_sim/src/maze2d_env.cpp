@@ -116,19 +116,20 @@ Bounds Maze2dEnv::actionBounds() const {
   return {Eigen::Vector2d(-1.0, -1.0), Eigen::Vector2d(1.0, 1.0)};
 }
 
-void Maze2dEnv::requireFreePosition(const Eigen::Vector2d& xy, const std::string& field) const {
+void requireFreePosition(const MazeLayout& layout, const Eigen::Vector2d& xy,
+                         const std::string& field) {
   const Cell cell = cellAt(xy.x(), xy.y());
-  if (!spec_.layout.contains(cell)) {
+  if (!layout.contains(cell)) {
     throw std::invalid_argument(field + " " + formatXy(xy) + " is off the map: cell " +
                                 toString(cell) + " is outside the " +
-                                std::to_string(spec_.layout.rows()) + "x" +
-                                std::to_string(spec_.layout.cols()) + " grid");
+                                std::to_string(layout.rows()) + "x" +
+                                std::to_string(layout.cols()) + " grid");
   }
-  if (spec_.layout.isWall(cell)) {
+  if (layout.isWall(cell)) {
     throw std::invalid_argument(field + " " + formatXy(xy) + " lies in wall cell " +
                                 toString(cell));
   }
-  if (spec_.layout.clearance(xy) < Maze2dPhysics::kRadius - Maze2dPhysics::kMaxContactPenetration) {
+  if (layout.clearance(xy) < Maze2dPhysics::kRadius - Maze2dPhysics::kMaxContactPenetration) {
     throw std::invalid_argument(field + " " + formatXy(xy) + " in cell " + toString(cell) +
                                 " overlaps a neighbouring wall (agent radius " +
                                 std::to_string(Maze2dPhysics::kRadius) + ")");

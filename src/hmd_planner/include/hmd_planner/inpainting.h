@@ -15,6 +15,8 @@ class Inpainting {
 
   //! x[b, t, first:first+values.size(-1)] = values[b] for all b (values [B, n] or [n]).
   Inpainting& set(int64_t t, int64_t first_column, const torch::Tensor& values);
+  //! x[b, t, first:first+n] = values (values [n]) for one sample b only.
+  Inpainting& setSample(int64_t b, int64_t t, int64_t first_column, const torch::Tensor& values);
   //! x[b, t0:t0+k, first:...] = window[b] (window [B, k, n]).
   Inpainting& setWindow(int64_t t0, int64_t first_column, const torch::Tensor& window);
 

@@ -20,6 +20,11 @@ struct Maze2dPhysics {
   static constexpr double kMaxContactPenetration = 0.06;
 };
 
+//! Throws std::invalid_argument naming `field` and the cell unless the agent fits at xy: the
+//! cell must be on the map and free, and the sphere may overlap a wall no deeper than contacts do.
+void requireFreePosition(const MazeLayout& layout, const Eigen::Vector2d& xy,
+                         const std::string& field);
+
 //! Builds the MJCF of a maze: D4RL's point mass and one box per maximal rectangle of wall cells.
 std::string buildMaze2dMjcf(const SceneSpec& spec);
 
@@ -59,8 +64,9 @@ class Maze2dEnv : public Env {
   const MazeLayout& layout() const { return spec_.layout; }
   const mjModel* model() const { return model_.get(); }
 
-  //! Throws std::invalid_argument naming `field` and the cell unless the agent fits at xy.
-  void requireFreePosition(const Eigen::Vector2d& xy, const std::string& field) const;
+  void requireFreePosition(const Eigen::Vector2d& xy, const std::string& field) const {
+    hmd_sim::requireFreePosition(spec_.layout, xy, field);
+  }
 
  private:
   SceneSpec spec_;

@@ -1,0 +1,63 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "hmd_planner/planner.h"
+
+namespace hmd_planner {
+
+//! Diffuser's Maze2D protocol: plan once at t = 0, follow the dense plan open loop with the PD
+//! rule a = (wp_xy - xy) + (wp_v - v), wp = plan[t + 1] (the last state with zero velocity once
+//! the plan is used up), for the scene's episode length; return = steps within 0.5 of the goal.
+struct EvalConfig {
+  std::string task = "single";  //!< single: fixed goal, random start; multi: random both
+  int seeds = 200;
+  uint64_t first_seed = 0;
+  int threads = 2;
+  //! The paper's restriction: the controller may head straight for the goal only within this
+  //! distance of it; elsewhere it must follow the plan.
+  double free_radius = 0.5;
+  int candidates = 0;  //!< 0: the planner's default (1 = the paper's protocol)
+  std::string sampler;
+  int steps = 0;
+};
+
+struct EpisodeResult {
+  uint64_t seed = 0;
+  double episode_return = 0.0;
+  double score = 0.0;  //!< normalised x100
+  int start_level = 0;
+  double plan_seconds = 0.0;
+  double feasibility = 0.0;
+  int first_arrival = -1;  //!< first step within 0.5 of the goal, -1 if never
+};
+
+struct EvalSummary {
+  std::string scene;
+  std::string planner;
+  std::string task;
+  double mean = 0.0;
+  double stderr_ = 0.0;
+  double mean_plan_seconds = 0.0;
+  double success_rate = 0.0;  //!< share of episodes that reached the goal
+  std::vector<EpisodeResult> episodes;
+};
+
+//! The start and goal of one episode (seeded); exposed for tests and for the ROS demo.
+struct EpisodeSetup {
+  Eigen::VectorXd start;
+  Eigen::Vector2d goal;
+};
+EpisodeSetup episodeSetup(const hmd_sim::SceneSpec& scene, const std::string& task, uint64_t seed);
+
+//! Runs every seed across `threads` worker threads in this process (no ROS).
+EvalSummary evaluate(Planner& planner, const EvalConfig& config,
+                     const std::function<void(int done)>& progress = {});
+
+//! {"scene", "planner", "task", "seeds", "mean", "stderr", "scores", ...} as JSON text.
+std::string toJson(const EvalSummary& summary);
+
+}  // namespace hmd_planner

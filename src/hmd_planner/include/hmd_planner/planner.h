@@ -1,0 +1,96 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hmd_planner/gaussian_diffusion.h"
+#include "hmd_planner/trained_models.h"
+#include "hmd_sim/scene_spec.h"
+
+namespace hmd_planner {
+
+//! How a plan is denoised.
+struct SamplerSettings {
+  std::string sampler = "ddim";  //!< "ddim" or "ddpm"
+  int steps = 20;                //!< DDIM steps (DDPM always runs every step)
+  double eta = 0.0;              //!< DDIM noise (0: deterministic given the initial noise)
+};
+
+//! Draws one batch of trajectories with the configured sampler.
+torch::Tensor sampleWith(GaussianDiffusion& diffusion, const Inpainting& condition,
+                         const torch::Tensor& level, const SamplerSettings& settings,
+                         at::Generator& generator);
+
+struct PlanRequest {
+  Eigen::VectorXd start;  //!< full observation (Maze2D: x, y, vx, vy)
+  Eigen::VectorXd goal;   //!< goal position (x, y) or a full observation
+  int level = -1;         //!< start level; -1: Adaptive Plan Pondering (or the top level)
+  uint64_t seed = 0;
+  std::string sampler;    //!< empty: the planner's default
+  int steps = 0;          //!< 0: the planner's default
+  int candidates = 0;     //!< 0: the planner's default; > 1 keeps the most feasible
+  bool first_segment_only = false;  //!< replanning: refine only the first window of each level
+};
+
+//! One level of a plan (unnormalised states, one per row).
+struct PlanLevelResult {
+  int level = 1;
+  int stride = 1;
+  Eigen::MatrixXd states;
+};
+
+struct PlanResult {
+  std::vector<PlanLevelResult> levels;  //!< coarse -> fine; the last is dense
+  Eigen::MatrixXd dense;                //!< dense states, first = start, one row per step
+  Eigen::MatrixXd actions;              //!< (rows - 1) x action_dim, or empty without a head
+  int start_level = 1;
+  double feasibility = 1.0;  //!< share of dense steps that stay in free space
+  double seconds = 0.0;
+};
+
+//! Diffuser, HD and HM-Diffuser behind one interface.
+class Planner {
+ public:
+  virtual ~Planner() = default;
+  virtual std::string kind() const = 0;
+  virtual int levels() const = 0;
+  //! Throws std::invalid_argument naming the field for a bad request (wrong dims, NaN, start or
+  //! goal in a wall or off the map, level out of range, unknown sampler).
+  virtual PlanResult plan(const PlanRequest& request) = 0;
+  const hmd_sim::SceneSpec& scene() const { return scene_; }
+  int obsDim() const { return obs_dim_; }
+  int actionDim() const { return action_dim_; }
+
+ protected:
+  Planner(hmd_sim::SceneSpec scene, int obs_dim, int action_dim, SamplerSettings defaults,
+          int candidates);
+
+  //! Checks the request, fills the defaults; returns the goal as a full observation
+  //! (velocity 0 when only a position was given).
+  Eigen::VectorXd validate(const PlanRequest& request, SamplerSettings* settings,
+                           int* candidates) const;
+  //! Share of consecutive dense states whose segment stays clear of walls.
+  double feasibility(const Eigen::MatrixXd& dense) const;
+  //! Index of the best candidate: most feasible, then shortest.
+  int pickCandidate(const std::vector<Eigen::MatrixXd>& dense) const;
+
+  hmd_sim::SceneSpec scene_;
+  int obs_dim_;
+  int action_dim_;
+  SamplerSettings defaults_;
+  int candidates_;
+};
+
+//! Loads `<dir>/planner.yaml` (kind: diffuser | hd | hmd) and the model directories it names.
+//! Throws ModelError naming the file and field.
+std::unique_ptr<Planner> loadPlanner(const std::string& dir);
+
+//! Rows of a [N, D] tensor as an Eigen matrix.
+Eigen::MatrixXd toEigen(const torch::Tensor& states);
+//! An Eigen vector as a float tensor [D].
+torch::Tensor toTensor(const Eigen::VectorXd& v);
+
+}  // namespace hmd_planner

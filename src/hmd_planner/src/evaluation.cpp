@@ -1,0 +1,155 @@
+#include "hmd_planner/evaluation.h"
+
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <mutex>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "hmd_sim/maze2d_env.h"
+
+namespace hmd_planner {
+
+EpisodeSetup episodeSetup(const hmd_sim::SceneSpec& scene, const std::string& task,
+                          uint64_t seed) {
+  if (task != "single" && task != "multi") {
+    throw std::invalid_argument("task: '" + task + "' is unknown, expected single or multi");
+  }
+  hmd_sim::Maze2dEnv env(scene);
+  EpisodeSetup setup;
+  setup.start = env.reset(hmd_sim::ResetRequest{seed, std::nullopt, std::nullopt});
+  setup.goal = hmd_sim::cellCenter(scene.layout.goalCell());
+  if (task == "multi") {
+    std::mt19937_64 rng(seed ^ 0x4D554C5449ULL);
+    const auto& cells = scene.layout.freeCells();
+    std::uniform_int_distribution<size_t> pick(0, cells.size() - 1);
+    const hmd_sim::Cell here = hmd_sim::cellAt(setup.start[0], setup.start[1]);
+    hmd_sim::Cell goal = cells[pick(rng)];
+    while (goal == here) goal = cells[pick(rng)];
+    setup.goal = hmd_sim::cellCenter(goal);
+  }
+  return setup;
+}
+
+namespace {
+
+EpisodeResult runEpisode(Planner& planner, const EvalConfig& config, uint64_t seed) {
+  const EpisodeSetup setup = episodeSetup(planner.scene(), config.task, seed);
+  hmd_sim::Maze2dEnv env(planner.scene());
+  env.reset(hmd_sim::ResetRequest{seed, setup.start, setup.goal});
+  PlanRequest request;
+  request.start = setup.start;
+  request.goal = setup.goal;
+  request.seed = seed;
+  request.sampler = config.sampler;
+  request.steps = config.steps;
+  request.candidates = config.candidates;
+  const PlanResult plan = planner.plan(request);
+  EpisodeResult result;
+  result.seed = seed;
+  result.start_level = plan.start_level;
+  result.plan_seconds = plan.seconds;
+  result.feasibility = plan.feasibility;
+  const Eigen::Index last = plan.dense.rows() - 1;
+  for (int t = 0; t < env.episodeSteps(); ++t) {
+    const Eigen::VectorXd s = env.observation();
+    Eigen::Vector4d waypoint;
+    if ((s.head<2>() - setup.goal).norm() <= config.free_radius) {
+      waypoint << setup.goal, 0.0, 0.0;
+    } else if (t < last) {
+      waypoint = plan.dense.row(t + 1).transpose();
+    } else {
+      waypoint << plan.dense.row(last).head<2>().transpose(), 0.0, 0.0;
+    }
+    const Eigen::Vector2d action =
+        (waypoint.head<2>() - s.head<2>()) + (waypoint.tail<2>() - s.tail<2>());
+    const double reward = env.step(action).reward;
+    if (reward > 0 && result.first_arrival < 0) result.first_arrival = t + 1;
+    result.episode_return += reward;
+  }
+  result.score = planner.scene().reference.normalize(result.episode_return);
+  return result;
+}
+
+}  // namespace
+
+EvalSummary evaluate(Planner& planner, const EvalConfig& config,
+                     const std::function<void(int)>& progress) {
+  if (config.seeds < 1) throw std::invalid_argument("seeds: expected at least 1");
+  episodeSetup(planner.scene(), config.task, config.first_seed);  // validates the task
+  EvalSummary summary;
+  summary.scene = planner.scene().name;
+  summary.planner = planner.kind();
+  summary.task = config.task;
+  summary.episodes.resize(static_cast<size_t>(config.seeds));
+  // Episodes run in parallel; each keeps LibTorch to one thread so they do not oversubscribe.
+  const int previous_threads = torch::get_num_threads();
+  const int workers = std::max(1, std::min(config.threads, config.seeds));
+  torch::set_num_threads(workers > 1 ? 1 : std::max(1, config.threads));
+  std::atomic<int> next{0};
+  std::atomic<int> done{0};
+  std::mutex mutex;
+  std::exception_ptr failure;
+  std::vector<std::thread> threads;
+  for (int w = 0; w < workers; ++w) {
+    threads.emplace_back([&] {
+      try {
+        for (int i = next++; i < config.seeds; i = next++) {
+          summary.episodes[static_cast<size_t>(i)] =
+              runEpisode(planner, config, config.first_seed + static_cast<uint64_t>(i));
+          const int finished = ++done;
+          std::lock_guard<std::mutex> lock(mutex);
+          if (progress) progress(finished);
+        }
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!failure) failure = std::current_exception();
+        next = config.seeds;
+      }
+    });
+  }
+  for (auto& thread : threads) thread.join();
+  torch::set_num_threads(previous_threads);
+  if (failure) std::rethrow_exception(failure);
+  const double n = static_cast<double>(summary.episodes.size());
+  double successes = 0.0;
+  for (const auto& e : summary.episodes) {
+    summary.mean += e.score / n;
+    summary.mean_plan_seconds += e.plan_seconds / n;
+    successes += e.first_arrival >= 0 ? 1.0 : 0.0;
+  }
+  summary.success_rate = successes / n;
+  if (summary.episodes.size() > 1) {
+    double var = 0.0;
+    for (const auto& e : summary.episodes) var += (e.score - summary.mean) * (e.score - summary.mean);
+    summary.stderr_ = std::sqrt(var / (n - 1) / n);
+  }
+  return summary;
+}
+
+std::string toJson(const EvalSummary& s) {
+  std::ostringstream out;
+  out.precision(10);
+  out << "{\n  \"scene\": \"" << s.scene << "\",\n  \"planner\": \"" << s.planner
+      << "\",\n  \"task\": \"" << s.task << "\",\n  \"seeds\": " << s.episodes.size()
+      << ",\n  \"mean\": " << s.mean << ",\n  \"stderr\": " << s.stderr_
+      << ",\n  \"success_rate\": " << s.success_rate
+      << ",\n  \"mean_plan_seconds\": " << s.mean_plan_seconds << ",\n  \"scores\": [";
+  for (size_t i = 0; i < s.episodes.size(); ++i) out << (i ? ", " : "") << s.episodes[i].score;
+  out << "],\n  \"episodes\": [\n";
+  for (size_t i = 0; i < s.episodes.size(); ++i) {
+    const auto& e = s.episodes[i];
+    out << "    {\"seed\": " << e.seed << ", \"return\": " << e.episode_return
+        << ", \"score\": " << e.score << ", \"start_level\": " << e.start_level
+        << ", \"plan_seconds\": " << e.plan_seconds << ", \"feasibility\": " << e.feasibility
+        << ", \"first_arrival\": " << e.first_arrival << "}" << (i + 1 < s.episodes.size() ? "," : "")
+        << "\n";
+  }
+  out << "  ]\n}\n";
+  return out.str();
+}
+
+}  // namespace hmd_planner

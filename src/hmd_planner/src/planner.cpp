@@ -1,0 +1,109 @@
+#include "hmd_planner/planner.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "hmd_sim/maze2d_env.h"
+
+namespace hmd_planner {
+
+torch::Tensor sampleWith(GaussianDiffusion& diffusion, const Inpainting& condition,
+                         const torch::Tensor& level, const SamplerSettings& settings,
+                         at::Generator& generator) {
+  if (settings.sampler == "ddpm") return diffusion.sampleDdpm(condition, level, generator);
+  return diffusion.sampleDdim(condition, level, settings.steps, settings.eta, generator);
+}
+
+Eigen::MatrixXd toEigen(const torch::Tensor& states) {
+  const torch::Tensor s = states.to(torch::kFloat64).contiguous();
+  Eigen::MatrixXd out(s.size(0), s.size(1));
+  const auto a = s.accessor<double, 2>();
+  for (int64_t i = 0; i < s.size(0); ++i) {
+    for (int64_t j = 0; j < s.size(1); ++j) out(i, j) = a[i][j];
+  }
+  return out;
+}
+
+torch::Tensor toTensor(const Eigen::VectorXd& v) {
+  std::vector<float> data(v.data(), v.data() + v.size());
+  return torch::tensor(data);
+}
+
+Planner::Planner(hmd_sim::SceneSpec scene, int obs_dim, int action_dim, SamplerSettings defaults,
+                 int candidates)
+    : scene_(std::move(scene)),
+      obs_dim_(obs_dim),
+      action_dim_(action_dim),
+      defaults_(std::move(defaults)),
+      candidates_(candidates) {}
+
+Eigen::VectorXd Planner::validate(const PlanRequest& request, SamplerSettings* settings,
+                                  int* candidates) const {
+  hmd_sim::requireFiniteVector(request.start, obs_dim_, "start");
+  if (request.goal.size() != 2 && request.goal.size() != obs_dim_) {
+    throw std::invalid_argument("goal: expected 2 (x, y) or " + std::to_string(obs_dim_) +
+                                " values, got " + std::to_string(request.goal.size()));
+  }
+  hmd_sim::requireFiniteVector(request.goal, static_cast<int>(request.goal.size()), "goal");
+  // The scene's own checks, so the planner and the simulator refuse the same positions.
+  hmd_sim::requireFreePosition(scene_.layout, request.start.head<2>(), "start");
+  hmd_sim::requireFreePosition(scene_.layout, request.goal.head<2>(), "goal");
+  if (request.level != -1 && (request.level < 1 || request.level > levels())) {
+    throw std::invalid_argument("level: " + std::to_string(request.level) +
+                                " is out of range, expected -1 (automatic) or 1.." +
+                                std::to_string(levels()));
+  }
+  *settings = defaults_;
+  if (!request.sampler.empty()) settings->sampler = request.sampler;
+  if (settings->sampler != "ddim" && settings->sampler != "ddpm") {
+    throw std::invalid_argument("sampler: '" + settings->sampler + "' is unknown, expected ddim or ddpm");
+  }
+  if (request.steps < 0) throw std::invalid_argument("steps: must be >= 0");
+  if (request.steps > 0) settings->steps = request.steps;
+  if (request.candidates < 0 || request.candidates > 256) {
+    throw std::invalid_argument("candidates: expected 0 (default) to 256");
+  }
+  *candidates = request.candidates > 0 ? request.candidates : candidates_;
+  Eigen::VectorXd goal = Eigen::VectorXd::Zero(obs_dim_);
+  goal.head(request.goal.size()) = request.goal;
+  return goal;
+}
+
+double Planner::feasibility(const Eigen::MatrixXd& dense) const {
+  if (dense.rows() < 2) return 1.0;
+  const double clearance =
+      hmd_sim::Maze2dPhysics::kRadius - hmd_sim::Maze2dPhysics::kMaxContactPenetration;
+  int good = 0;
+  for (Eigen::Index i = 0; i + 1 < dense.rows(); ++i) {
+    bool ok = true;
+    // Three points per step catch a segment that cuts a wall corner.
+    for (double f : {0.0, 0.5, 1.0}) {
+      const Eigen::Vector2d p =
+          (1 - f) * dense.row(i).head<2>().transpose() + f * dense.row(i + 1).head<2>().transpose();
+      ok = ok && scene_.layout.clearance(p) >= clearance;
+    }
+    good += ok ? 1 : 0;
+  }
+  return static_cast<double>(good) / static_cast<double>(dense.rows() - 1);
+}
+
+int Planner::pickCandidate(const std::vector<Eigen::MatrixXd>& dense) const {
+  int best = 0;
+  double best_feasibility = -1.0;
+  double best_length = 0.0;
+  for (size_t c = 0; c < dense.size(); ++c) {
+    const double f = feasibility(dense[c]);
+    double length = 0.0;
+    for (Eigen::Index i = 0; i + 1 < dense[c].rows(); ++i) {
+      length += (dense[c].row(i + 1).head<2>() - dense[c].row(i).head<2>()).norm();
+    }
+    if (f > best_feasibility + 1e-12 || (std::abs(f - best_feasibility) <= 1e-12 && length < best_length)) {
+      best = static_cast<int>(c);
+      best_feasibility = f;
+      best_length = length;
+    }
+  }
+  return best;
+}
+
+}  // namespace hmd_planner

@@ -1,0 +1,270 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "hmd_planner/evaluation.h"
+#include "hmd_planner/model_files.h"
+#include "hmd_planner/recursive_planner.h"
+#include "hmd_planner/trainer.h"
+#include "hmd_sim/collector.h"
+
+namespace fs = std::filesystem;
+using namespace hmd_planner;
+
+namespace {
+
+// Tiny models on maze2d-umaze: HMD with strides (1, 2, 4), 8-state windows and 6 top
+// intervals; HD with jump 4; a flat Diffuser over 24 steps. Trained for a few steps only:
+// these tests check structure, not plan quality.
+class PlannerTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    torch::set_num_threads(2);
+    root_ = fs::temp_directory_path() / ("hmd_planner_test_" + std::to_string(::getpid()));
+    fs::remove_all(root_);
+    hmd_sim::CollectConfig collect;
+    collect.scene = "maze2d-umaze";
+    collect.kind = hmd_sim::CollectKind::kStandard;
+    collect.transitions = 6000;
+    const TrajectoryDataset data(hmd_sim::collect(collect), Normalizer::Kind::kLimits);
+    const UNetConfig hmd_unet{4, 16, {1, 2}, 5, 3};
+    const DiffusionConfig diffusion{10, false, true, 0, 1.0};
+    train(data, std::make_unique<DiffusionObjective>(
+                    data, hmd_unet, diffusion,
+                    std::vector<LevelWindow>{{1, {8, 1, false}, {{0, 6}, {0, 2, 4, 6}}},
+                                             {2, {8, 2, false}, {{0, 6}, {0, 2, 4, 6}}},
+                                             {3, {8, 4, false}, {{0, 6}}}},
+                    ConditionMode::kStartGoal, 0),
+          "hmd/diffusion", 20);
+    depth_ = std::make_unique<DepthObjective>(data, std::vector<int>{6, 12, 24},
+                                              std::vector<int>{64, 64}, 0);
+    train(data, nullptr, "hmd/depth", 600, depth_.get());
+    train(data,
+          std::make_unique<HeadObjective>(data, HeadObjective::Head::kInverseDynamics,
+                                          std::vector<int>{32}, 0),
+          "hmd/inverse_dynamics", 20);
+    write(root_ / "hmd" / "planner.yaml",
+          "format: hmd_planner/1\nkind: hmd\nscene: maze2d-umaze\ndiffusion: diffusion\n"
+          "depth: depth\ninverse_dynamics: inverse_dynamics\nstrides: [1, 2, 4]\n"
+          "top_intervals: 6\nwindow: 8\nsampler: ddim\nsteps: 5\n");
+    const UNetConfig flat{4, 16, {1, 2}, 5, 0};
+    train(data, std::make_unique<DiffusionObjective>(
+                    data, flat, diffusion, std::vector<LevelWindow>{{0, {8, 4, false}, {{0, 6}}}},
+                    ConditionMode::kStartGoal, 0),
+          "hd/high", 20);
+    train(data, std::make_unique<DiffusionObjective>(
+                    data, flat, diffusion, std::vector<LevelWindow>{{0, {6, 1, false}, {{0, 4}}}},
+                    ConditionMode::kStartGoal, 0),
+          "hd/low", 20);
+    write(root_ / "hd" / "planner.yaml",
+          "format: hmd_planner/1\nkind: hd\nscene: maze2d-umaze\nhigh: high\nlow: low\njump: 4\n"
+          "top_intervals: 6\nsampler: ddim\nsteps: 5\n");
+    train(data, std::make_unique<DiffusionObjective>(
+                    data, UNetConfig{6, 16, {1, 2}, 5, 0}, DiffusionConfig{10, false, true, 2, 1.0},
+                    std::vector<LevelWindow>{{0, {24, 1, true}, {}}}, ConditionMode::kStartGoal, 0),
+          "diffuser/diffusion", 20);
+    write(root_ / "diffuser" / "planner.yaml",
+          "format: hmd_planner/1\nkind: diffuser\nscene: maze2d-umaze\ndiffusion: diffusion\n"
+          "sampler: ddpm\n");
+  }
+  static void TearDownTestSuite() {
+    depth_.reset();
+    fs::remove_all(root_);
+  }
+
+  static void train(const TrajectoryDataset& data, std::unique_ptr<TrainingObjective> owned,
+                    const std::string& out, int64_t steps, TrainingObjective* borrowed = nullptr) {
+    TrainingObjective& objective = borrowed != nullptr ? *borrowed : *owned;
+    TrainerConfig config;
+    config.steps = steps;
+    config.batch = 32;
+    config.learning_rate = 2e-3;
+    config.log_every = steps;
+    config.checkpoint_every = steps;
+    Trainer(objective, data.normalizer(), config, {"maze2d-umaze", 4, 2, {"memory"}, "test"},
+            (root_ / out).string())
+        .run(false);
+  }
+  static void write(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
+
+  static PlanRequest request(const Eigen::Vector4d& start, const Eigen::Vector2d& goal) {
+    PlanRequest r;
+    r.start = start;
+    r.goal = goal;
+    r.seed = 3;
+    return r;
+  }
+
+  static fs::path root_;
+  static std::unique_ptr<DepthObjective> depth_;
+};
+fs::path PlannerTest::root_;
+std::unique_ptr<DepthObjective> PlannerTest::depth_;
+
+constexpr double kExact = 1e-5;  // normalise -> unnormalise round trip of float32
+
+}  // namespace
+
+TEST_F(PlannerTest, HmdLevelsRefineExactlyOnTheirParentSubgoals) {
+  auto planner = loadPlanner((root_ / "hmd").string());
+  ASSERT_EQ(planner->kind(), "hmd");
+  auto r = request({3.0, 1.0, 0.0, 0.0}, {1.0, 1.0});
+  r.level = 3;
+  const PlanResult plan = planner->plan(r);
+  ASSERT_EQ(plan.levels.size(), 3U);
+  const std::vector<int> strides{4, 2, 1};
+  const std::vector<Eigen::Index> rows{7, 13, 25};
+  for (size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(plan.levels[i].level, 3 - static_cast<int>(i));
+    EXPECT_EQ(plan.levels[i].stride, strides[i]);
+    EXPECT_EQ(plan.levels[i].states.rows(), rows[i]);
+  }
+  EXPECT_LT((plan.levels[0].states.row(0).transpose() - r.start).norm(), kExact);
+  EXPECT_LT((plan.levels[0].states.row(6).head<2>().transpose() - r.goal).norm(), kExact);
+  EXPECT_LT(plan.levels[0].states.row(6).tail<2>().norm(), kExact);
+  for (size_t i = 1; i < 3; ++i) {
+    const auto& parent = plan.levels[i - 1].states;
+    const auto& child = plan.levels[i].states;
+    for (Eigen::Index k = 0; k < parent.rows(); ++k) {
+      EXPECT_LT((child.row(2 * k) - parent.row(k)).norm(), kExact) << "level " << i << " k " << k;
+    }
+  }
+  EXPECT_EQ(plan.dense.rows(), 25);
+  EXPECT_EQ(plan.actions.rows(), 24);
+  EXPECT_EQ(plan.actions.cols(), 2);
+  EXPECT_GE(plan.feasibility, 0.0);
+}
+
+TEST_F(PlannerTest, ReplanningRefinesOnlyTheFirstWindow) {
+  auto planner = loadPlanner((root_ / "hmd").string());
+  auto r = request({3.0, 1.0, 0.0, 0.0}, {1.0, 1.0});
+  r.level = 3;
+  r.first_segment_only = true;
+  const PlanResult plan = planner->plan(r);
+  // Level 2 refines the first 3 of 6 parent segments (7 states), level 1 the first 3 of those.
+  EXPECT_EQ(plan.levels[1].states.rows(), 7);
+  EXPECT_EQ(plan.dense.rows(), 7);
+  EXPECT_LT((plan.dense.row(0).transpose() - r.start).norm(), kExact);
+}
+
+TEST_F(PlannerTest, AppPicksALowerLevelForANearGoalThanForAFarOne) {
+  auto planner = loadPlanner((root_ / "hmd").string());
+  auto* hmd = dynamic_cast<RecursivePlanner*>(planner.get());
+  ASSERT_NE(hmd, nullptr);
+  const int near = hmd->ponder({3.0, 1.0}, {3.0, 1.1});
+  const int far = hmd->ponder({3.0, 1.0}, {1.0, 1.0});
+  EXPECT_LT(near, far);
+  EXPECT_EQ(depth_->levelFor(5), 1);
+  EXPECT_EQ(depth_->levelFor(7), 2);
+  EXPECT_EQ(depth_->levelFor(1000), 3);
+  const PlanResult automatic = planner->plan(request({3.0, 1.0, 0.0, 0.0}, {3.0, 1.1}));
+  EXPECT_EQ(automatic.start_level, near);
+}
+
+TEST_F(PlannerTest, SameSeedSamePlanAndCandidatesAreBatched) {
+  auto planner = loadPlanner((root_ / "hmd").string());
+  auto r = request({3.0, 3.0, 0.0, 0.0}, {1.0, 2.0});
+  EXPECT_TRUE(planner->plan(r).dense.isApprox(planner->plan(r).dense));
+  r.candidates = 4;
+  const PlanResult best = planner->plan(r);
+  EXPECT_EQ(best.dense.rows(), planner->plan(request({3.0, 3.0, 0.0, 0.0}, {1.0, 2.0})).dense.rows());
+}
+
+TEST_F(PlannerTest, BadRequestsNameTheProblem) {
+  auto planner = loadPlanner((root_ / "hmd").string());
+  auto expectError = [&](PlanRequest r, const std::string& text) {
+    try {
+      planner->plan(r);
+      ADD_FAILURE() << "accepted a request that should fail with: " << text;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
+    }
+  };
+  const Eigen::Vector4d start(3.0, 1.0, 0.0, 0.0);
+  PlanRequest r = request(start, {1.0, 1.0});
+  r.start = Eigen::Vector2d(3.0, 1.0);
+  expectError(r, "start: expected 4 values");
+  r = request(start, {1.0, 1.0});
+  r.goal = Eigen::Vector3d(1, 1, 1);
+  expectError(r, "goal: expected 2");
+  expectError(request({NAN, 1.0, 0.0, 0.0}, {1.0, 1.0}), "start: entry 0 is not finite");
+  expectError(request({0.0, 0.0, 0.0, 0.0}, {1.0, 1.0}), "start (0.000, 0.000) lies in wall cell (0, 0)");
+  expectError(request(start, {2.0, 2.0}), "goal (2.000, 2.000) lies in wall cell (2, 2)");
+  expectError(request(start, {9.0, 1.0}), "off the map");
+  r = request(start, {1.0, 1.0});
+  r.level = 4;
+  expectError(r, "level: 4 is out of range");
+  r.level = 0;
+  expectError(r, "level: 0 is out of range");
+  r = request(start, {1.0, 1.0});
+  r.sampler = "euler";
+  expectError(r, "sampler: 'euler' is unknown");
+  EXPECT_NO_THROW(planner->plan(request(start, {1.0, 1.0})));  // still serves
+}
+
+TEST_F(PlannerTest, HdBatchesEverySegmentBetweenItsSubgoals) {
+  auto planner = loadPlanner((root_ / "hd").string());
+  ASSERT_EQ(planner->kind(), "hd");
+  const auto r = request({3.0, 1.0, 0.0, 0.0}, {1.0, 1.0});
+  const PlanResult plan = planner->plan(r);
+  ASSERT_EQ(plan.levels.size(), 2U);
+  ASSERT_EQ(plan.levels[0].states.rows(), 7);
+  ASSERT_EQ(plan.dense.rows(), 25);
+  for (Eigen::Index k = 0; k < 7; ++k) {
+    EXPECT_LT((plan.dense.row(4 * k) - plan.levels[0].states.row(k)).norm(), 1e-4) << k;
+  }
+  EXPECT_LT((plan.dense.row(0).transpose() - r.start).norm(), kExact);
+}
+
+TEST_F(PlannerTest, DiffuserPlansTheWholeHorizonWithActions) {
+  auto planner = loadPlanner((root_ / "diffuser").string());
+  ASSERT_EQ(planner->kind(), "diffuser");
+  const auto r = request({3.0, 1.0, 0.0, 0.0}, {1.0, 1.0});
+  const PlanResult plan = planner->plan(r);
+  EXPECT_EQ(plan.dense.rows(), 24);
+  EXPECT_EQ(plan.actions.rows(), 23);
+  EXPECT_LT((plan.dense.row(0).transpose() - r.start).norm(), kExact);
+  EXPECT_LT((plan.dense.row(23).head<2>().transpose() - r.goal).norm(), kExact);
+}
+
+TEST_F(PlannerTest, EvaluationReportsEverySeed) {
+  auto planner = loadPlanner((root_ / "hmd").string());
+  EvalConfig config;
+  config.seeds = 3;
+  config.task = "multi";
+  const EvalSummary summary = evaluate(*planner, config);
+  ASSERT_EQ(summary.episodes.size(), 3U);
+  const std::string json = toJson(summary);
+  for (const char* key : {"\"mean\"", "\"stderr\"", "\"seeds\": 3", "\"scores\""}) {
+    EXPECT_NE(json.find(key), std::string::npos) << key;
+  }
+  config.task = "double";
+  EXPECT_THROW(evaluate(*planner, config), std::invalid_argument);
+}
+
+TEST_F(PlannerTest, BrokenPlannerFilesNameTheFileAndField) {
+  const fs::path dir = root_ / "broken";
+  fs::create_directories(dir);
+  EXPECT_THROW(loadPlanner(dir.string()), ModelError);
+  write(dir / "planner.yaml", "format: hmd_planner/1\nkind: teleport\nscene: maze2d-umaze\n");
+  try {
+    loadPlanner(dir.string());
+    FAIL();
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("field 'kind'"), std::string::npos) << e.what();
+  }
+  write(dir / "planner.yaml", "format: hmd_planner/1\nkind: hmd\nscene: maze2d-nowhere\n");
+  EXPECT_THROW(loadPlanner(dir.string()), ModelError);
+  fs::copy(root_ / "hmd", dir / "hmd", fs::copy_options::recursive);
+  write(dir / "hmd" / "planner.yaml",
+        "format: hmd_planner/1\nkind: hmd\nscene: maze2d-large\ndiffusion: diffusion\n"
+        "strides: [1, 2, 4]\ntop_intervals: 6\nwindow: 8\n");
+  try {
+    loadPlanner((dir / "hmd").string());
+    FAIL();
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("trained on 'maze2d-umaze'"), std::string::npos)
+        << e.what();
+  }
+}

@@ -1,0 +1,49 @@
+// Scores a planner on Maze2D without ROS: `hmd_eval --planner DIR [--seeds 200] [--task single]
+// [--out FILE.json] [--threads 2] [--candidates 1] [--sampler ddim] [--steps 20]`.
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include "hmd_planner/evaluation.h"
+#include "hmd_sim/cli_args.h"
+#include "hmd_sim/progress.h"
+
+int main(int argc, char** argv) {
+  using namespace hmd_planner;
+  try {
+    const hmd_sim::CliArgs args(argc, argv,
+                                {"planner", "seeds", "task", "out", "threads", "first-seed",
+                                 "candidates", "sampler", "steps", "free-radius"});
+    auto planner = loadPlanner(args.requiredText("planner"));
+    EvalConfig config;
+    config.task = args.text("task", config.task);
+    config.seeds = static_cast<int>(args.integer("seeds", config.seeds, 1, 100000));
+    config.threads = static_cast<int>(args.integer("threads", config.threads, 1, 64));
+    config.first_seed = args.unsignedInteger("first-seed", 0);
+    config.candidates = static_cast<int>(args.integer("candidates", 0, 0, 256));
+    config.sampler = args.text("sampler", "");
+    config.steps = static_cast<int>(args.integer("steps", 0, 0, 10000));
+    config.free_radius = args.real("free-radius", config.free_radius, 0.0, 100.0);
+    hmd_sim::ProgressLine line(std::cout, "episodes", config.seeds, "episodes");
+    const EvalSummary summary = evaluate(*planner, config, [&](int done) { line.update(done); });
+    line.finish(config.seeds);
+    std::printf("| scene | planner | task | seeds | score (mean ± s.e.) | success | plan time |\n");
+    std::printf("| %s | %s | %s | %zu | %.1f ± %.1f | %.0f%% | %.3f s |\n", summary.scene.c_str(),
+                summary.planner.c_str(), summary.task.c_str(), summary.episodes.size(),
+                summary.mean, summary.stderr_, 100.0 * summary.success_rate,
+                summary.mean_plan_seconds);
+    if (args.has("out")) {
+      const std::string path = args.text("out", "");
+      const std::string tmp = path + ".tmp";
+      std::ofstream(tmp) << toJson(summary);
+      if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+        throw std::runtime_error(path + ": could not write the results");
+      }
+      std::printf("wrote %s\n", path.c_str());
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "hmd_eval: " << e.what() << "\n";
+    return 1;
+  }
+}
