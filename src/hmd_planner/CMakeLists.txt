@@ -8,14 +8,15 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS hmd_msgs hmd_sim roscpp)
+find_package(catkin REQUIRED COMPONENTS
+  hmd_msgs hmd_sim roscpp nav_msgs visualization_msgs geometry_msgs)
 find_package(Torch REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES hmd_diffusion
-  CATKIN_DEPENDS hmd_msgs hmd_sim roscpp)
+  CATKIN_DEPENDS hmd_msgs hmd_sim roscpp nav_msgs visualization_msgs geometry_msgs)
 
 # ROS-free diffusion core (LibTorch). Reads datasets through hmd_sim_dataset (rosbag, no master).
 add_library(hmd_diffusion
@@ -46,6 +47,11 @@ target_link_libraries(hmd_train hmd_diffusion)
 add_executable(hmd_eval tools/hmd_eval.cpp)
 target_link_libraries(hmd_eval hmd_diffusion)
 
+add_library(hmd_planner_ros src/planner_node.cpp src/plan_messages.cpp)
+target_link_libraries(hmd_planner_ros PUBLIC hmd_diffusion ${catkin_LIBRARIES})
+add_executable(planner_node nodes/planner_node_main.cpp)
+target_link_libraries(planner_node hmd_planner_ros)
+
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
   add_executable(hmd_diffusion_bench bench/diffusion_bench.cpp)
@@ -62,4 +68,11 @@ if(CATKIN_ENABLE_TESTING)
     test/test_data_parallel.cpp
     test/test_planners.cpp)
   target_link_libraries(test_hmd_diffusion hmd_diffusion GTest::gtest_main)
+
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(test_planner_node test/planner_node.test test/test_planner_node.cpp)
+  target_compile_definitions(test_planner_node PRIVATE
+    PLANNER_NODE_BIN="$<TARGET_FILE:planner_node>")
+  target_link_libraries(test_planner_node ${catkin_LIBRARIES})
+  add_dependencies(test_planner_node planner_node ${catkin_EXPORTED_TARGETS})
 endif()

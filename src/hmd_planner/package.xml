@@ -9,6 +9,9 @@
   <depend>hmd_msgs</depend>
   <depend>hmd_sim</depend>
   <depend>roscpp</depend>
+  <depend>nav_msgs</depend>
+  <depend>visualization_msgs</depend>
+  <depend>geometry_msgs</depend>
   <depend>yaml-cpp</depend>
   <test_depend>rostest</test_depend>
 </package>
