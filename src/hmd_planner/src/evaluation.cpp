@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "hmd_sim/maze2d_env.h"
+#include "hmd_sim/maze_plot.h"
 
 namespace hmd_planner {
 
@@ -53,6 +54,9 @@ EpisodeResult runEpisode(Planner& planner, const EvalConfig& config, uint64_t se
   result.start_level = plan.start_level;
   result.plan_seconds = plan.seconds;
   result.feasibility = plan.feasibility;
+  result.goal = setup.goal;
+  result.executed.resize(env.episodeSteps() + 1, 4);
+  result.executed.row(0) = setup.start.transpose();
   const Eigen::Index last = plan.dense.rows() - 1;
   for (int t = 0; t < env.episodeSteps(); ++t) {
     const Eigen::VectorXd s = env.observation();
@@ -66,11 +70,14 @@ EpisodeResult runEpisode(Planner& planner, const EvalConfig& config, uint64_t se
     }
     const Eigen::Vector2d action =
         (waypoint.head<2>() - s.head<2>()) + (waypoint.tail<2>() - s.tail<2>());
-    const double reward = env.step(action).reward;
+    const hmd_sim::StepResult step = env.step(action);
+    result.executed.row(t + 1) = step.observation.transpose();
+    const double reward = step.reward;
     if (reward > 0 && result.first_arrival < 0) result.first_arrival = t + 1;
     result.episode_return += reward;
   }
   result.score = planner.scene().reference.normalize(result.episode_return);
+  result.plan = plan;
   return result;
 }
 
@@ -150,6 +157,33 @@ std::string toJson(const EvalSummary& s) {
   }
   out << "  ]\n}\n";
   return out.str();
+}
+
+}  // namespace hmd_planner
+
+namespace hmd_planner {
+
+void plotEpisode(const hmd_sim::SceneSpec& scene, const EpisodeResult& episode,
+                 const std::string& title, const std::string& path) {
+  hmd_sim::MazePlot plot(scene.layout, 56);
+  auto points = [](const Eigen::MatrixXd& states) {
+    std::vector<cv::Point2d> xy;
+    for (Eigen::Index i = 0; i < states.rows(); ++i) xy.emplace_back(states(i, 0), states(i, 1));
+    return xy;
+  };
+  plot.drawPath(points(episode.executed), cv::Scalar(160, 160, 160), 5);
+  for (const auto& level : episode.plan.levels) {
+    const cv::Scalar colour = hmd_sim::MazePlot::palette(level.level + 2);
+    const auto xy = points(level.states);
+    plot.drawPath(xy, colour, level.level == 1 ? 2 : 1);
+    if (level.level > 1 || episode.plan.levels.size() == 1) {
+      for (const auto& p : xy) plot.drawMarker(p, colour, 2 + 2 * level.level);
+    }
+  }
+  plot.drawMarker({episode.executed(0, 0), episode.executed(0, 1)}, cv::Scalar(0, 0, 0), 7);
+  plot.drawMarker({episode.goal.x(), episode.goal.y()}, cv::Scalar(0, 160, 0), 7);
+  plot.drawTitle(title);
+  plot.save(path);
 }
 
 }  // namespace hmd_planner

@@ -13,7 +13,7 @@ int main(int argc, char** argv) {
   try {
     const hmd_sim::CliArgs args(argc, argv,
                                 {"planner", "seeds", "task", "out", "threads", "first-seed",
-                                 "candidates", "sampler", "steps", "free-radius"});
+                                 "candidates", "sampler", "steps", "free-radius", "png"});
     auto planner = loadPlanner(args.requiredText("planner"));
     EvalConfig config;
     config.task = args.text("task", config.task);
@@ -32,6 +32,15 @@ int main(int argc, char** argv) {
                 summary.planner.c_str(), summary.task.c_str(), summary.episodes.size(),
                 summary.mean, summary.stderr_, 100.0 * summary.success_rate,
                 summary.mean_plan_seconds);
+    if (args.has("png")) {
+      const EpisodeResult& first = summary.episodes.front();
+      char title[200];
+      std::snprintf(title, sizeof(title), "%s %s seed %llu: score %.1f, levels %d..1, grey = executed",
+                    summary.planner.c_str(), summary.scene.c_str(),
+                    static_cast<unsigned long long>(first.seed), first.score, first.start_level);
+      plotEpisode(planner->scene(), first, title, args.text("png", ""));
+      std::printf("wrote %s\n", args.text("png", "").c_str());
+    }
     if (args.has("out")) {
       const std::string path = args.text("out", "");
       const std::string tmp = path + ".tmp";

@@ -27,6 +27,9 @@ struct EvalConfig {
 
 struct EpisodeResult {
   uint64_t seed = 0;
+  PlanResult plan;                 //!< the plan the episode followed
+  Eigen::MatrixXd executed;        //!< visited states, one row per step (start included)
+  Eigen::Vector2d goal = Eigen::Vector2d::Zero();
   double episode_return = 0.0;
   double score = 0.0;  //!< normalised x100
   int start_level = 0;
@@ -59,5 +62,10 @@ EvalSummary evaluate(Planner& planner, const EvalConfig& config,
 
 //! {"scene", "planner", "task", "seeds", "mean", "stderr", "scores", ...} as JSON text.
 std::string toJson(const EvalSummary& summary);
+
+//! Draws an episode: every plan level (coarse levels as larger dots), the executed path, start
+//! and goal; writes a PNG.
+void plotEpisode(const hmd_sim::SceneSpec& scene, const EpisodeResult& episode,
+                 const std::string& title, const std::string& path);
 
 }  // namespace hmd_planner
