@@ -10,7 +10,7 @@ N ?= 1000000
 SEED ?= 0
 OUT ?= $(ROOT)/data/$(SCENE)-$(KIND).bag
 
-.PHONY: deps build test demo bench collect stats reference-scores docs clean
+.PHONY: deps build test demo train eval bench collect stats reference-scores docs clean
 
 deps:
 	@bash $(ROOT)/scripts/install-deps
@@ -21,11 +21,23 @@ build: deps
 test: build
 	@bash $(ROOT)/scripts/run-tests
 
-# Until the planner lands (issue 4), the demo shows the simulator and its data pipeline.
+DEMO_SEED ?= 0
+MODEL ?= $(ROOT)/src/hmd_planner/models/maze2d-large-hmd
+SEEDS ?= 200
+TASK ?= single
+
+# One Maze2D-Large episode through sim + planner + controller nodes, headless, shipped model.
 demo: build
 	@mkdir -p $(ROOT)/data
-	@$(ENV) && $(DEVEL)/hmd_sim/hmd_collect --scene maze2d-large --kind base --n 100000 --seed 0 --out $(ROOT)/data/demo-large-base.bag
-	@$(ENV) && $(DEVEL)/hmd_sim/hmd_dataset_stats $(ROOT)/data/demo-large-base.bag --png $(ROOT)/data/demo-large-base.png
+	@$(ENV) && roslaunch --screen $(ROOT)/launch/maze2d_demo.launch model:=$(MODEL) seed:=$(DEMO_SEED) png:=$(ROOT)/data/maze2d-demo-plan.png 2>&1 | grep -vE "^(\[|\s*$$|started roslaunch|SUMMARY|PARAMETERS|NODES|  |auto-starting|setting|process|ROS_MASTER|logging|Checking|Done|shutting|\.\.\.)" || true
+
+# Train one network from a recipe: make train CONFIG=src/hmd_planner/config/<recipe>.yaml [RESUME=1]
+train: build
+	@$(ENV) && $(DEVEL)/hmd_planner/hmd_train --config $(CONFIG) $(if $(RESUME),--resume)
+
+# Score a planner without ROS: make eval MODEL=<planner dir> SEEDS=200 TASK=single|multi OUT=<file.json>
+eval: build
+	@$(ENV) && $(DEVEL)/hmd_planner/hmd_eval --planner $(MODEL) --seeds $(SEEDS) --task $(TASK) $(if $(OUT),--out $(OUT))
 
 bench: build
 	@$(ENV) && bash $(ROOT)/scripts/bench

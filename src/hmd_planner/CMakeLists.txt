@@ -9,14 +9,14 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS
-  hmd_msgs hmd_sim roscpp nav_msgs visualization_msgs geometry_msgs)
+  hmd_msgs hmd_sim roscpp nav_msgs visualization_msgs geometry_msgs actionlib actionlib_msgs)
 find_package(Torch REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES hmd_diffusion
-  CATKIN_DEPENDS hmd_msgs hmd_sim roscpp nav_msgs visualization_msgs geometry_msgs)
+  CATKIN_DEPENDS hmd_msgs hmd_sim roscpp nav_msgs visualization_msgs geometry_msgs actionlib)
 
 # ROS-free diffusion core (LibTorch). Reads datasets through hmd_sim_dataset (rosbag, no master).
 add_library(hmd_diffusion
@@ -36,7 +36,8 @@ add_library(hmd_diffusion
   src/planner.cpp
   src/recursive_planner.cpp
   src/planner_loader.cpp
-  src/evaluation.cpp)
+  src/evaluation.cpp
+  src/plan_follower.cpp)
 target_include_directories(hmd_diffusion PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(hmd_diffusion PUBLIC ${TORCH_LIBRARIES} yaml-cpp ${catkin_LIBRARIES})
 add_dependencies(hmd_diffusion ${catkin_EXPORTED_TARGETS})
@@ -47,10 +48,12 @@ target_link_libraries(hmd_train hmd_diffusion)
 add_executable(hmd_eval tools/hmd_eval.cpp)
 target_link_libraries(hmd_eval hmd_diffusion)
 
-add_library(hmd_planner_ros src/planner_node.cpp src/plan_messages.cpp)
+add_library(hmd_planner_ros src/planner_node.cpp src/plan_messages.cpp src/controller_node.cpp)
 target_link_libraries(hmd_planner_ros PUBLIC hmd_diffusion ${catkin_LIBRARIES})
-add_executable(planner_node nodes/planner_node_main.cpp)
-target_link_libraries(planner_node hmd_planner_ros)
+foreach(node planner_node controller_node maze2d_demo_node)
+  add_executable(${node} nodes/${node}_main.cpp)
+  target_link_libraries(${node} hmd_planner_ros)
+endforeach()
 
 find_package(benchmark QUIET)
 if(benchmark_FOUND)

@@ -12,6 +12,8 @@
   <depend>nav_msgs</depend>
   <depend>visualization_msgs</depend>
   <depend>geometry_msgs</depend>
+  <depend>actionlib</depend>
+  <depend>actionlib_msgs</depend>
   <depend>yaml-cpp</depend>
   <test_depend>rostest</test_depend>
 </package>

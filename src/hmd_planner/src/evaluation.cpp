@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "hmd_planner/plan_follower.h"
 #include "hmd_sim/maze2d_env.h"
 #include "hmd_sim/maze_plot.h"
 
@@ -57,20 +58,9 @@ EpisodeResult runEpisode(Planner& planner, const EvalConfig& config, uint64_t se
   result.goal = setup.goal;
   result.executed.resize(env.episodeSteps() + 1, 4);
   result.executed.row(0) = setup.start.transpose();
-  const Eigen::Index last = plan.dense.rows() - 1;
+  const PlanFollower follower(plan.dense, setup.goal, config.free_radius);
   for (int t = 0; t < env.episodeSteps(); ++t) {
-    const Eigen::VectorXd s = env.observation();
-    Eigen::Vector4d waypoint;
-    if ((s.head<2>() - setup.goal).norm() <= config.free_radius) {
-      waypoint << setup.goal, 0.0, 0.0;
-    } else if (t < last) {
-      waypoint = plan.dense.row(t + 1).transpose();
-    } else {
-      waypoint << plan.dense.row(last).head<2>().transpose(), 0.0, 0.0;
-    }
-    const Eigen::Vector2d action =
-        (waypoint.head<2>() - s.head<2>()) + (waypoint.tail<2>() - s.tail<2>());
-    const hmd_sim::StepResult step = env.step(action);
+    const hmd_sim::StepResult step = env.step(follower.action(env.observation(), t));
     result.executed.row(t + 1) = step.observation.transpose();
     const double reward = step.reward;
     if (reward > 0 && result.first_arrival < 0) result.first_arrival = t + 1;

@@ -82,7 +82,9 @@ bool SimNode::init() {
   ros::param::param("/use_sim_time", publish_clock_, false);
 
   observation_pub_ = nh_.advertise<hmd_msgs::Observation>("observation", 100);
-  if (publish_clock_) clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 1);
+  // Latched: in lockstep the clock only moves on actions, and a node that starts between two
+  // actions (an action client waits for valid time) must still learn the current time.
+  if (publish_clock_) clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 1, true);
   maze_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("maze", 1, /*latch=*/true);
   tf_broadcaster_ = std::make_unique<tf2_ros::TransformBroadcaster>();
 

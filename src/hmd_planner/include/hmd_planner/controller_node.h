@@ -1,0 +1,59 @@
+#pragma once
+
+#include <actionlib/server/simple_action_server.h>
+#include <hmd_msgs/Action.h>
+#include <hmd_msgs/GoToGoalAction.h>
+#include <hmd_msgs/Observation.h>
+#include <ros/ros.h>
+
+#include <condition_variable>
+#include <mutex>
+#include <optional>
+
+#include "hmd_planner/plan_follower.h"
+
+namespace hmd_planner {
+
+//! Drives the simulator along plans from planner_node through the `go_to_goal` action.
+//!
+//! Private parameters: ~free_radius (0.5, the paper's near-goal freedom of the PD rule),
+//! ~replan_every (0: plan once, as Diffuser's protocol; N: a new plan from the current state
+//! every N steps), ~use_plan_actions (false: Diffuser's PD rule on the dense states; true: the
+//! plan's inverse-dynamics actions), ~observation_timeout (2.0 s of wall time).
+//! Subscribes `observation`, publishes `action`, calls `get_plan` and `get_info`.
+//! Feedback: step, distance to the goal, the level the current plan started from, replans.
+//! A new goal preempts the running one.
+class ControllerNode {
+ public:
+  ControllerNode(ros::NodeHandle nh, ros::NodeHandle pnh);
+  bool init();
+
+ private:
+  void onObservation(const hmd_msgs::Observation::ConstPtr& msg);
+  void execute(const hmd_msgs::GoToGoalGoalConstPtr& goal);
+  //! Waits (wall time) for an observation newer than `after`; empty on timeout.
+  std::optional<hmd_msgs::Observation> waitForObservation(uint64_t after_sequence);
+  bool plan(const Eigen::Vector4d& start, const hmd_msgs::GoToGoalGoal& goal, PlanFollower* out,
+            int* level, std::string* error);
+
+  ros::NodeHandle nh_;
+  ros::NodeHandle pnh_;
+  double free_radius_ = 0.5;
+  int replan_every_ = 0;
+  bool use_plan_actions_ = false;
+  double observation_timeout_ = 2.0;
+  Eigen::MatrixXd plan_actions_;
+
+  ros::Subscriber observation_sub_;
+  ros::Publisher action_pub_;
+  ros::ServiceClient plan_client_;
+  ros::ServiceClient info_client_;
+  std::unique_ptr<actionlib::SimpleActionServer<hmd_msgs::GoToGoalAction>> server_;
+
+  std::mutex mutex_;
+  std::condition_variable observed_;
+  hmd_msgs::Observation latest_;
+  uint64_t sequence_ = 0;
+};
+
+}  // namespace hmd_planner

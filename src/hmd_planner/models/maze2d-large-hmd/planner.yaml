@@ -1,0 +1,11 @@
+format: hmd_planner/1
+kind: hmd
+scene: maze2d-large
+diffusion: diffusion
+depth: depth
+inverse_dynamics: inverse_dynamics
+strides: [1, 5, 15]
+top_intervals: 26
+window: 28
+sampler: ddim
+steps: 20

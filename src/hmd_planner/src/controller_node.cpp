@@ -1,0 +1,160 @@
+#include "hmd_planner/controller_node.h"
+
+#include <hmd_msgs/GetInfo.h>
+#include <hmd_msgs/GetPlan.h>
+
+#include <chrono>
+
+namespace hmd_planner {
+
+ControllerNode::ControllerNode(ros::NodeHandle nh, ros::NodeHandle pnh)
+    : nh_(std::move(nh)), pnh_(std::move(pnh)) {}
+
+bool ControllerNode::init() {
+  pnh_.param("free_radius", free_radius_, 0.5);
+  pnh_.param("replan_every", replan_every_, 0);
+  pnh_.param("use_plan_actions", use_plan_actions_, false);
+  pnh_.param("observation_timeout", observation_timeout_, 2.0);
+  if (free_radius_ < 0 || replan_every_ < 0 || observation_timeout_ <= 0) {
+    ROS_FATAL("controller_node: ~free_radius and ~replan_every must be >= 0, "
+              "~observation_timeout > 0");
+    return false;
+  }
+  action_pub_ = nh_.advertise<hmd_msgs::Action>("action", 1);
+  observation_sub_ = nh_.subscribe("observation", 1, &ControllerNode::onObservation, this,
+                                   ros::TransportHints().tcpNoDelay());
+  plan_client_ = nh_.serviceClient<hmd_msgs::GetPlan>("get_plan");
+  info_client_ = nh_.serviceClient<hmd_msgs::GetInfo>("get_info");
+  server_ = std::make_unique<actionlib::SimpleActionServer<hmd_msgs::GoToGoalAction>>(
+      nh_, "go_to_goal", [this](const auto& goal) { execute(goal); }, false);
+  server_->start();
+  return true;
+}
+
+void ControllerNode::onObservation(const hmd_msgs::Observation::ConstPtr& msg) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    latest_ = *msg;
+    ++sequence_;
+  }
+  observed_.notify_all();
+}
+
+std::optional<hmd_msgs::Observation> ControllerNode::waitForObservation(uint64_t after_sequence) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  const bool fresh = observed_.wait_for(
+      lock, std::chrono::duration<double>(observation_timeout_),
+      [&] { return sequence_ > after_sequence || !ros::ok(); });
+  if (!fresh || !ros::ok()) return std::nullopt;
+  return latest_;
+}
+
+bool ControllerNode::plan(const Eigen::Vector4d& start, const hmd_msgs::GoToGoalGoal& goal,
+                          PlanFollower* out, int* level, std::string* error) {
+  hmd_msgs::GetPlan srv;
+  srv.request.start.assign(start.data(), start.data() + 4);
+  srv.request.goal = goal.goal;
+  srv.request.level = goal.level;
+  srv.request.seed = goal.seed;
+  if (!plan_client_.call(srv)) {
+    *error = "get_plan is not available";
+    return false;
+  }
+  if (!srv.response.success) {
+    *error = "planner refused: " + srv.response.message;
+    return false;
+  }
+  const auto& p = srv.response.plan;
+  Eigen::MatrixXd dense(p.dense_length, p.state_dim);
+  for (uint32_t t = 0; t < p.dense_length; ++t) {
+    for (uint32_t d = 0; d < p.state_dim; ++d) dense(t, d) = p.dense_states[t * p.state_dim + d];
+  }
+  const uint32_t rows = p.action_dim > 0 ? static_cast<uint32_t>(p.actions.size()) / p.action_dim : 0;
+  plan_actions_.resize(rows, p.action_dim);
+  for (uint32_t t = 0; t < rows; ++t) {
+    for (uint32_t d = 0; d < p.action_dim; ++d) plan_actions_(t, d) = p.actions[t * p.action_dim + d];
+  }
+  *out = PlanFollower(dense, Eigen::Vector2d(goal.goal[0], goal.goal[1]), free_radius_);
+  *level = p.levels.empty() ? 1 : static_cast<int>(p.levels.front().level);
+  return true;
+}
+
+void ControllerNode::execute(const hmd_msgs::GoToGoalGoalConstPtr& goal) {
+  hmd_msgs::GoToGoalResult result;
+  auto abort = [&](const std::string& why) {
+    result.message = why;
+    ROS_WARN_STREAM("go_to_goal aborted: " << why);
+    server_->setAborted(result, why);
+  };
+  if (goal->goal.size() != 2 || !std::isfinite(goal->goal[0]) || !std::isfinite(goal->goal[1])) {
+    return abort("goal: expected 2 finite values (x, y)");
+  }
+  uint32_t max_steps = goal->max_steps;
+  if (max_steps == 0) {
+    hmd_msgs::GetInfo info;
+    if (!info_client_.call(info)) return abort("get_info is not available to size the episode");
+    max_steps = info.response.episode_steps;
+  }
+  uint64_t seen = 0;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    seen = sequence_ > 0 ? sequence_ - 1 : 0;  // the latest observation, if any, is usable
+  }
+  auto observation = waitForObservation(seen);
+  if (!observation) return abort("no observation from the simulator");
+  const Eigen::Vector2d target(goal->goal[0], goal->goal[1]);
+  PlanFollower follower;
+  int level = 0;
+  std::string error;
+  hmd_msgs::GoToGoalFeedback feedback;
+  auto state = [](const hmd_msgs::Observation& o) {
+    return Eigen::Vector4d(o.state[0], o.state[1], o.state[2], o.state[3]);
+  };
+  if (!plan(state(*observation), *goal, &follower, &level, &error)) return abort(error);
+  int since_plan = 0;
+  bool reached = false;
+  for (uint32_t step = 0; step < max_steps; ++step) {
+    if (server_->isPreemptRequested() || !ros::ok()) {
+      result.message = "preempted";
+      result.steps = step;
+      server_->setPreempted(result, "preempted");
+      return;
+    }
+    if (replan_every_ > 0 && step > 0 && step % static_cast<uint32_t>(replan_every_) == 0) {
+      if (!plan(state(*observation), *goal, &follower, &level, &error)) return abort(error);
+      since_plan = 0;
+      ++feedback.replans;
+    }
+    Eigen::Vector2d command = follower.action(state(*observation), since_plan);
+    if (use_plan_actions_ && since_plan < plan_actions_.rows() &&
+        (state(*observation).head<2>() - target).norm() > free_radius_) {
+      command = plan_actions_.row(since_plan).transpose();
+    }
+    hmd_msgs::Action action;
+    action.header.stamp = ros::Time::now();
+    action.data = {static_cast<float>(command.x()), static_cast<float>(command.y())};
+    uint64_t before = 0;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      before = sequence_;
+    }
+    action_pub_.publish(action);
+    observation = waitForObservation(before);
+    if (!observation) return abort("the simulator stopped answering actions");
+    ++since_plan;
+    result.total_reward += observation->reward;
+    const double distance = (state(*observation).head<2>() - target).norm();
+    reached = reached || distance <= 0.5;
+    feedback.step = step + 1;
+    feedback.distance = static_cast<float>(distance);
+    feedback.plan_level = level;
+    server_->publishFeedback(feedback);
+    result.final_distance = static_cast<float>(distance);
+  }
+  result.steps = max_steps;
+  result.success = reached;
+  result.message = reached ? "reached the goal" : "did not reach the goal";
+  server_->setSucceeded(result, result.message);
+}
+
+}  // namespace hmd_planner
