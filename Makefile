@@ -28,8 +28,7 @@ TASK ?= single
 
 # One Maze2D-Large episode through sim + planner + controller nodes, headless, shipped model.
 demo: build
-	@mkdir -p $(ROOT)/data
-	@$(ENV) && roslaunch --screen $(ROOT)/launch/maze2d_demo.launch model:=$(MODEL) seed:=$(DEMO_SEED) png:=$(ROOT)/data/maze2d-demo-plan.png 2>&1 | grep -vE "^(\[|\s*$$|started roslaunch|SUMMARY|PARAMETERS|NODES|  |auto-starting|setting|process|ROS_MASTER|logging|Checking|Done|shutting|\.\.\.)" || true
+	@bash $(ROOT)/scripts/demo $(MODEL) $(DEMO_SEED)
 
 # Train one network from a recipe: make train CONFIG=src/hmd_planner/config/<recipe>.yaml [RESUME=1]
 train: build

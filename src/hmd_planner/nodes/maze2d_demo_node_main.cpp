@@ -104,17 +104,17 @@ int main(int argc, char** argv) {
   goal.level = -1;
   const ros::WallTime started = ros::WallTime::now();
   client.sendGoal(goal, {}, {}, [&](const hmd_msgs::GoToGoalFeedbackConstPtr& f) {
-    if (f->step % 50 == 0 || f->step == info.response.episode_steps) {
+    if (f->step % 100 == 0 || f->step == info.response.episode_steps) {
       const double elapsed = (ros::WallTime::now() - started).toSec();
-      std::printf("\rstep %u/%u  distance %.2f  plan level %d  %.0f steps/s   ", f->step,
-                  info.response.episode_steps, f->distance, f->plan_level,
-                  elapsed > 0 ? f->step / elapsed : 0.0);
-      std::fflush(stdout);
+      const double rate = elapsed > 0 ? f->step / elapsed : 0.0;
+      std::printf("step %u/%u  distance to goal %.2f  plan level %d  %.0f steps/s  ETA %.1f s\n",
+                  f->step, info.response.episode_steps, f->distance, f->plan_level, rate,
+                  rate > 0 ? (info.response.episode_steps - f->step) / rate : 0.0);
     }
   });
   while (ros::ok() && !client.getState().isDone()) ros::WallDuration(0.01).sleep();
   const auto result = client.getResult();
-  std::printf("\n%s after %u steps (final distance %.2f, return %.0f)\n", result->message.c_str(),
+  std::printf("%s after %u steps (final distance %.2f, return %.0f)\n", result->message.c_str(),
               result->steps, result->final_distance, result->total_reward);
   std::printf("normalized score: %.1f\n", scene.reference.normalize(result->total_reward));
   if (!png.empty()) {
