@@ -47,6 +47,8 @@ target_compile_definitions(hmd_train PRIVATE HMD_SOURCE_DIR="${CMAKE_CURRENT_SOU
 target_link_libraries(hmd_train hmd_diffusion)
 add_executable(hmd_eval tools/hmd_eval.cpp)
 target_link_libraries(hmd_eval hmd_diffusion)
+add_executable(hmd_planner_bench bench/planner_bench.cpp)
+target_link_libraries(hmd_planner_bench hmd_diffusion)
 
 add_library(hmd_planner_ros src/planner_node.cpp src/plan_messages.cpp src/controller_node.cpp)
 target_link_libraries(hmd_planner_ros PUBLIC hmd_diffusion ${catkin_LIBRARIES})
