@@ -91,9 +91,10 @@ void printPipelineOverhead() {
     data_s += std::chrono::duration<double>(t1 - t0).count();
     model_s += std::chrono::duration<double>(t2 - t1).count();
   }
-  std::printf("data_pipeline_overhead: %.4f  (windows+conditioning %.3f ms vs forward+backward "
-              "%.1f ms per batch of 32 x 128)\n",
-              data_s / model_s, 1e3 * data_s / reps, 1e3 * model_s / reps);
+  std::printf(
+      "data_pipeline_overhead: %.4f  (windows+conditioning %.3f ms vs forward+backward "
+      "%.1f ms per batch of 32 x 128)\n",
+      data_s / model_s, 1e3 * data_s / reps, 1e3 * model_s / reps);
 }
 
 }  // namespace

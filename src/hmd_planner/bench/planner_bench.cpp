@@ -17,9 +17,13 @@ using namespace hmd_planner;
 DiffusionModel untrained(const UNetConfig& unet, const DiffusionConfig& diffusion,
                          const WindowSpec& window, int obs_dim, int action_dim) {
   DiffusionModel model;
-  model.header = {"memory", "diffusion", "maze2d-large", obs_dim, action_dim,
-                  Normalizer::fit(Normalizer::Kind::kLimits,
-                                  torch::rand({64, obs_dim + action_dim}) * 10)};
+  model.header = {
+      "memory",
+      "diffusion",
+      "maze2d-large",
+      obs_dim,
+      action_dim,
+      Normalizer::fit(Normalizer::Kind::kLimits, torch::rand({64, obs_dim + action_dim}) * 10)};
   model.levels = {{unet.num_levels > 0 ? 1 : 0, window, {}}};
   torch::manual_seed(0);
   TemporalUNet net(unet);
@@ -52,20 +56,19 @@ int main(int argc, char** argv) {
     request.start = Eigen::Vector4d(1.0, 1.0, 0.0, 0.0);
     request.goal = Eigen::Vector2d(7.0, 9.0);
 
-    FlatPlanner diffuser(scene,
-                         untrained({6, 32, {1, 4, 8}, 5, 0}, {256, false, true, 2, 1.0},
-                                   {384, 1, true}, 4, 2),
-                         {"ddpm", 256, 0.0}, 1);
-    HierarchicalPlanner hd(scene,
-                           untrained({4, 32, {1, 4, 8}, 5, 0}, {256, false, true, 0, 1.0},
-                                     {28, 15, false}, 4, 2),
-                           untrained({4, 32, {1, 4, 8}, 5, 0}, {256, false, true, 0, 1.0},
-                                     {16, 1, false}, 4, 2),
-                           std::nullopt, 15, 26, ddim, 1);
-    RecursivePlanner hmd(scene,
-                         untrained({4, 32, {1, 2, 4}, 5, 3}, {256, false, true, 0, 1.0},
-                                   {28, 1, false}, 4, 2),
-                         std::nullopt, std::nullopt, LevelLayout{{1, 5, 15}, 26, 28}, ddim, 1);
+    FlatPlanner diffuser(
+        scene,
+        untrained({6, 32, {1, 4, 8}, 5, 0}, {256, false, true, 2, 1.0}, {384, 1, true}, 4, 2),
+        {"ddpm", 256, 0.0}, 1);
+    HierarchicalPlanner hd(
+        scene,
+        untrained({4, 32, {1, 4, 8}, 5, 0}, {256, false, true, 0, 1.0}, {28, 15, false}, 4, 2),
+        untrained({4, 32, {1, 4, 8}, 5, 0}, {256, false, true, 0, 1.0}, {16, 1, false}, 4, 2),
+        std::nullopt, 15, 26, ddim, 1);
+    RecursivePlanner hmd(
+        scene,
+        untrained({4, 32, {1, 2, 4}, 5, 3}, {256, false, true, 0, 1.0}, {28, 1, false}, 4, 2),
+        std::nullopt, std::nullopt, LevelLayout{{1, 5, 15}, 26, 28}, ddim, 1);
 
     const double t_diffuser = secondsPerPlan(diffuser, request, 1);
     const double t_hd = secondsPerPlan(hd, request, repeats);

@@ -45,11 +45,12 @@ int main(int argc, char** argv) {
   std::vector<Eigen::Vector4d> executed;
   hmd_msgs::Plan first_plan;
   bool have_plan = false;
-  ros::Subscriber plan_sub = nh.subscribe<hmd_msgs::Plan>("plan", 1, [&](const hmd_msgs::Plan::ConstPtr& p) {
-    std::lock_guard<std::mutex> lock(mutex);
-    if (!have_plan) first_plan = *p;
-    have_plan = true;
-  });
+  ros::Subscriber plan_sub =
+      nh.subscribe<hmd_msgs::Plan>("plan", 1, [&](const hmd_msgs::Plan::ConstPtr& p) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!have_plan) first_plan = *p;
+        have_plan = true;
+      });
   ros::Subscriber obs_sub = nh.subscribe<hmd_msgs::Observation>(
       "observation", 100, [&](const hmd_msgs::Observation::ConstPtr& o) {
         std::lock_guard<std::mutex> lock(mutex);

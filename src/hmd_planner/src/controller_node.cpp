@@ -16,8 +16,9 @@ bool ControllerNode::init() {
   pnh_.param("use_plan_actions", use_plan_actions_, false);
   pnh_.param("observation_timeout", observation_timeout_, 2.0);
   if (free_radius_ < 0 || replan_every_ < 0 || observation_timeout_ <= 0) {
-    ROS_FATAL("controller_node: ~free_radius and ~replan_every must be >= 0, "
-              "~observation_timeout > 0");
+    ROS_FATAL(
+        "controller_node: ~free_radius and ~replan_every must be >= 0, "
+        "~observation_timeout > 0");
     return false;
   }
   action_pub_ = nh_.advertise<hmd_msgs::Action>("action", 1);
@@ -42,9 +43,8 @@ void ControllerNode::onObservation(const hmd_msgs::Observation::ConstPtr& msg) {
 
 std::optional<hmd_msgs::Observation> ControllerNode::waitForObservation(uint64_t after_sequence) {
   std::unique_lock<std::mutex> lock(mutex_);
-  const bool fresh = observed_.wait_for(
-      lock, std::chrono::duration<double>(observation_timeout_),
-      [&] { return sequence_ > after_sequence || !ros::ok(); });
+  const bool fresh = observed_.wait_for(lock, std::chrono::duration<double>(observation_timeout_),
+                                        [&] { return sequence_ > after_sequence || !ros::ok(); });
   if (!fresh || !ros::ok()) return std::nullopt;
   return latest_;
 }
@@ -69,10 +69,12 @@ bool ControllerNode::plan(const Eigen::Vector4d& start, const hmd_msgs::GoToGoal
   for (uint32_t t = 0; t < p.dense_length; ++t) {
     for (uint32_t d = 0; d < p.state_dim; ++d) dense(t, d) = p.dense_states[t * p.state_dim + d];
   }
-  const uint32_t rows = p.action_dim > 0 ? static_cast<uint32_t>(p.actions.size()) / p.action_dim : 0;
+  const uint32_t rows =
+      p.action_dim > 0 ? static_cast<uint32_t>(p.actions.size()) / p.action_dim : 0;
   plan_actions_.resize(rows, p.action_dim);
   for (uint32_t t = 0; t < rows; ++t) {
-    for (uint32_t d = 0; d < p.action_dim; ++d) plan_actions_(t, d) = p.actions[t * p.action_dim + d];
+    for (uint32_t d = 0; d < p.action_dim; ++d)
+      plan_actions_(t, d) = p.actions[t * p.action_dim + d];
   }
   *out = PlanFollower(dense, Eigen::Vector2d(goal.goal[0], goal.goal[1]), free_radius_);
   *level = p.levels.empty() ? 1 : static_cast<int>(p.levels.front().level);

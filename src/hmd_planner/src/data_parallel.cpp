@@ -1,10 +1,9 @@
 #include "hmd_planner/data_parallel.h"
 
-#include <torch/csrc/distributed/c10d/FileStore.hpp>
-#include <torch/csrc/distributed/c10d/ProcessGroupGloo.hpp>
-
 #include <cstdlib>
 #include <stdexcept>
+#include <torch/csrc/distributed/c10d/FileStore.hpp>
+#include <torch/csrc/distributed/c10d/ProcessGroupGloo.hpp>
 
 namespace hmd_planner {
 
@@ -48,8 +47,9 @@ GradientAverager::GradientAverager(const DataParallelConfig& config) : config_(c
   }
   if (!config.enabled()) return;
   if (config.store_path.empty()) {
-    throw std::invalid_argument("data parallel: HMD_STORE (a rendezvous file path) is required "
-                                "when HMD_WORLD_SIZE > 1");
+    throw std::invalid_argument(
+        "data parallel: HMD_STORE (a rendezvous file path) is required "
+        "when HMD_WORLD_SIZE > 1");
   }
   auto store = c10::make_intrusive<c10d::FileStore>(config.store_path, config.world_size);
   auto options = c10d::ProcessGroupGloo::Options::create();

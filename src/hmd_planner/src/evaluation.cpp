@@ -15,8 +15,7 @@
 
 namespace hmd_planner {
 
-EpisodeSetup episodeSetup(const hmd_sim::SceneSpec& scene, const std::string& task,
-                          uint64_t seed) {
+EpisodeSetup episodeSetup(const hmd_sim::SceneSpec& scene, const std::string& task, uint64_t seed) {
   if (task != "single" && task != "multi") {
     throw std::invalid_argument("task: '" + task + "' is unknown, expected single or multi");
   }
@@ -121,7 +120,8 @@ EvalSummary evaluate(Planner& planner, const EvalConfig& config,
   summary.success_rate = successes / n;
   if (summary.episodes.size() > 1) {
     double var = 0.0;
-    for (const auto& e : summary.episodes) var += (e.score - summary.mean) * (e.score - summary.mean);
+    for (const auto& e : summary.episodes)
+      var += (e.score - summary.mean) * (e.score - summary.mean);
     summary.stderr_ = std::sqrt(var / (n - 1) / n);
   }
   return summary;
@@ -142,8 +142,8 @@ std::string toJson(const EvalSummary& s) {
     out << "    {\"seed\": " << e.seed << ", \"return\": " << e.episode_return
         << ", \"score\": " << e.score << ", \"start_level\": " << e.start_level
         << ", \"plan_seconds\": " << e.plan_seconds << ", \"feasibility\": " << e.feasibility
-        << ", \"first_arrival\": " << e.first_arrival << "}" << (i + 1 < s.episodes.size() ? "," : "")
-        << "\n";
+        << ", \"first_arrival\": " << e.first_arrival << "}"
+        << (i + 1 < s.episodes.size() ? "," : "") << "\n";
   }
   out << "  ]\n}\n";
   return out.str();

@@ -7,9 +7,7 @@
 namespace hmd_planner {
 namespace {
 
-torch::Tensor stepTensor(int64_t t, int64_t batch) {
-  return torch::full({batch}, t, torch::kLong);
-}
+torch::Tensor stepTensor(int64_t t, int64_t batch) { return torch::full({batch}, t, torch::kLong); }
 
 // Picks entry t of a [T] buffer for every sample and shapes it to broadcast over [B, H, C].
 torch::Tensor extract(const torch::Tensor& buffer, const torch::Tensor& t) {
@@ -61,8 +59,8 @@ torch::Tensor GaussianDiffusion::predictStart(const torch::Tensor& x_t, const to
   return config_.clip_denoised ? out.clamp(-1, 1) : out;
 }
 
-torch::Tensor GaussianDiffusion::sampleDdpm(const Inpainting& condition,
-                                            const torch::Tensor& level, at::Generator& generator) {
+torch::Tensor GaussianDiffusion::sampleDdpm(const Inpainting& condition, const torch::Tensor& level,
+                                            at::Generator& generator) {
   torch::NoGradGuard no_grad;
   const auto sizes = condition.mask().sizes();
   torch::Tensor x = condition.apply(torch::randn(sizes, generator, torch::kFloat32));
@@ -91,9 +89,8 @@ std::vector<int64_t> GaussianDiffusion::ddimTimesteps(int steps) const {
   return out;
 }
 
-torch::Tensor GaussianDiffusion::sampleDdim(const Inpainting& condition,
-                                            const torch::Tensor& level, int steps, double eta,
-                                            at::Generator& generator) {
+torch::Tensor GaussianDiffusion::sampleDdim(const Inpainting& condition, const torch::Tensor& level,
+                                            int steps, double eta, at::Generator& generator) {
   torch::NoGradGuard no_grad;
   const std::vector<int64_t> times = ddimTimesteps(steps);
   const auto sizes = condition.mask().sizes();

@@ -14,17 +14,16 @@ void Inpainting::requireShape(const char* what, int64_t t0, int64_t steps, int64
   if (!mask_.defined()) throw std::logic_error("inpainting: not sized");
   if (t0 < 0 || t0 + steps > mask_.size(1) || first < 0 || first + width > mask_.size(2)) {
     throw std::invalid_argument(std::string("inpainting: ") + what + " at time " +
-                                std::to_string(t0) + " (+" + std::to_string(steps) +
-                                "), columns " + std::to_string(first) + "+" +
-                                std::to_string(width) + " falls outside [" +
-                                std::to_string(mask_.size(1)) + " x " +
+                                std::to_string(t0) + " (+" + std::to_string(steps) + "), columns " +
+                                std::to_string(first) + "+" + std::to_string(width) +
+                                " falls outside [" + std::to_string(mask_.size(1)) + " x " +
                                 std::to_string(mask_.size(2)) + "]");
   }
 }
 
 Inpainting& Inpainting::set(int64_t t, int64_t first_column, const torch::Tensor& values) {
-  const torch::Tensor v = values.dim() == 1 ? values.unsqueeze(0).expand({mask_.size(0), -1})
-                                            : values;
+  const torch::Tensor v =
+      values.dim() == 1 ? values.unsqueeze(0).expand({mask_.size(0), -1}) : values;
   requireShape("condition", t, 1, first_column, v.size(-1));
   if (v.size(0) != mask_.size(0)) throw std::invalid_argument("inpainting: batch size mismatch");
   const int64_t width = v.size(-1);

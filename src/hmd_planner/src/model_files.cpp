@@ -73,16 +73,14 @@ void emitConfig(YAML::Emitter& out, const UNetConfig& c) {
   out << YAML::BeginMap << YAML::Key << "transition_dim" << YAML::Value << c.transition_dim
       << YAML::Key << "base_dim" << YAML::Value << c.base_dim << YAML::Key << "dim_mults"
       << YAML::Value << YAML::Flow << c.dim_mults << YAML::Key << "kernel_size" << YAML::Value
-      << c.kernel_size << YAML::Key << "num_levels" << YAML::Value << c.num_levels
-      << YAML::EndMap;
+      << c.kernel_size << YAML::Key << "num_levels" << YAML::Value << c.num_levels << YAML::EndMap;
 }
 
 void emitConfig(YAML::Emitter& out, const DiffusionConfig& c) {
   out << YAML::BeginMap << YAML::Key << "n_steps" << YAML::Value << c.n_steps << YAML::Key
       << "predict_epsilon" << YAML::Value << c.predict_epsilon << YAML::Key << "clip_denoised"
-      << YAML::Value << c.clip_denoised << YAML::Key << "action_dim" << YAML::Value
-      << c.action_dim << YAML::Key << "action_weight" << YAML::Value << c.action_weight
-      << YAML::EndMap;
+      << YAML::Value << c.clip_denoised << YAML::Key << "action_dim" << YAML::Value << c.action_dim
+      << YAML::Key << "action_weight" << YAML::Value << c.action_weight << YAML::EndMap;
 }
 
 void emitConfig(YAML::Emitter& out, const WindowSpec& s) {

@@ -8,7 +8,8 @@ namespace hmd_planner {
 Normalizer::Kind Normalizer::parseKind(const std::string& text) {
   if (text == "limits") return Kind::kLimits;
   if (text == "gaussian") return Kind::kGaussian;
-  throw std::invalid_argument("normalizer: '" + text + "' is not a kind, expected limits or gaussian");
+  throw std::invalid_argument("normalizer: '" + text +
+                              "' is not a kind, expected limits or gaussian");
 }
 
 Normalizer Normalizer::fit(Kind kind, const torch::Tensor& data) {
@@ -83,8 +84,9 @@ Normalizer Normalizer::load(const YAML::Node& node, const std::string& where) {
     throw std::invalid_argument(where + ": field 'normalizer' is malformed (" + e.what() + ")");
   }
   if (n.offset_.size() != n.scale_.size() || n.offset_.empty()) {
-    throw std::invalid_argument(where + ": normalizer 'offset' and 'scale' must have the same, "
-                                        "non-zero length");
+    throw std::invalid_argument(where +
+                                ": normalizer 'offset' and 'scale' must have the same, "
+                                "non-zero length");
   }
   for (size_t i = 0; i < n.scale_.size(); ++i) {
     if (!std::isfinite(n.offset_[i]) || !std::isfinite(n.scale_[i]) || n.scale_[i] <= 0) {

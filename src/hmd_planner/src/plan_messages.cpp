@@ -16,9 +16,8 @@ std::vector<float> flatten(const Eigen::MatrixXd& m) {
 
 // Distinct colours per level, from the dense level (orange) up to the coarsest (blue).
 std_msgs::ColorRGBA levelColour(uint32_t level) {
-  static const float kColours[][3] = {{1.0F, 0.55F, 0.0F}, {0.2F, 0.75F, 0.3F},
-                                      {0.2F, 0.45F, 1.0F}, {0.7F, 0.3F, 0.9F},
-                                      {0.9F, 0.2F, 0.4F},  {0.4F, 0.8F, 0.9F}};
+  static const float kColours[][3] = {{1.0F, 0.55F, 0.0F}, {0.2F, 0.75F, 0.3F}, {0.2F, 0.45F, 1.0F},
+                                      {0.7F, 0.3F, 0.9F},  {0.9F, 0.2F, 0.4F},  {0.4F, 0.8F, 0.9F}};
   const auto& c = kColours[(level - 1) % 6];
   std_msgs::ColorRGBA colour;
   colour.r = c[0];
@@ -79,8 +78,9 @@ visualization_msgs::MarkerArray toLevelMarkers(const hmd_msgs::Plan& plan) {
   for (const auto& level : plan.levels) top = std::max(top, level.level);
   for (const auto& level : plan.levels) {
     const double size = 0.04 + 0.04 * (level.level - 1);  // coarser levels larger
-    const double z = 0.05 * level.level;                   // and drawn above finer ones
-    for (int kind : {visualization_msgs::Marker::LINE_STRIP, visualization_msgs::Marker::SPHERE_LIST}) {
+    const double z = 0.05 * level.level;                  // and drawn above finer ones
+    for (int kind :
+         {visualization_msgs::Marker::LINE_STRIP, visualization_msgs::Marker::SPHERE_LIST}) {
       visualization_msgs::Marker m;
       m.header.frame_id = plan.header.frame_id;  // stamp 0: draw with the latest transform
       m.ns = "level_" + std::to_string(level.level);

@@ -1,5 +1,6 @@
 #include "hmd_planner/planner.h"
 
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
@@ -37,8 +38,19 @@ Planner::Planner(hmd_sim::SceneSpec scene, int obs_dim, int action_dim, SamplerS
       defaults_(std::move(defaults)),
       candidates_(candidates) {}
 
-Eigen::VectorXd Planner::validate(const PlanRequest& request, SamplerSettings* settings,
-                                  int* candidates) const {
+PlanResult Planner::plan(const PlanRequest& request) {
+  const auto started = std::chrono::steady_clock::now();
+  const ValidatedRequest validated = validate(request);
+  torch::NoGradGuard no_grad;
+  at::Generator generator = makeGenerator(request.seed);
+  PlanResult result = sample(validated, generator);
+  result.feasibility = feasibility(result.dense);
+  result.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return result;
+}
+
+ValidatedRequest Planner::validate(const PlanRequest& request) const {
   hmd_sim::requireFiniteVector(request.start, obs_dim_, "start");
   if (request.goal.size() != 2 && request.goal.size() != obs_dim_) {
     throw std::invalid_argument("goal: expected 2 (x, y) or " + std::to_string(obs_dim_) +
@@ -53,20 +65,21 @@ Eigen::VectorXd Planner::validate(const PlanRequest& request, SamplerSettings* s
                                 " is out of range, expected -1 (automatic) or 1.." +
                                 std::to_string(levels()));
   }
-  *settings = defaults_;
-  if (!request.sampler.empty()) settings->sampler = request.sampler;
-  if (settings->sampler != "ddim" && settings->sampler != "ddpm") {
-    throw std::invalid_argument("sampler: '" + settings->sampler + "' is unknown, expected ddim or ddpm");
+  ValidatedRequest validated{request, Eigen::VectorXd::Zero(obs_dim_), defaults_, candidates_};
+  SamplerSettings& settings = validated.settings;
+  if (!request.sampler.empty()) settings.sampler = request.sampler;
+  if (settings.sampler != "ddim" && settings.sampler != "ddpm") {
+    throw std::invalid_argument("sampler: '" + settings.sampler +
+                                "' is unknown, expected ddim or ddpm");
   }
   if (request.steps < 0) throw std::invalid_argument("steps: must be >= 0");
-  if (request.steps > 0) settings->steps = request.steps;
+  if (request.steps > 0) settings.steps = request.steps;
   if (request.candidates < 0 || request.candidates > 256) {
     throw std::invalid_argument("candidates: expected 0 (default) to 256");
   }
-  *candidates = request.candidates > 0 ? request.candidates : candidates_;
-  Eigen::VectorXd goal = Eigen::VectorXd::Zero(obs_dim_);
-  goal.head(request.goal.size()) = request.goal;
-  return goal;
+  if (request.candidates > 0) validated.candidates = request.candidates;
+  validated.goal.head(request.goal.size()) = request.goal;
+  return validated;
 }
 
 double Planner::feasibility(const Eigen::MatrixXd& dense) const {
@@ -97,7 +110,8 @@ int Planner::pickCandidate(const std::vector<Eigen::MatrixXd>& dense) const {
     for (Eigen::Index i = 0; i + 1 < dense[c].rows(); ++i) {
       length += (dense[c].row(i + 1).head<2>() - dense[c].row(i).head<2>()).norm();
     }
-    if (f > best_feasibility + 1e-12 || (std::abs(f - best_feasibility) <= 1e-12 && length < best_length)) {
+    if (f > best_feasibility + 1e-12 ||
+        (std::abs(f - best_feasibility) <= 1e-12 && length < best_length)) {
       best = static_cast<int>(c);
       best_feasibility = f;
       best_length = length;

@@ -70,10 +70,9 @@ std::unique_ptr<Planner> loadPlanner(const std::string& dir) {
       layout.strides = requireField<std::vector<int>>(root, "strides", file);
       layout.top_intervals = requireField<int>(root, "top_intervals", file);
       layout.window = requireField<int>(root, "window", file);
-      return std::make_unique<RecursivePlanner>(scene, model("diffusion"),
-                                                optionalHead(root, "depth", "depth", dir, file),
-                                                std::move(inverse_dynamics), layout, defaults,
-                                                candidates);
+      return std::make_unique<RecursivePlanner>(
+          scene, model("diffusion"), optionalHead(root, "depth", "depth", dir, file),
+          std::move(inverse_dynamics), layout, defaults, candidates);
     }
   } catch (const std::invalid_argument& e) {
     throw ModelError(file + ": " + e.what());

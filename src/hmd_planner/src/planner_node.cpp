@@ -14,8 +14,9 @@ PlannerNode::PlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh)
 bool PlannerNode::init() {
   std::string model_dir;
   if (!pnh_.getParam("model_dir", model_dir) || model_dir.empty()) {
-    ROS_FATAL("planner_node: parameter ~model_dir (a planner directory with planner.yaml) is "
-              "required");
+    ROS_FATAL(
+        "planner_node: parameter ~model_dir (a planner directory with planner.yaml) is "
+        "required");
     return false;
   }
   int threads = 2;
@@ -39,9 +40,8 @@ bool PlannerNode::init() {
   path_pub_ = nh_.advertise<nav_msgs::Path>("plan_path", 1, true);
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("plan_levels", 1, true);
   service_ = nh_.advertiseService("get_plan", &PlannerNode::onGetPlan, this);
-  ROS_INFO_STREAM("planner_node: " << planner_->kind() << " planner for "
-                                   << planner_->scene().name << " (" << planner_->levels()
-                                   << " levels) from " << model_dir);
+  ROS_INFO_STREAM("planner_node: " << planner_->kind() << " planner for " << planner_->scene().name
+                                   << " (" << planner_->levels() << " levels) from " << model_dir);
   return true;
 }
 
@@ -50,9 +50,9 @@ bool PlannerNode::onGetPlan(hmd_msgs::GetPlan::Request& req, hmd_msgs::GetPlan::
   request.start = Eigen::Map<const Eigen::VectorXf>(req.start.data(),
                                                     static_cast<Eigen::Index>(req.start.size()))
                       .cast<double>();
-  request.goal = Eigen::Map<const Eigen::VectorXf>(req.goal.data(),
-                                                   static_cast<Eigen::Index>(req.goal.size()))
-                     .cast<double>();
+  request.goal =
+      Eigen::Map<const Eigen::VectorXf>(req.goal.data(), static_cast<Eigen::Index>(req.goal.size()))
+          .cast<double>();
   request.level = req.level == 0 ? -1 : req.level;
   request.seed = req.seed;
   request.sampler = req.sampler.empty() ? sampler_ : req.sampler;

@@ -1,12 +1,10 @@
 #include "hmd_planner/recursive_planner.h"
 
-#include <chrono>
 #include <stdexcept>
 
 namespace hmd_planner {
 namespace {
 
-using Clock = std::chrono::steady_clock;
 using torch::indexing::Slice;
 
 // Normalised [D] observation of the obs columns (they follow the actions in the normaliser).
@@ -24,18 +22,14 @@ Eigen::MatrixXd inferActions(std::optional<HeadModel>& head, const Eigen::Matrix
   torch::NoGradGuard no_grad;
   const int da = head->header.action_dim;
   const Normalizer& n = head->header.normalizer;
-  const torch::Tensor states = n.normalizeColumns(
-      torch::from_blob(const_cast<double*>(dense.data()), {dense.cols(), dense.rows()},
-                       torch::kFloat64)
-          .t()
-          .to(torch::kFloat32),
-      da);
+  const torch::Tensor states =
+      n.normalizeColumns(torch::from_blob(const_cast<double*>(dense.data()),
+                                          {dense.cols(), dense.rows()}, torch::kFloat64)
+                             .t()
+                             .to(torch::kFloat32),
+                         da);
   const torch::Tensor pairs = torch::cat({states.slice(0, 0, -1), states.slice(0, 1)}, 1);
   return toEigen(n.unnormalizeColumns(head->mlp->forward(pairs), 0));
-}
-
-double secondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
 }  // namespace
@@ -46,8 +40,9 @@ void LevelLayout::validate() const {
   }
   for (size_t i = 1; i < strides.size(); ++i) {
     if (strides[i] <= strides[i - 1] || strides[i] % strides[i - 1] != 0) {
-      throw std::invalid_argument("levels: each stride must be an integer multiple of the one "
-                                  "below it");
+      throw std::invalid_argument(
+          "levels: each stride must be an integer multiple of the one "
+          "below it");
     }
     if ((window - 1) / (strides[i] / strides[i - 1]) < 1) {
       throw std::invalid_argument("levels: a window must hold at least one parent segment");
@@ -95,8 +90,7 @@ int RecursivePlanner::ponder(const Eigen::Vector2d& start, const Eigen::Vector2d
 }
 
 torch::Tensor RecursivePlanner::refine(const torch::Tensor& parent, int level, bool first_only,
-                                       const SamplerSettings& settings,
-                                       at::Generator& generator) {
+                                       const SamplerSettings& settings, at::Generator& generator) {
   const int64_t candidates = parent.size(0);
   const int64_t segments = parent.size(1) - 1;
   const int m = layout_.ratio(level);
@@ -113,8 +107,9 @@ torch::Tensor RecursivePlanner::refine(const torch::Tensor& parent, int level, b
     }
   }
   const torch::Tensor levels = torch::full({candidates * windows}, level, torch::kLong);
-  const torch::Tensor sampled = sampleWith(*model_.diffusion, condition, levels, settings, generator)
-                                    .view({candidates, windows, layout_.window, dim});
+  const torch::Tensor sampled =
+      sampleWith(*model_.diffusion, condition, levels, settings, generator)
+          .view({candidates, windows, layout_.window, dim});
   std::vector<torch::Tensor> pieces;
   for (int64_t w = 0; w < windows; ++w) {
     const int64_t count = std::min<int64_t>(g, segments - w * g);
@@ -124,43 +119,39 @@ torch::Tensor RecursivePlanner::refine(const torch::Tensor& parent, int level, b
   return torch::cat(pieces, 1);
 }
 
-PlanResult RecursivePlanner::plan(const PlanRequest& request) {
-  const auto started = Clock::now();
-  SamplerSettings settings;
-  int candidates = 1;
-  const Eigen::VectorXd goal = validate(request, &settings, &candidates);
-  torch::NoGradGuard no_grad;
-  at::Generator generator = makeGenerator(request.seed);
-  const int top = request.level > 0 ? request.level
-                                    : ponder(request.start.head<2>(), goal.head<2>());
+PlanResult RecursivePlanner::sample(const ValidatedRequest& validated,
+                                 at::Generator& generator) {
+  const PlanRequest& request = validated.request;
+  const Eigen::VectorXd& goal = validated.goal;
+  const SamplerSettings& settings = validated.settings;
+  const int candidates = validated.candidates;
+  const int top =
+      request.level > 0 ? request.level : ponder(request.start.head<2>(), goal.head<2>());
   const int64_t dim = obs_dim_;
   Inpainting condition(candidates, layout_.window, dim);
   condition.set(0, 0, normalizeObs(model_, request.start));
   condition.set(layout_.top_intervals, 0, normalizeObs(model_, goal));
   const torch::Tensor top_levels = torch::full({candidates}, top, torch::kLong);
-  torch::Tensor states =
-      sampleWith(*model_.diffusion, condition, top_levels, settings, generator)
-          .slice(1, 0, layout_.top_intervals + 1);
+  torch::Tensor states = sampleWith(*model_.diffusion, condition, top_levels, settings, generator)
+                             .slice(1, 0, layout_.top_intervals + 1);
   std::vector<torch::Tensor> per_level{states};
   for (int level = top - 1; level >= 1; --level) {
     states = refine(states, level, request.first_segment_only, settings, generator);
     per_level.push_back(states);
   }
   std::vector<Eigen::MatrixXd> dense;
-  for (int64_t c = 0; c < candidates; ++c) dense.push_back(toEigen(unnormalizeObs(model_, states[c])));
+  for (int64_t c = 0; c < candidates; ++c)
+    dense.push_back(toEigen(unnormalizeObs(model_, states[c])));
   const int best = pickCandidate(dense);
   PlanResult result;
   result.start_level = top;
   for (size_t i = 0; i < per_level.size(); ++i) {
     const int level = top - static_cast<int>(i);
-    result.levels.push_back(
-        {level, layout_.strides[static_cast<size_t>(level - 1)],
-         toEigen(unnormalizeObs(model_, per_level[i][best]))});
+    result.levels.push_back({level, layout_.strides[static_cast<size_t>(level - 1)],
+                             toEigen(unnormalizeObs(model_, per_level[i][best]))});
   }
   result.dense = dense[static_cast<size_t>(best)];
-  result.feasibility = feasibility(result.dense);
   result.actions = inferActions(inverse_dynamics_, result.dense);
-  result.seconds = secondsSince(started);
   return result;
 }
 
@@ -180,18 +171,18 @@ HierarchicalPlanner::HierarchicalPlanner(hmd_sim::SceneSpec scene, DiffusionMode
   const int low_window = low_.levels.front().window.horizon;
   if (jump_ < 2 || top_intervals_ < 1 || top_intervals_ >= high_window || low_window < jump_ + 1) {
     throw std::invalid_argument("hd: expected jump >= 2, top_intervals < the high window (" +
-                                std::to_string(high_window) + ") and a low window of at least "
+                                std::to_string(high_window) +
+                                ") and a low window of at least "
                                 "jump + 1 states");
   }
 }
 
-PlanResult HierarchicalPlanner::plan(const PlanRequest& request) {
-  const auto started = Clock::now();
-  SamplerSettings settings;
-  int candidates = 1;
-  const Eigen::VectorXd goal = validate(request, &settings, &candidates);
-  torch::NoGradGuard no_grad;
-  at::Generator generator = makeGenerator(request.seed);
+PlanResult HierarchicalPlanner::sample(const ValidatedRequest& validated,
+                                 at::Generator& generator) {
+  const PlanRequest& request = validated.request;
+  const Eigen::VectorXd& goal = validated.goal;
+  const SamplerSettings& settings = validated.settings;
+  const int candidates = validated.candidates;
   const int high_window = high_.levels.front().window.horizon;
   const int low_window = low_.levels.front().window.horizon;
   Inpainting high_condition(candidates, high_window, obs_dim_);
@@ -215,19 +206,19 @@ PlanResult HierarchicalPlanner::plan(const PlanRequest& request) {
   const torch::Tensor low = sampleWith(*low_.diffusion, low_condition, {}, settings, generator)
                                 .view({candidates, segments, low_window, obs_dim_});
   std::vector<torch::Tensor> pieces{low.index({Slice(), 0, Slice(0, 1)})};
-  for (int64_t k = 0; k < segments; ++k) pieces.push_back(low.index({Slice(), k, Slice(1, jump_ + 1)}));
+  for (int64_t k = 0; k < segments; ++k)
+    pieces.push_back(low.index({Slice(), k, Slice(1, jump_ + 1)}));
   const torch::Tensor dense_n = torch::cat(pieces, 1);
   std::vector<Eigen::MatrixXd> dense;
-  for (int64_t c = 0; c < candidates; ++c) dense.push_back(toEigen(unnormalizeObs(low_, dense_n[c])));
+  for (int64_t c = 0; c < candidates; ++c)
+    dense.push_back(toEigen(unnormalizeObs(low_, dense_n[c])));
   const int best = pickCandidate(dense);
   PlanResult result;
   result.start_level = 2;
   result.levels.push_back({2, jump_, toEigen(raw[best])});
   result.levels.push_back({1, 1, dense[static_cast<size_t>(best)]});
   result.dense = dense[static_cast<size_t>(best)];
-  result.feasibility = feasibility(result.dense);
   result.actions = inferActions(inverse_dynamics_, result.dense);
-  result.seconds = secondsSince(started);
   return result;
 }
 
@@ -241,13 +232,12 @@ FlatPlanner::FlatPlanner(hmd_sim::SceneSpec scene, DiffusionModel model, Sampler
   }
 }
 
-PlanResult FlatPlanner::plan(const PlanRequest& request) {
-  const auto started = Clock::now();
-  SamplerSettings settings;
-  int candidates = 1;
-  const Eigen::VectorXd goal = validate(request, &settings, &candidates);
-  torch::NoGradGuard no_grad;
-  at::Generator generator = makeGenerator(request.seed);
+PlanResult FlatPlanner::sample(const ValidatedRequest& validated,
+                                 at::Generator& generator) {
+  const PlanRequest& request = validated.request;
+  const Eigen::VectorXd& goal = validated.goal;
+  const SamplerSettings& settings = validated.settings;
+  const int candidates = validated.candidates;
   const int horizon = model_.levels.front().window.horizon;
   const int da = action_dim_;
   Inpainting condition(candidates, horizon, da + obs_dim_);
@@ -263,8 +253,6 @@ PlanResult FlatPlanner::plan(const PlanRequest& request) {
   result.levels.push_back({1, 1, dense[static_cast<size_t>(best)]});
   result.dense = dense[static_cast<size_t>(best)];
   result.actions = toEigen(plan[best].slice(1, 0, da).slice(0, 0, horizon - 1));
-  result.feasibility = feasibility(result.dense);
-  result.seconds = secondsSince(started);
   return result;
 }
 

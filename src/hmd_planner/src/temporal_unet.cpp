@@ -13,18 +13,20 @@ namespace nn = torch::nn;
 struct PathLevelImpl : nn::Module {
   PathLevelImpl(int in_channels, int out_channels, int embed_dim, int kernel_size, bool resample,
                 bool up)
-      : first(register_module("first", ResidualTemporalBlock(in_channels, out_channels, embed_dim,
-                                                              kernel_size))),
-        second(register_module("second", ResidualTemporalBlock(out_channels, out_channels,
-                                                               embed_dim, kernel_size))) {
+      : first(register_module(
+            "first", ResidualTemporalBlock(in_channels, out_channels, embed_dim, kernel_size))),
+        second(register_module(
+            "second", ResidualTemporalBlock(out_channels, out_channels, embed_dim, kernel_size))) {
     if (resample && !up) {
       down = register_module(
-          "down", nn::Conv1d(nn::Conv1dOptions(out_channels, out_channels, 3).stride(2).padding(1)));
+          "down",
+          nn::Conv1d(nn::Conv1dOptions(out_channels, out_channels, 3).stride(2).padding(1)));
     }
     if (resample && up) {
       upsample = register_module(
-          "up", nn::ConvTranspose1d(
-                    nn::ConvTranspose1dOptions(out_channels, out_channels, 4).stride(2).padding(1)));
+          "up",
+          nn::ConvTranspose1d(
+              nn::ConvTranspose1dOptions(out_channels, out_channels, 4).stride(2).padding(1)));
     }
   }
   ResidualTemporalBlock first;
@@ -38,8 +40,9 @@ TORCH_MODULE(PathLevel);
 
 Conv1dBlockImpl::Conv1dBlockImpl(int in_channels, int out_channels, int kernel_size)
     : conv_(register_module(
-          "conv", nn::Conv1d(nn::Conv1dOptions(in_channels, out_channels, kernel_size)
-                                 .padding(kernel_size / 2)))),
+          "conv",
+          nn::Conv1d(
+              nn::Conv1dOptions(in_channels, out_channels, kernel_size).padding(kernel_size / 2)))),
       norm_(register_module("norm", nn::GroupNorm(nn::GroupNormOptions(8, out_channels)))) {}
 
 torch::Tensor Conv1dBlockImpl::forward(const torch::Tensor& x) {
@@ -52,8 +55,8 @@ ResidualTemporalBlockImpl::ResidualTemporalBlockImpl(int in_channels, int out_ch
       block2_(register_module("block2", Conv1dBlock(out_channels, out_channels, kernel_size))),
       embed_(register_module("embed", nn::Linear(embed_dim, out_channels))) {
   if (in_channels != out_channels) {
-    residual_ = register_module("residual",
-                                nn::Conv1d(nn::Conv1dOptions(in_channels, out_channels, 1)));
+    residual_ =
+        register_module("residual", nn::Conv1d(nn::Conv1dOptions(in_channels, out_channels, 1)));
   }
 }
 
@@ -72,20 +75,19 @@ TemporalUNetImpl::TemporalUNetImpl(const UNetConfig& config) : config_(config) {
         "at least one dim_mult and an odd kernel_size");
   }
   const int dim = config.base_dim;
-  time_mlp_ = register_module("time_mlp", nn::Sequential(nn::Linear(dim, dim * 4), nn::Mish(),
-                                                          nn::Linear(dim * 4, dim)));
+  time_mlp_ = register_module(
+      "time_mlp", nn::Sequential(nn::Linear(dim, dim * 4), nn::Mish(), nn::Linear(dim * 4, dim)));
   if (config.num_levels > 0) {
-    level_mlp_ = register_module(
-        "level_mlp",
-        nn::Sequential(nn::Linear(config.num_levels, dim * 4), nn::Mish(), nn::Linear(dim * 4, dim)));
+    level_mlp_ = register_module("level_mlp", nn::Sequential(nn::Linear(config.num_levels, dim * 4),
+                                                             nn::Mish(), nn::Linear(dim * 4, dim)));
   }
   std::vector<int> dims{config.transition_dim};
   for (int m : config.dim_mults) dims.push_back(dim * m);
   const size_t levels = config.dim_mults.size();
   downs_ = register_module("downs", nn::ModuleList());
   for (size_t i = 0; i < levels; ++i) {
-    downs_->push_back(PathLevel(dims[i], dims[i + 1], dim, config.kernel_size, i + 1 < levels,
-                                false));
+    downs_->push_back(
+        PathLevel(dims[i], dims[i + 1], dim, config.kernel_size, i + 1 < levels, false));
   }
   const int mid = dims.back();
   mid1_ = register_module("mid1", ResidualTemporalBlock(mid, mid, dim, config.kernel_size));
@@ -96,8 +98,8 @@ TemporalUNetImpl::TemporalUNetImpl(const UNetConfig& config) : config_(config) {
     ups_->push_back(PathLevel(dims[i + 1] * 2, dims[i], dim, config.kernel_size, true, true));
   }
   final_block_ = register_module("final_block", Conv1dBlock(dim, dim, config.kernel_size));
-  final_conv_ = register_module("final_conv",
-                                nn::Conv1d(nn::Conv1dOptions(dim, config.transition_dim, 1)));
+  final_conv_ =
+      register_module("final_conv", nn::Conv1d(nn::Conv1dOptions(dim, config.transition_dim, 1)));
 }
 
 int TemporalUNetImpl::lengthMultiple() const {

@@ -15,8 +15,7 @@ ModelHeader loadHeader(const std::string& dir, const YAML::Node& root, const std
   }
   h.kind = requireField<std::string>(root, "kind", file);
   if (h.kind != expected_kind) {
-    throw ModelError(file + ": field 'kind' is '" + h.kind + "', expected '" + expected_kind +
-                     "'");
+    throw ModelError(file + ": field 'kind' is '" + h.kind + "', expected '" + expected_kind + "'");
   }
   h.scene = requireField<std::string>(root, "scene", file);
   h.obs_dim = requireField<int>(root, "obs_dim", file);
@@ -30,9 +29,9 @@ ModelHeader loadHeader(const std::string& dir, const YAML::Node& root, const std
     throw ModelError(e.what());
   }
   if (h.normalizer.dim() != h.obs_dim + h.action_dim) {
-    throw ModelError(file + ": field 'normalizer' covers " + std::to_string(h.normalizer.dim()) +
-                     " columns, expected action_dim + obs_dim = " +
-                     std::to_string(h.obs_dim + h.action_dim));
+    throw ModelError(
+        file + ": field 'normalizer' covers " + std::to_string(h.normalizer.dim()) +
+        " columns, expected action_dim + obs_dim = " + std::to_string(h.obs_dim + h.action_dim));
   }
   return h;
 }
@@ -51,7 +50,8 @@ DiffusionModel loadDiffusionModel(const std::string& dir) {
   DiffusionModel model;
   model.header = loadHeader(dir, root, file, "diffusion");
   const YAML::Node network = requireMap(root, "network", file);
-  const UNetConfig unet = parseUNetConfig(requireMap(network, "unet", file), file + ": network.unet");
+  const UNetConfig unet =
+      parseUNetConfig(requireMap(network, "unet", file), file + ": network.unet");
   const DiffusionConfig diffusion =
       parseDiffusionConfig(requireMap(network, "diffusion", file), file + ": network.diffusion");
   try {
@@ -81,9 +81,11 @@ DiffusionModel loadDiffusionModel(const std::string& dir) {
                        " channels but network.unet.transition_dim is " +
                        std::to_string(unet.transition_dim));
     }
-    if (level.level < 0 || level.level > unet.num_levels || (level.level == 0) != (unet.num_levels == 0)) {
-      throw ModelError(where + ": field 'level' must be in [1, num_levels] for a level-conditioned "
-                               "network and 0 otherwise");
+    if (level.level < 0 || level.level > unet.num_levels ||
+        (level.level == 0) != (unet.num_levels == 0)) {
+      throw ModelError(where +
+                       ": field 'level' must be in [1, num_levels] for a level-conditioned "
+                       "network and 0 otherwise");
     }
     model.levels.push_back(level);
   }

@@ -192,8 +192,7 @@ void Trainer::writeLog() const {
   std::ostringstream csv;
   csv << "step,loss,steps_per_second,seconds\n";
   for (const auto& row : log_) {
-    csv << row.step << "," << row.loss << "," << row.steps_per_second << "," << row.seconds
-        << "\n";
+    csv << row.step << "," << row.loss << "," << row.steps_per_second << "," << row.seconds << "\n";
   }
   writeTextAtomically(dir_ + "/train_log.csv", csv.str());
 }
@@ -213,14 +212,13 @@ void Trainer::saveCheckpoint() const {
   std::ostringstream log;
   log.precision(17);
   for (const auto& row : log_) {
-    log << row.step << " " << row.loss << " " << row.steps_per_second << " " << row.seconds
-        << "\n";
+    log << row.step << " " << row.loss << " " << row.steps_per_second << " " << row.seconds << "\n";
   }
   YAML::Emitter state;
-  state << YAML::BeginMap << YAML::Key << "step" << YAML::Value << step_ << YAML::Key
-        << "seconds" << YAML::Value << seconds_ << YAML::Key << "sampler" << YAML::Value
-        << YAML::Literal << objective_.samplerState() << YAML::Key << "log" << YAML::Value
-        << YAML::Literal << (log_.empty() ? std::string("\n") : log.str()) << YAML::EndMap;
+  state << YAML::BeginMap << YAML::Key << "step" << YAML::Value << step_ << YAML::Key << "seconds"
+        << YAML::Value << seconds_ << YAML::Key << "sampler" << YAML::Value << YAML::Literal
+        << objective_.samplerState() << YAML::Key << "log" << YAML::Value << YAML::Literal
+        << (log_.empty() ? std::string("\n") : log.str()) << YAML::EndMap;
   writeTextAtomically((tmp_dir / "state.yaml").string(), std::string(state.c_str()) + "\n");
   fs::remove_all(old_dir);
   if (fs::exists(final_dir)) fs::rename(final_dir, old_dir);

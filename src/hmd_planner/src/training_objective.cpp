@@ -93,8 +93,9 @@ DiffusionObjective::DiffusionObjective(const TrajectoryDataset& dataset, UNetCon
     const WindowSpec& w = levels_[i].window;
     const int channels = w.channels(dataset.actionDim(), dataset.obsDim());
     if (channels != unet.transition_dim) {
-      throw std::invalid_argument("diffusion objective: level " + std::to_string(i) + " windows have " +
-                                  std::to_string(channels) + " channels, unet.transition_dim is " +
+      throw std::invalid_argument("diffusion objective: level " + std::to_string(i) +
+                                  " windows have " + std::to_string(channels) +
+                                  " channels, unet.transition_dim is " +
                                   std::to_string(unet.transition_dim));
     }
     if (w.include_actions != (diffusion.action_dim > 0) ||
@@ -104,10 +105,9 @@ DiffusionObjective::DiffusionObjective(const TrajectoryDataset& dataset, UNetCon
           "windows include actions, and 0 otherwise");
     }
     if ((levels_[i].level > 0) != (unet.num_levels > 0) || levels_[i].level > unet.num_levels) {
-      throw std::invalid_argument("diffusion objective: window level " +
-                                  std::to_string(levels_[i].level) +
-                                  " does not fit unet.num_levels " +
-                                  std::to_string(unet.num_levels));
+      throw std::invalid_argument(
+          "diffusion objective: window level " + std::to_string(levels_[i].level) +
+          " does not fit unet.num_levels " + std::to_string(unet.num_levels));
     }
     diffusion_.model()->requireLength(w.horizon);
     requireConditionIndices(levels_[i]);
@@ -131,8 +131,9 @@ torch::Tensor DiffusionObjective::loss(int64_t batch, at::Generator& generator) 
                            generator);
   }
   std::uniform_int_distribution<size_t> pick_pattern(0, patterns.size() - 1);
-  return diffusion_.loss(x0, conditionAtIndices(x0, obs_first_column_, patterns[pick_pattern(level_rng_)]),
-                         level, generator);
+  return diffusion_.loss(
+      x0, conditionAtIndices(x0, obs_first_column_, patterns[pick_pattern(level_rng_)]), level,
+      generator);
 }
 
 void DiffusionObjective::describe(YAML::Emitter& out) const {
@@ -208,8 +209,7 @@ torch::Tensor HeadObjective::loss(int64_t batch, at::Generator& /*generator*/) {
   const torch::Tensor actions = rows.index({Slice(), 0, Slice(0, action_dim_)});
   const torch::Tensor s0 = rows.index({Slice(), 0, Slice(action_dim_, action_dim_ + obs_dim_)});
   if (head_ == Head::kInverseDynamics) {
-    const torch::Tensor s1 =
-        rows.index({Slice(), 1, Slice(action_dim_, action_dim_ + obs_dim_)});
+    const torch::Tensor s1 = rows.index({Slice(), 1, Slice(action_dim_, action_dim_ + obs_dim_)});
     return torch::mse_loss(mlp_->forward(torch::cat({s0, s1}, 1)), actions);
   }
   const torch::Tensor reward = rows.index({Slice(), 0, Slice(action_dim_ + obs_dim_)});

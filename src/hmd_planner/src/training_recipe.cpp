@@ -56,10 +56,10 @@ std::unique_ptr<TrainingObjective> makeObjective(const TrainingRecipe& recipe,
   std::vector<LevelWindow> windows;
   for (size_t i = 0; i < levels.size(); ++i) {
     const std::string at = where + ": network.levels[" + std::to_string(i) + "]";
-    windows.push_back({optionalField<int>(levels[i], "level", 0, at),
-                       parseWindowSpec(levels[i]["window"], at + ".window"),
-                       optionalField<std::vector<std::vector<int>>>(levels[i], "conditions", {},
-                                                                    at)});
+    windows.push_back(
+        {optionalField<int>(levels[i], "level", 0, at),
+         parseWindowSpec(levels[i]["window"], at + ".window"),
+         optionalField<std::vector<std::vector<int>>>(levels[i], "conditions", {}, at)});
   }
   const WindowSpec& first = windows.front().window;
   YAML::Node unet_node = network["unet"] ? YAML::Clone(network["unet"]) : YAML::Node();
@@ -73,11 +73,12 @@ std::unique_ptr<TrainingObjective> makeObjective(const TrainingRecipe& recipe,
   }
   if (!diffusion_node["n_steps"]) diffusion_node["n_steps"] = 256;
   const UNetConfig unet = parseUNetConfig(unet_node, where + ": network.unet");
-  const DiffusionConfig diffusion = parseDiffusionConfig(diffusion_node, where + ": network.diffusion");
+  const DiffusionConfig diffusion =
+      parseDiffusionConfig(diffusion_node, where + ": network.diffusion");
   ConditionMode condition = ConditionMode::kStartGoal;
   try {
-    condition = parseConditionMode(
-        optionalField<std::string>(network, "condition", "start_goal", where));
+    condition =
+        parseConditionMode(optionalField<std::string>(network, "condition", "start_goal", where));
   } catch (const std::invalid_argument& e) {
     throw ModelError(where + ": field 'network.condition': " + e.what());
   }

@@ -34,13 +34,12 @@ void requireConsistent(const std::vector<hmd_sim::TrajectoryRecord>& records) {
   for (size_t i = 0; i < records.size(); ++i) {
     const auto& r = records[i];
     hmd_sim::validateRecord(r, "dataset: trajectory " + std::to_string(i));
-    if (r.obs_dim != first.obs_dim || r.action_dim != first.action_dim ||
-        r.scene != first.scene) {
-      throw std::invalid_argument(
-          "dataset: trajectory " + std::to_string(i) + " is " + r.scene + " (obs " +
-          std::to_string(r.obs_dim) + ", action " + std::to_string(r.action_dim) +
-          "), expected " + first.scene + " (obs " + std::to_string(first.obs_dim) + ", action " +
-          std::to_string(first.action_dim) + ")");
+    if (r.obs_dim != first.obs_dim || r.action_dim != first.action_dim || r.scene != first.scene) {
+      throw std::invalid_argument("dataset: trajectory " + std::to_string(i) + " is " + r.scene +
+                                  " (obs " + std::to_string(r.obs_dim) + ", action " +
+                                  std::to_string(r.action_dim) + "), expected " + first.scene +
+                                  " (obs " + std::to_string(first.obs_dim) + ", action " +
+                                  std::to_string(first.action_dim) + ")");
     }
   }
 }
@@ -59,11 +58,10 @@ TrajectoryDataset::TrajectoryDataset(const std::vector<hmd_sim::TrajectoryRecord
     : normalizer_(std::move(normalizer)) {
   requireConsistent(records);
   if (normalizer_.dim() != records.front().action_dim + records.front().obs_dim) {
-    throw std::invalid_argument("dataset: the normalizer covers " +
-                                std::to_string(normalizer_.dim()) +
-                                " columns, the data have action_dim + obs_dim = " +
-                                std::to_string(records.front().action_dim +
-                                               records.front().obs_dim));
+    throw std::invalid_argument(
+        "dataset: the normalizer covers " + std::to_string(normalizer_.dim()) +
+        " columns, the data have action_dim + obs_dim = " +
+        std::to_string(records.front().action_dim + records.front().obs_dim));
   }
   load(records);
 }
@@ -131,26 +129,7 @@ void WindowSampler::pick(int64_t* trajectory, int* start) {
   *start = static_cast<int>(k - before);
 }
 
-torch::Tensor WindowSampler::sample(int64_t batch) {
-  const int da = dataset_.actionDim();
-  const int channels = spec_.channels(da, dataset_.obsDim());
-  const int skip = spec_.include_actions ? 0 : da;
-  torch::Tensor out = torch::empty({batch, spec_.horizon, channels});
-  float* dst = out.data_ptr<float>();
-  for (int64_t b = 0; b < batch; ++b) {
-    int64_t trajectory = 0;
-    int start = 0;
-    pick(&trajectory, &start);
-    for (int h = 0; h < spec_.horizon; ++h, dst += channels) {
-      std::memcpy(dst, dataset_.row(trajectory, start + h * spec_.stride) + skip,
-                  sizeof(float) * channels);
-    }
-  }
-  return out;
-}
-
-torch::Tensor WindowSampler::sampleRows(int64_t batch) {
-  const int width = dataset_.rowWidth();
+torch::Tensor WindowSampler::gather(int64_t batch, int first_column, int width) {
   torch::Tensor out = torch::empty({batch, spec_.horizon, width});
   float* dst = out.data_ptr<float>();
   for (int64_t b = 0; b < batch; ++b) {
@@ -158,10 +137,20 @@ torch::Tensor WindowSampler::sampleRows(int64_t batch) {
     int start = 0;
     pick(&trajectory, &start);
     for (int h = 0; h < spec_.horizon; ++h, dst += width) {
-      std::memcpy(dst, dataset_.row(trajectory, start + h * spec_.stride), sizeof(float) * width);
+      std::memcpy(dst, dataset_.row(trajectory, start + h * spec_.stride) + first_column,
+                  sizeof(float) * width);
     }
   }
   return out;
+}
+
+torch::Tensor WindowSampler::sample(int64_t batch) {
+  const int da = dataset_.actionDim();
+  return gather(batch, spec_.include_actions ? 0 : da, spec_.channels(da, dataset_.obsDim()));
+}
+
+torch::Tensor WindowSampler::sampleRows(int64_t batch) {
+  return gather(batch, 0, dataset_.rowWidth());
 }
 
 std::string WindowSampler::rngState() const {

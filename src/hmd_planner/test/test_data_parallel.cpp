@@ -22,8 +22,8 @@ TEST(DataParallel, SingleProcessIsANoOp) {
 // Two real processes rendezvous through a FileStore and average their gradients over Gloo on
 // loopback: both must end with the mean.
 TEST(DataParallel, TwoProcessesAverageGradientsOverGloo) {
-  const auto store = std::filesystem::temp_directory_path() /
-                     ("hmd_gloo_store_" + std::to_string(::getpid()));
+  const auto store =
+      std::filesystem::temp_directory_path() / ("hmd_gloo_store_" + std::to_string(::getpid()));
   std::filesystem::remove(store);
   std::vector<pid_t> children;
   for (int rank = 0; rank < 2; ++rank) {
@@ -38,7 +38,8 @@ TEST(DataParallel, TwoProcessesAverageGradientsOverGloo) {
         for (auto& p : layer->parameters()) p.mutable_grad() = torch::full_like(p, rank + 1.0);
         averager.average(*layer);
         bool ok = true;
-        for (auto& p : layer->parameters()) ok = ok && torch::allclose(p.grad(), torch::full_like(p, 1.5));
+        for (auto& p : layer->parameters())
+          ok = ok && torch::allclose(p.grad(), torch::full_like(p, 1.5));
         code = ok ? 0 : 2;
       } catch (...) {
         code = 3;

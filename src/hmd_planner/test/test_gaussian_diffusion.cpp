@@ -71,8 +71,9 @@ TEST(GaussianDiffusion, ConditionedEntriesComeOutExactly) {
   auto d = tinyDiffusion(20);
   const auto condition = startGoal(3, 16);
   auto gen = hmd_planner::makeGenerator(1);
-  for (const auto& sample : {d.sampleDdpm(condition, {}, gen), d.sampleDdim(condition, {}, 5, 0.0, gen),
-                             d.sampleDdim(condition, {}, 20, 1.0, gen)}) {
+  for (const auto& sample :
+       {d.sampleDdpm(condition, {}, gen), d.sampleDdim(condition, {}, 5, 0.0, gen),
+        d.sampleDdim(condition, {}, 20, 1.0, gen)}) {
     const auto mask = condition.mask();
     EXPECT_TRUE(torch::equal(sample.masked_select(mask), condition.values().masked_select(mask)));
     EXPECT_EQ(sample.sizes(), (std::vector<int64_t>{3, 16, 6}));
@@ -82,9 +83,9 @@ TEST(GaussianDiffusion, ConditionedEntriesComeOutExactly) {
 TEST(GaussianDiffusion, WindowsAtAnyTimeAndColumnsAreInpainted) {
   auto d = tinyDiffusion(10);
   Inpainting c(2, 16, 6);
-  c.setWindow(0, 2, torch::full({2, 4, 4}, 0.25F));    // prefix window of states
-  c.setWindow(12, 2, torch::full({2, 4, 4}, -0.5F));   // suffix window
-  c.set(7, 3, torch::tensor({0.9F}));                  // one coordinate mid-way
+  c.setWindow(0, 2, torch::full({2, 4, 4}, 0.25F));   // prefix window of states
+  c.setWindow(12, 2, torch::full({2, 4, 4}, -0.5F));  // suffix window
+  c.set(7, 3, torch::tensor({0.9F}));                 // one coordinate mid-way
   auto gen = hmd_planner::makeGenerator(2);
   const auto sample = d.sampleDdim(c, {}, 10, 0.0, gen);
   EXPECT_TRUE(torch::equal(sample.masked_select(c.mask()), c.values().masked_select(c.mask())));

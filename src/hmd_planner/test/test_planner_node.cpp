@@ -113,8 +113,8 @@ TEST_F(PlannerNodeTest, ConcurrentClientsAreAllAnswered) {
 }
 
 TEST(PlannerNodeStartup, MissingModelExitsNamingTheFile) {
-  const std::string command = std::string(PLANNER_NODE_BIN) +
-                              " __name:=bad_planner _model_dir:=/nonexistent/model 2>&1";
+  const std::string command =
+      std::string(PLANNER_NODE_BIN) + " __name:=bad_planner _model_dir:=/nonexistent/model 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   ASSERT_NE(pipe, nullptr);
   std::string output;

@@ -30,12 +30,13 @@ class PlannerTest : public ::testing::Test {
     const TrajectoryDataset data(hmd_sim::collect(collect), Normalizer::Kind::kLimits);
     const UNetConfig hmd_unet{4, 16, {1, 2}, 5, 3};
     const DiffusionConfig diffusion{10, false, true, 0, 1.0};
-    train(data, std::make_unique<DiffusionObjective>(
-                    data, hmd_unet, diffusion,
-                    std::vector<LevelWindow>{{1, {8, 1, false}, {{0, 6}, {0, 2, 4, 6}}},
-                                             {2, {8, 2, false}, {{0, 6}, {0, 2, 4, 6}}},
-                                             {3, {8, 4, false}, {{0, 6}}}},
-                    ConditionMode::kStartGoal, 0),
+    train(data,
+          std::make_unique<DiffusionObjective>(
+              data, hmd_unet, diffusion,
+              std::vector<LevelWindow>{{1, {8, 1, false}, {{0, 6}, {0, 2, 4, 6}}},
+                                       {2, {8, 2, false}, {{0, 6}, {0, 2, 4, 6}}},
+                                       {3, {8, 4, false}, {{0, 6}}}},
+              ConditionMode::kStartGoal, 0),
           "hmd/diffusion", 20);
     depth_ = std::make_unique<DepthObjective>(data, std::vector<int>{6, 12, 24},
                                               std::vector<int>{64, 64}, 0);
@@ -49,20 +50,23 @@ class PlannerTest : public ::testing::Test {
           "depth: depth\ninverse_dynamics: inverse_dynamics\nstrides: [1, 2, 4]\n"
           "top_intervals: 6\nwindow: 8\nsampler: ddim\nsteps: 5\n");
     const UNetConfig flat{4, 16, {1, 2}, 5, 0};
-    train(data, std::make_unique<DiffusionObjective>(
-                    data, flat, diffusion, std::vector<LevelWindow>{{0, {8, 4, false}, {{0, 6}}}},
-                    ConditionMode::kStartGoal, 0),
+    train(data,
+          std::make_unique<DiffusionObjective>(
+              data, flat, diffusion, std::vector<LevelWindow>{{0, {8, 4, false}, {{0, 6}}}},
+              ConditionMode::kStartGoal, 0),
           "hd/high", 20);
-    train(data, std::make_unique<DiffusionObjective>(
-                    data, flat, diffusion, std::vector<LevelWindow>{{0, {6, 1, false}, {{0, 4}}}},
-                    ConditionMode::kStartGoal, 0),
+    train(data,
+          std::make_unique<DiffusionObjective>(
+              data, flat, diffusion, std::vector<LevelWindow>{{0, {6, 1, false}, {{0, 4}}}},
+              ConditionMode::kStartGoal, 0),
           "hd/low", 20);
     write(root_ / "hd" / "planner.yaml",
           "format: hmd_planner/1\nkind: hd\nscene: maze2d-umaze\nhigh: high\nlow: low\njump: 4\n"
           "top_intervals: 6\nsampler: ddim\nsteps: 5\n");
-    train(data, std::make_unique<DiffusionObjective>(
-                    data, UNetConfig{6, 16, {1, 2}, 5, 0}, DiffusionConfig{10, false, true, 2, 1.0},
-                    std::vector<LevelWindow>{{0, {24, 1, true}, {}}}, ConditionMode::kStartGoal, 0),
+    train(data,
+          std::make_unique<DiffusionObjective>(
+              data, UNetConfig{6, 16, {1, 2}, 5, 0}, DiffusionConfig{10, false, true, 2, 1.0},
+              std::vector<LevelWindow>{{0, {24, 1, true}, {}}}, ConditionMode::kStartGoal, 0),
           "diffuser/diffusion", 20);
     write(root_ / "diffuser" / "planner.yaml",
           "format: hmd_planner/1\nkind: diffuser\nscene: maze2d-umaze\ndiffusion: diffusion\n"
@@ -168,7 +172,8 @@ TEST_F(PlannerTest, SameSeedSamePlanAndCandidatesAreBatched) {
   EXPECT_TRUE(planner->plan(r).dense.isApprox(planner->plan(r).dense));
   r.candidates = 4;
   const PlanResult best = planner->plan(r);
-  EXPECT_EQ(best.dense.rows(), planner->plan(request({3.0, 3.0, 0.0, 0.0}, {1.0, 2.0})).dense.rows());
+  EXPECT_EQ(best.dense.rows(),
+            planner->plan(request({3.0, 3.0, 0.0, 0.0}, {1.0, 2.0})).dense.rows());
 }
 
 TEST_F(PlannerTest, BadRequestsNameTheProblem) {
@@ -189,7 +194,8 @@ TEST_F(PlannerTest, BadRequestsNameTheProblem) {
   r.goal = Eigen::Vector3d(1, 1, 1);
   expectError(r, "goal: expected 2");
   expectError(request({NAN, 1.0, 0.0, 0.0}, {1.0, 1.0}), "start: entry 0 is not finite");
-  expectError(request({0.0, 0.0, 0.0, 0.0}, {1.0, 1.0}), "start (0.000, 0.000) lies in wall cell (0, 0)");
+  expectError(request({0.0, 0.0, 0.0, 0.0}, {1.0, 1.0}),
+              "start (0.000, 0.000) lies in wall cell (0, 0)");
   expectError(request(start, {2.0, 2.0}), "goal (2.000, 2.000) lies in wall cell (2, 2)");
   expectError(request(start, {9.0, 1.0}), "off the map");
   r = request(start, {1.0, 1.0});

@@ -2,9 +2,9 @@
 
 #include <filesystem>
 
-#include "hmd_planner/trainer.h"
 #include "hmd_planner/model_files.h"
 #include "hmd_planner/trained_models.h"
+#include "hmd_planner/trainer.h"
 #include "hmd_sim/collector.h"
 
 namespace fs = std::filesystem;

@@ -35,7 +35,8 @@ int main(int argc, char** argv) {
     if (args.has("png")) {
       const EpisodeResult& first = summary.episodes.front();
       char title[200];
-      std::snprintf(title, sizeof(title), "%s %s seed %llu: score %.1f, levels %d..1, grey = executed",
+      std::snprintf(title, sizeof(title),
+                    "%s %s seed %llu: score %.1f, levels %d..1, grey = executed",
                     summary.planner.c_str(), summary.scene.c_str(),
                     static_cast<unsigned long long>(first.seed), first.score, first.start_level);
       plotEpisode(planner->scene(), first, title, args.text("png", ""));

@@ -12,8 +12,8 @@
 namespace {
 
 std::string gitCommit() {
-  const std::string command = std::string("git -C ") + HMD_SOURCE_DIR +
-                              " rev-parse --short HEAD 2>/dev/null";
+  const std::string command =
+      std::string("git -C ") + HMD_SOURCE_DIR + " rev-parse --short HEAD 2>/dev/null";
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return "unknown";
   char buffer[64] = {0};
@@ -49,15 +49,15 @@ int main(int argc, char** argv) {
     std::cout << dataset.trajectories() << " trajectories, " << dataset.transitions()
               << " transitions (" << dataset.scene() << ")\n";
     auto objective = makeObjective(recipe, dataset, config_path);
-    Trainer trainer(*objective, dataset.normalizer(), recipe.trainer,
-                    {dataset.scene(), dataset.obsDim(), dataset.actionDim(), recipe.datasets,
-                     gitCommit()},
-                    recipe.out, parallel);
+    Trainer trainer(
+        *objective, dataset.normalizer(), recipe.trainer,
+        {dataset.scene(), dataset.obsDim(), dataset.actionDim(), recipe.datasets, gitCommit()},
+        recipe.out, parallel);
     trainer.run(resume, [&](const TrainLogRow& row) {
-      const double eta = row.steps_per_second > 0
-                             ? static_cast<double>(recipe.trainer.steps - row.step) /
-                                   row.steps_per_second
-                             : 0.0;
+      const double eta =
+          row.steps_per_second > 0
+              ? static_cast<double>(recipe.trainer.steps - row.step) / row.steps_per_second
+              : 0.0;
       std::printf("\rstep %lld/%lld  loss %.5f  %.1f steps/s  ETA %.0f s   ",
                   static_cast<long long>(row.step), static_cast<long long>(recipe.trainer.steps),
                   row.loss, row.steps_per_second, eta);

@@ -62,10 +62,11 @@ class RatioReporter : public benchmark::ConsoleReporter {
 
 }  // namespace
 
-BENCHMARK_CAPTURE(rawMjStep, maze2d-large, "maze2d-large")->Name("raw_mj_step/maze2d-large");
-BENCHMARK_CAPTURE(envStep, maze2d-large, "maze2d-large")->Name("env_step/maze2d-large");
-BENCHMARK_CAPTURE(rawMjStep, maze2d-xxlarge, "maze2d-xxlarge")->Name("raw_mj_step/maze2d-xxlarge");
-BENCHMARK_CAPTURE(envStep, maze2d-xxlarge, "maze2d-xxlarge")->Name("env_step/maze2d-xxlarge");
+BENCHMARK_CAPTURE(rawMjStep, maze2d - large, "maze2d-large")->Name("raw_mj_step/maze2d-large");
+BENCHMARK_CAPTURE(envStep, maze2d - large, "maze2d-large")->Name("env_step/maze2d-large");
+BENCHMARK_CAPTURE(rawMjStep, maze2d - xxlarge, "maze2d-xxlarge")
+    ->Name("raw_mj_step/maze2d-xxlarge");
+BENCHMARK_CAPTURE(envStep, maze2d - xxlarge, "maze2d-xxlarge")->Name("env_step/maze2d-xxlarge");
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);

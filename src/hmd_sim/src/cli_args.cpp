@@ -52,9 +52,8 @@ int64_t CliArgs::integer(const std::string& flag, int64_t fallback, int64_t min,
   errno = 0;
   const long long value = std::strtoll(it->second.c_str(), &end, 10);
   if (errno != 0 || end == it->second.c_str() || *end != '\0' || value < min || value > max) {
-    throw std::invalid_argument("flag --" + flag + ": '" + it->second +
-                                "' is not an integer in [" + std::to_string(min) + ", " +
-                                std::to_string(max) + "]");
+    throw std::invalid_argument("flag --" + flag + ": '" + it->second + "' is not an integer in [" +
+                                std::to_string(min) + ", " + std::to_string(max) + "]");
   }
   return value;
 }

@@ -166,10 +166,9 @@ std::vector<TrajectoryRecord> collectBase(const CollectConfig& config,
       ++accepted_in_batch;
     }
     if (first > 16 * kBatch && out.empty()) {
-      throw std::runtime_error("collect: no base trajectory of " +
-                               std::to_string(config.base_min_length) + "-" +
-                               std::to_string(config.base_max_length) +
-                               " steps found in scene " + config.scene);
+      throw std::runtime_error(
+          "collect: no base trajectory of " + std::to_string(config.base_min_length) + "-" +
+          std::to_string(config.base_max_length) + " steps found in scene " + config.scene);
     }
     if (progress) progress(collected);
   }
@@ -264,12 +263,14 @@ std::vector<TrajectoryRecord> collectStandard(const CollectConfig& config,
 CollectKind parseCollectKind(const std::string& text) {
   if (text == "base") return CollectKind::kBase;
   if (text == "standard") return CollectKind::kStandard;
-  throw std::invalid_argument("kind: '" + text + "' is not a collection kind, expected base or standard");
+  throw std::invalid_argument("kind: '" + text +
+                              "' is not a collection kind, expected base or standard");
 }
 
 std::string toString(CollectKind kind) { return kind == CollectKind::kBase ? "base" : "standard"; }
 
-std::vector<TrajectoryRecord> collect(const CollectConfig& config, const CollectProgress& progress) {
+std::vector<TrajectoryRecord> collect(const CollectConfig& config,
+                                      const CollectProgress& progress) {
   if (config.transitions <= 0) {
     throw std::invalid_argument("transitions: expected a positive count, got " +
                                 std::to_string(config.transitions));

@@ -95,9 +95,8 @@ std::vector<TrajectoryRecord> readDatasetBag(const std::string& path) {
     for (const rosbag::MessageInstance& instance : view) {
       const auto msg = instance.instantiate<hmd_msgs::Trajectory>();
       if (!msg) {
-        throw DatasetError(path + ": message " + std::to_string(index) + " on " +
-                           kTrajectoryTopic + " is a " + instance.getDataType() +
-                           ", expected hmd_msgs/Trajectory");
+        throw DatasetError(path + ": message " + std::to_string(index) + " on " + kTrajectoryTopic +
+                           " is a " + instance.getDataType() + ", expected hmd_msgs/Trajectory");
       }
       TrajectoryRecord record = fromMessage(*msg);
       validateRecord(record, path + ": trajectory " + std::to_string(index));

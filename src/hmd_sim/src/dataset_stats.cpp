@@ -82,7 +82,8 @@ std::string formatDatasetStats(const DatasetStats& stats) {
                   std::string(static_cast<size_t>(40 * count / peak), '#').c_str());
     out << line;
   }
-  std::snprintf(line, sizeof(line), "start-goal coverage: %.2f%% (%lld of %lld ordered cell pairs)\n",
+  std::snprintf(line, sizeof(line),
+                "start-goal coverage: %.2f%% (%lld of %lld ordered cell pairs)\n",
                 100.0 * stats.coverage, static_cast<long long>(stats.covered_pairs),
                 static_cast<long long>(stats.total_pairs));
   out << line;

@@ -1,8 +1,8 @@
 #include "hmd_sim/maze2d_env.h"
 
 #include <algorithm>
-#include <random>
 #include <cstdio>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 

@@ -32,10 +32,11 @@ void ProgressLine::draw(int64_t done, bool final) {
   const double rate = elapsed > 0 ? static_cast<double>(done) / elapsed : 0.0;
   const double eta = rate > 0 ? static_cast<double>(total_ - done) / rate : 0.0;
   char line[256];
-  std::snprintf(line, sizeof(line), "\r%s: %lld/%lld %s (%5.1f%%) %.0f %s/s, %s %.1f s", label_.c_str(),
-                static_cast<long long>(done), static_cast<long long>(total_), unit_.c_str(),
-                total_ > 0 ? 100.0 * static_cast<double>(done) / static_cast<double>(total_) : 100.0,
-                rate, unit_.c_str(), final ? "elapsed" : "ETA", final ? elapsed : eta);
+  std::snprintf(
+      line, sizeof(line), "\r%s: %lld/%lld %s (%5.1f%%) %.0f %s/s, %s %.1f s", label_.c_str(),
+      static_cast<long long>(done), static_cast<long long>(total_), unit_.c_str(),
+      total_ > 0 ? 100.0 * static_cast<double>(done) / static_cast<double>(total_) : 100.0, rate,
+      unit_.c_str(), final ? "elapsed" : "ETA", final ? elapsed : eta);
   out_ << line << (final ? "\n" : "") << std::flush;
 }
 

@@ -60,7 +60,8 @@ SceneSpec loadSceneSpec(const std::string& name, const std::string& dir) {
                                 "'");
   }
   try {
-    spec.layout = MazeLayout::fromRows(requireField<std::vector<std::string>>(root, "layout", file));
+    spec.layout =
+        MazeLayout::fromRows(requireField<std::vector<std::string>>(root, "layout", file));
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(file + ": field 'layout': " + e.what());
   }

@@ -12,7 +12,8 @@ bool WaypointController::setTarget(const Eigen::Vector2d& position, const Eigen:
   const std::vector<Cell> path =
       layout_.shortestPath(cellAt(position.x(), position.y()), cellAt(target.x(), target.y()));
   if (path.empty()) return false;
-  std::uniform_real_distribution<double> jitter(-options_.waypoint_jitter, options_.waypoint_jitter);
+  std::uniform_real_distribution<double> jitter(-options_.waypoint_jitter,
+                                                options_.waypoint_jitter);
   waypoints_.clear();
   // The first cell is where the agent already is and the last is replaced by the exact target.
   for (size_t i = 1; i + 1 < path.size(); ++i) {

@@ -51,8 +51,8 @@ TEST(Collector, BaseTrajectoriesObeyTheExtendableRules) {
     const float* last = r.observationAt(r.length() - 1);
     const auto start_cell = hmd_sim::cellAt(first[0], first[1]);
     const auto goal_cell = hmd_sim::cellAt(r.goal[0], r.goal[1]);
-    const int cells = layout.distancesFrom(start_cell)[static_cast<size_t>(
-        layout.freeIndex(goal_cell))];
+    const int cells =
+        layout.distancesFrom(start_cell)[static_cast<size_t>(layout.freeIndex(goal_cell))];
     EXPECT_GE(cells, 1);
     EXPECT_LE(cells, 5);
     EXPECT_LT(std::hypot(last[0] - r.goal[0], last[1] - r.goal[1]), 0.1);  // ends on arrival

@@ -79,8 +79,8 @@ TEST(Maze2dEnv, WallsAreNeverPenetrated) {
       // Hold each random action for a while so the agent hits walls at full speed.
       for (int k = 0; k < 10 && t < 100000; ++k, ++t) {
         const auto result = env.step(vec({ax, ay}));
-        min_clearance = std::min(
-            min_clearance, env.layout().clearance(result.observation.head<2>()));
+        min_clearance =
+            std::min(min_clearance, env.layout().clearance(result.observation.head<2>()));
       }
     }
     // D4RL's soft contacts let the sphere sink up to ~5 cm into a wall at full speed; its centre

@@ -35,9 +35,10 @@ int main(int argc, char** argv) {
         plot.drawTrajectory(records[order[i]], MazePlot::palette(static_cast<int>(i)));
       }
       char title[200];
-      std::snprintf(title, sizeof(title), "%s: %lld trajectories, mean length %.0f, coverage %.1f%%",
-                    spec.name.c_str(), static_cast<long long>(stats.trajectories),
-                    stats.mean_length, 100.0 * stats.coverage);
+      std::snprintf(title, sizeof(title),
+                    "%s: %lld trajectories, mean length %.0f, coverage %.1f%%", spec.name.c_str(),
+                    static_cast<long long>(stats.trajectories), stats.mean_length,
+                    100.0 * stats.coverage);
       plot.drawTitle(title);
       plot.save(args.text("png", ""));
       std::cout << "wrote " << args.text("png", "") << "\n";

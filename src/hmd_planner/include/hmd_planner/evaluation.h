@@ -27,8 +27,8 @@ struct EvalConfig {
 
 struct EpisodeResult {
   uint64_t seed = 0;
-  PlanResult plan;                 //!< the plan the episode followed
-  Eigen::MatrixXd executed;        //!< visited states, one row per step (start included)
+  PlanResult plan;           //!< the plan the episode followed
+  Eigen::MatrixXd executed;  //!< visited states, one row per step (start included)
   Eigen::Vector2d goal = Eigen::Vector2d::Zero();
   double episode_return = 0.0;
   double score = 0.0;  //!< normalised x100

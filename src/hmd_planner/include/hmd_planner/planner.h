@@ -29,9 +29,9 @@ struct PlanRequest {
   Eigen::VectorXd goal;   //!< goal position (x, y) or a full observation
   int level = -1;         //!< start level; -1: Adaptive Plan Pondering (or the top level)
   uint64_t seed = 0;
-  std::string sampler;    //!< empty: the planner's default
-  int steps = 0;          //!< 0: the planner's default
-  int candidates = 0;     //!< 0: the planner's default; > 1 keeps the most feasible
+  std::string sampler;              //!< empty: the planner's default
+  int steps = 0;                    //!< 0: the planner's default
+  int candidates = 0;               //!< 0: the planner's default; > 1 keeps the most feasible
   bool first_segment_only = false;  //!< replanning: refine only the first window of each level
 };
 
@@ -51,15 +51,25 @@ struct PlanResult {
   double seconds = 0.0;
 };
 
+//! A request after validation, with the planner's defaults filled in.
+struct ValidatedRequest {
+  PlanRequest request;
+  Eigen::VectorXd goal;  //!< full observation (velocity 0 when only a position was given)
+  SamplerSettings settings;
+  int candidates = 1;
+};
+
 //! Diffuser, HD and HM-Diffuser behind one interface.
 class Planner {
  public:
   virtual ~Planner() = default;
   virtual std::string kind() const = 0;
   virtual int levels() const = 0;
-  //! Throws std::invalid_argument naming the field for a bad request (wrong dims, NaN, start or
-  //! goal in a wall or off the map, level out of range, unknown sampler).
-  virtual PlanResult plan(const PlanRequest& request) = 0;
+  //! Validates, then samples without gradients from a generator seeded by the request, and
+  //! fills feasibility and timing. Throws std::invalid_argument naming the field for a bad
+  //! request (wrong dims, NaN, start or goal in a wall or off the map, level out of range,
+  //! unknown sampler).
+  PlanResult plan(const PlanRequest& request);
   const hmd_sim::SceneSpec& scene() const { return scene_; }
   int obsDim() const { return obs_dim_; }
   int actionDim() const { return action_dim_; }
@@ -68,10 +78,9 @@ class Planner {
   Planner(hmd_sim::SceneSpec scene, int obs_dim, int action_dim, SamplerSettings defaults,
           int candidates);
 
-  //! Checks the request, fills the defaults; returns the goal as a full observation
-  //! (velocity 0 when only a position was given).
-  Eigen::VectorXd validate(const PlanRequest& request, SamplerSettings* settings,
-                           int* candidates) const;
+  //! Levels, dense states, actions and start level of the best of `candidates` samples.
+  virtual PlanResult sample(const ValidatedRequest& request, at::Generator& generator) = 0;
+  ValidatedRequest validate(const PlanRequest& request) const;
   //! Share of consecutive dense states whose segment stays clear of walls.
   double feasibility(const Eigen::MatrixXd& dense) const;
   //! Index of the best candidate: most feasible, then shortest.

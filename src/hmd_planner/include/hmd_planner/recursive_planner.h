@@ -37,13 +37,13 @@ class RecursivePlanner : public Planner {
 
   std::string kind() const override { return "hmd"; }
   int levels() const override { return layout_.levels(); }
-  PlanResult plan(const PlanRequest& request) override;
 
   const LevelLayout& layout() const { return layout_; }
   //! The level APP picks for a start and goal position (the top level without a predictor).
   int ponder(const Eigen::Vector2d& start, const Eigen::Vector2d& goal);
 
  private:
+  PlanResult sample(const ValidatedRequest& request, at::Generator& generator) override;
   //! Refines parent states [C, Np, D] (normalised) at `level`; first_only keeps one window.
   torch::Tensor refine(const torch::Tensor& parent, int level, bool first_only,
                        const SamplerSettings& settings, at::Generator& generator);
@@ -64,9 +64,9 @@ class HierarchicalPlanner : public Planner {
 
   std::string kind() const override { return "hd"; }
   int levels() const override { return 2; }
-  PlanResult plan(const PlanRequest& request) override;
 
  private:
+  PlanResult sample(const ValidatedRequest& request, at::Generator& generator) override;
   DiffusionModel high_;
   DiffusionModel low_;
   std::optional<HeadModel> inverse_dynamics_;
@@ -83,9 +83,9 @@ class FlatPlanner : public Planner {
 
   std::string kind() const override { return "diffuser"; }
   int levels() const override { return 1; }
-  PlanResult plan(const PlanRequest& request) override;
 
  private:
+  PlanResult sample(const ValidatedRequest& request, at::Generator& generator) override;
   DiffusionModel model_;
 };
 

@@ -9,8 +9,8 @@ namespace hmd_planner {
 
 //! Shape of Diffuser's temporal U-Net (reference/diffusion-planners.md section 1).
 struct UNetConfig {
-  int transition_dim = 6;              //!< channels of one time step (actions first, then obs)
-  int base_dim = 32;                   //!< channels of the first level; also the time embedding
+  int transition_dim = 6;               //!< channels of one time step (actions first, then obs)
+  int base_dim = 32;                    //!< channels of the first level; also the time embedding
   std::vector<int> dim_mults{1, 4, 8};  //!< channel multiplier of each resolution level
   int kernel_size = 5;
   int num_levels = 0;  //!< > 0: HM-Diffuser level conditioning over this many plan levels

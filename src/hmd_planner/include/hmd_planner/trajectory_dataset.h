@@ -54,9 +54,9 @@ class TrajectoryDataset {
 
 //! What a window holds.
 struct WindowSpec {
-  int horizon = 32;              //!< states per window
-  int stride = 1;                //!< environment steps between consecutive window states
-  bool include_actions = true;   //!< [actions, obs] columns, or observations only
+  int horizon = 32;             //!< states per window
+  int stride = 1;               //!< environment steps between consecutive window states
+  bool include_actions = true;  //!< [actions, obs] columns, or observations only
   int64_t span() const { return static_cast<int64_t>(horizon - 1) * stride + 1; }
   int channels(int action_dim, int obs_dim) const {
     return include_actions ? action_dim + obs_dim : obs_dim;
@@ -83,6 +83,8 @@ class WindowSampler {
 
  private:
   void pick(int64_t* trajectory, int* start);
+  //! `width` columns from `first_column` of every row of `batch` random windows.
+  torch::Tensor gather(int64_t batch, int first_column, int width);
 
   const TrajectoryDataset& dataset_;
   WindowSpec spec_;

@@ -1,6 +1,5 @@
 #pragma once
 
-
 #include "hmd_sim/env.h"
 #include "hmd_sim/mujoco_model.h"
 

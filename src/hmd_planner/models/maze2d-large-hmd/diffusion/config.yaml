@@ -61,8 +61,8 @@ trainer:
 provenance:
   datasets:
     - data/maze2d-large-standard.bag
-  steps: 8000
+  steps: 20000
   seed: 0
-  git_commit: 9174939
-  train_seconds: 2142.8384940859996
-  written: 2026-12-14T21:37:22Z
+  git_commit: 3af5f7f
+  train_seconds: 4789.9056915080009
+  written: 2026-12-14T22:29:13Z
