@@ -61,8 +61,8 @@ trainer:
 provenance:
   datasets:
     - data/maze2d-large-standard.bag
-  steps: 20000
+  steps: 34000
   seed: 0
-  git_commit: 3af5f7f
-  train_seconds: 4789.9056915080009
-  written: 2026-12-14T22:29:13Z
+  git_commit: b604825
+  train_seconds: 5862.1249724460031
+  written: 2026-12-14T23:01:24Z
