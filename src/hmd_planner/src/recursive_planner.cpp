@@ -119,8 +119,7 @@ torch::Tensor RecursivePlanner::refine(const torch::Tensor& parent, int level, b
   return torch::cat(pieces, 1);
 }
 
-PlanResult RecursivePlanner::sample(const ValidatedRequest& validated,
-                                 at::Generator& generator) {
+PlanResult RecursivePlanner::sample(const ValidatedRequest& validated, at::Generator& generator) {
   const PlanRequest& request = validated.request;
   const Eigen::VectorXd& goal = validated.goal;
   const SamplerSettings& settings = validated.settings;
@@ -178,7 +177,7 @@ HierarchicalPlanner::HierarchicalPlanner(hmd_sim::SceneSpec scene, DiffusionMode
 }
 
 PlanResult HierarchicalPlanner::sample(const ValidatedRequest& validated,
-                                 at::Generator& generator) {
+                                       at::Generator& generator) {
   const PlanRequest& request = validated.request;
   const Eigen::VectorXd& goal = validated.goal;
   const SamplerSettings& settings = validated.settings;
@@ -232,8 +231,7 @@ FlatPlanner::FlatPlanner(hmd_sim::SceneSpec scene, DiffusionModel model, Sampler
   }
 }
 
-PlanResult FlatPlanner::sample(const ValidatedRequest& validated,
-                                 at::Generator& generator) {
+PlanResult FlatPlanner::sample(const ValidatedRequest& validated, at::Generator& generator) {
   const PlanRequest& request = validated.request;
   const Eigen::VectorXd& goal = validated.goal;
   const SamplerSettings& settings = validated.settings;
