@@ -101,18 +101,6 @@ TrajectoryRecord emptyRecord(const CollectConfig& config, TrajectorySource sourc
   return record;
 }
 
-// Sparse rewards of each recorded state against the trajectory's goal.
-void finishRecord(TrajectoryRecord& record, const Eigen::Vector2d& goal) {
-  record.goal = {static_cast<float>(goal.x()), static_cast<float>(goal.y())};
-  const int length = static_cast<int>(record.observations.size()) / record.obs_dim;
-  record.rewards.resize(static_cast<size_t>(length));
-  for (int t = 0; t < length; ++t) {
-    const float* s = record.observationAt(t);
-    const double dist = std::hypot(s[0] - goal.x(), s[1] - goal.y());
-    record.rewards[static_cast<size_t>(t)] = dist <= Maze2dPhysics::kGoalRadius ? 1.0F : 0.0F;
-  }
-}
-
 // One attempt of a base trajectory; empty if the expert's arrival time falls outside the window.
 std::optional<TrajectoryRecord> baseAttempt(Maze2dEnv& env, const CollectConfig& config,
                                             uint64_t attempt) {
@@ -134,7 +122,7 @@ std::optional<TrajectoryRecord> baseAttempt(Maze2dEnv& env, const CollectConfig&
   for (int t = 0; t < config.base_max_length; ++t) {
     if (rollout.record(record)) {
       if (t + 1 < config.base_min_length) return std::nullopt;
-      finishRecord(record, rollout.goal());
+      setSparseGoalRewards(record, rollout.goal());
       return record;
     }
   }
@@ -203,7 +191,7 @@ std::vector<TrajectoryRecord> standardStream(const CollectConfig& config, int st
     ++since_goal;
     const bool last = recorded >= budget;
     if (arrived || last) {
-      finishRecord(current, rollout.goal());
+      setSparseGoalRewards(current, rollout.goal());
       out.push_back(std::move(current));
       current = emptyRecord(config, TrajectorySource::kStandard);
       if (!last) newGoal();

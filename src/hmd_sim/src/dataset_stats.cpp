@@ -7,6 +7,32 @@
 
 namespace hmd_sim {
 
+std::vector<bool> coveredCellPairs(const std::vector<TrajectoryRecord>& records,
+                                   const MazeLayout& layout) {
+  const size_t cells = layout.freeCells().size();
+  // Each trajectory marks (a, b) for every cell a it visits and every cell b first entered after.
+  std::vector<bool> covered(cells * cells, false);
+  std::vector<int> order;
+  std::vector<bool> seen(cells);
+  for (const auto& record : records) {
+    order.clear();
+    std::fill(seen.begin(), seen.end(), false);
+    for (int t = 0; t < record.length(); ++t) {
+      const float* s = record.observationAt(t);
+      const int index = layout.freeIndex(cellAt(s[0], s[1]));
+      if (index < 0 || seen[static_cast<size_t>(index)]) continue;
+      seen[static_cast<size_t>(index)] = true;
+      order.push_back(index);
+    }
+    for (size_t i = 0; i < order.size(); ++i) {
+      for (size_t j = i + 1; j < order.size(); ++j) {
+        covered[static_cast<size_t>(order[i]) * cells + static_cast<size_t>(order[j])] = true;
+      }
+    }
+  }
+  return covered;
+}
+
 DatasetStats computeDatasetStats(const std::vector<TrajectoryRecord>& records,
                                  const MazeLayout& layout, int bin_width) {
   DatasetStats stats;
@@ -34,26 +60,7 @@ DatasetStats computeDatasetStats(const std::vector<TrajectoryRecord>& records,
     ++hist.counts[static_cast<size_t>((record.length() - hist.first_bin) / bin_width)];
   }
 
-  // Each trajectory marks (a, b) for every cell a it visits and every cell b first entered after.
-  std::vector<bool> covered(cells * cells, false);
-  std::vector<int> order;
-  std::vector<bool> seen(cells);
-  for (const auto& record : records) {
-    order.clear();
-    std::fill(seen.begin(), seen.end(), false);
-    for (int t = 0; t < record.length(); ++t) {
-      const float* s = record.observationAt(t);
-      const int index = layout.freeIndex(cellAt(s[0], s[1]));
-      if (index < 0 || seen[static_cast<size_t>(index)]) continue;
-      seen[static_cast<size_t>(index)] = true;
-      order.push_back(index);
-    }
-    for (size_t i = 0; i < order.size(); ++i) {
-      for (size_t j = i + 1; j < order.size(); ++j) {
-        covered[static_cast<size_t>(order[i]) * cells + static_cast<size_t>(order[j])] = true;
-      }
-    }
-  }
+  const std::vector<bool> covered = coveredCellPairs(records, layout);
   stats.covered_pairs = std::count(covered.begin(), covered.end(), true);
   stats.coverage = stats.total_pairs > 0 ? static_cast<double>(stats.covered_pairs) /
                                                static_cast<double>(stats.total_pairs)

@@ -1,6 +1,7 @@
 #include "hmd_sim/maze2d_env.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <random>
 #include <sstream>
@@ -114,6 +115,23 @@ Bounds Maze2dEnv::observationBounds() const {
 
 Bounds Maze2dEnv::actionBounds() const {
   return {Eigen::Vector2d(-1.0, -1.0), Eigen::Vector2d(1.0, 1.0)};
+}
+
+bool fitsAt(const MazeLayout& layout, const Eigen::Vector2d& xy) {
+  const Cell cell = cellAt(xy.x(), xy.y());
+  return layout.contains(cell) && layout.isFree(cell) &&
+         layout.clearance(xy) >= Maze2dPhysics::kRadius - Maze2dPhysics::kMaxContactPenetration;
+}
+
+void setSparseGoalRewards(TrajectoryRecord& record, const Eigen::Vector2d& goal) {
+  record.goal = {static_cast<float>(goal.x()), static_cast<float>(goal.y())};
+  const int length = static_cast<int>(record.observations.size()) / record.obs_dim;
+  record.rewards.resize(static_cast<size_t>(length));
+  for (int t = 0; t < length; ++t) {
+    const float* s = record.observationAt(t);
+    const double dist = std::hypot(s[0] - goal.x(), s[1] - goal.y());
+    record.rewards[static_cast<size_t>(t)] = dist <= Maze2dPhysics::kGoalRadius ? 1.0F : 0.0F;
+  }
 }
 
 void requireFreePosition(const MazeLayout& layout, const Eigen::Vector2d& xy,

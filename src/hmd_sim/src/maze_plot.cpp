@@ -8,7 +8,7 @@
 namespace hmd_sim {
 
 MazePlot::MazePlot(const MazeLayout& layout, int pixels_per_cell)
-    : ppc_(pixels_per_cell), margin_top_(36) {
+    : goal_(layout.goalCell()), ppc_(pixels_per_cell), margin_top_(36) {
   image_ = cv::Mat(layout.rows() * ppc_ + margin_top_, layout.cols() * ppc_, CV_8UC3,
                    cv::Scalar(255, 255, 255));
   for (int r = 0; r < layout.rows(); ++r) {
@@ -18,8 +18,19 @@ MazePlot::MazePlot(const MazeLayout& layout, int pixels_per_cell)
                     cv::Scalar(70, 60, 60), cv::FILLED);
     }
   }
-  const cv::Point2d goal(layout.goalCell().row, layout.goalCell().col);
-  cv::circle(image_, toPixel(goal), ppc_ / 2, cv::Scalar(80, 200, 80), 2, cv::LINE_AA);
+  drawGoal();
+}
+
+void MazePlot::drawGoal() {
+  cv::circle(image_, toPixel({static_cast<double>(goal_.row), static_cast<double>(goal_.col)}),
+             ppc_ / 2, cv::Scalar(80, 200, 80), 2, cv::LINE_AA);
+}
+
+void MazePlot::fillCell(const Cell& cell, const cv::Scalar& colour) {
+  cv::rectangle(image_, cv::Rect(cell.col * ppc_ + 1, margin_top_ + cell.row * ppc_ + 1, ppc_ - 2,
+                                 ppc_ - 2),
+                colour, cv::FILLED);
+  drawGoal();
 }
 
 cv::Point MazePlot::toPixel(const cv::Point2d& xy) const {

@@ -29,6 +29,11 @@ struct DatasetStats {
   int64_t total_pairs = 0;
 };
 
+//! covered[a * n + b] for free-cell indices a, b (n = layout.freeCells().size()): some trajectory
+//! visits cell a and later enters cell b for the first time.
+std::vector<bool> coveredCellPairs(const std::vector<TrajectoryRecord>& records,
+                                   const MazeLayout& layout);
+
 //! bin_width <= 0 picks a multiple of 10 that keeps the histogram within 20 bins.
 DatasetStats computeDatasetStats(const std::vector<TrajectoryRecord>& records,
                                  const MazeLayout& layout, int bin_width = 0);

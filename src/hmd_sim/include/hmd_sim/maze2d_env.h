@@ -2,6 +2,7 @@
 
 #include "hmd_sim/env.h"
 #include "hmd_sim/mujoco_model.h"
+#include "hmd_sim/trajectory_record.h"
 
 namespace hmd_sim {
 
@@ -19,11 +20,15 @@ struct Maze2dPhysics {
   static constexpr double kMaxContactPenetration = 0.06;
 };
 
-//! Throws std::invalid_argument naming `field` and the cell unless the agent fits at xy: the
-//! cell must be on the map and free, and the sphere may overlap a wall no deeper than contacts do.
+//! Whether the agent fits at xy: the cell is on the map and free, and the sphere overlaps a wall
+//! no deeper than the soft contacts let it.
+bool fitsAt(const MazeLayout& layout, const Eigen::Vector2d& xy);
+//! Throws std::invalid_argument naming `field` and the cell unless fitsAt(layout, xy).
 void requireFreePosition(const MazeLayout& layout, const Eigen::Vector2d& xy,
                          const std::string& field);
 
+//! Maze2D's sparse reward for every state of a record against `goal`: 1 within kGoalRadius.
+void setSparseGoalRewards(TrajectoryRecord& record, const Eigen::Vector2d& goal);
 //! Builds the MJCF of a maze: D4RL's point mass and one box per maximal rectangle of wall cells.
 std::string buildMaze2dMjcf(const SceneSpec& spec);
 

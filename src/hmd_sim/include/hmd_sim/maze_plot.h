@@ -18,6 +18,8 @@ class MazePlot {
   //! A polyline through (x, y) points.
   void drawPath(const std::vector<cv::Point2d>& xy, const cv::Scalar& colour, int thickness = 2);
   void drawTrajectory(const TrajectoryRecord& record, const cv::Scalar& colour, int thickness = 2);
+  //! Fills a free cell (shading maps); the goal ring is redrawn on top.
+  void fillCell(const Cell& cell, const cv::Scalar& colour);
   void drawMarker(const cv::Point2d& xy, const cv::Scalar& colour, int radius_px = 6);
   void drawTitle(const std::string& text);
 
@@ -31,6 +33,9 @@ class MazePlot {
  private:
   cv::Point toPixel(const cv::Point2d& xy) const;
 
+  void drawGoal();
+
+  Cell goal_;
   int ppc_;
   int margin_top_;
   cv::Mat image_;

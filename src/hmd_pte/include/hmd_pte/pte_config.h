@@ -1,0 +1,65 @@
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <string>
+
+namespace hmd_pte {
+
+//! Where a round draws its sources S and targets T from (D0 = base set, D(r-1) = previous round).
+enum class Strategy {
+  kLinear,       //!< S = D(r-1), T = D0: lengths grow by about one base trajectory per round
+  kExponential,  //!< S = T = D(r-1): lengths about double every round
+};
+Strategy parseStrategy(const std::string& text);
+std::string toString(Strategy strategy);
+
+//! How one stitch is made. Positions are the first two observation dimensions (Maze2D's x, y).
+struct StitchConfig {
+  //! Reachability threshold: a target is a candidate when one of its first max_prefix + 1
+  //! positions lies within delta of a bridge position.
+  double delta = 0.5;
+  //! c: targets drawn from T per stitch before the reachability filter, as in the paper. The
+  //! index answers the filter exactly, so drawing c is simulated by its hit count; 0 considers
+  //! every target of T (the limit c -> infinity).
+  int candidates = 0;
+  //! The refined bridge pins the target's first k + 1 states at its tail, k <= max_prefix.
+  int max_prefix = 15;
+  //! The closest approach must lie at bridge index >= this, so a bridge travels before joining.
+  int min_bridge_index = 20;
+  //! Largest position change between consecutive states a bridge may have; 0 derives it from D0
+  //! (its largest step times step_margin).
+  double max_step = 0.0;
+  double step_margin = 1.25;
+  //! Jacobi passes of x_q <- (x_(q-1) + 2 x_q + x_(q+1)) / 4 over the bridge's free positions
+  //! before the check: they remove the sampler's step-to-step jitter and keep the route and the
+  //! pinned ends. Velocities are then rewritten as position differences over dt, so every bridge
+  //! state is consistent with the integrator (x_t = x_(t-1) + dt v_t). 0 keeps raw samples.
+  int smooth_iterations = 10;
+  std::string sampler = "ddim";  //!< ddim or ddpm
+  int steps = 20;                //!< DDIM steps
+  int batch = 256;               //!< stitches per batched denoising call
+};
+
+//! One PTE run: R rounds of one strategy, each with the same budget.
+struct PteConfig {
+  Strategy strategy = Strategy::kLinear;
+  int rounds = 5;
+  //! Budget per round: kept stitches, or (when transitions > 0) kept transitions.
+  int64_t stitches = 2000;
+  int64_t transitions = 0;
+  //! Stop a round with an error after this many attempts per budgeted stitch.
+  int max_attempts_per_stitch = 20;
+  uint64_t seed = 0;
+  int threads = 2;
+  StitchConfig stitch;
+
+  //! Throws std::invalid_argument naming the field and the expected value.
+  void validate() const;
+};
+
+//! The settings that must not change when a run resumes (everything but rounds and threads).
+void emitConfig(YAML::Emitter& out, const PteConfig& config);
+
+}  // namespace hmd_pte

@@ -1,0 +1,41 @@
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "hmd_pte/round_stats.h"
+#include "hmd_sim/maze_layout.h"
+#include "hmd_sim/trajectory_record.h"
+
+namespace hmd_pte {
+
+//! The maze with every free cell shaded by the share of other free cells some trajectory reaches
+//! from it (white 0% .. dark green 100%), plus a few of the longest trajectories.
+void plotCoverageMap(const hmd_sim::MazeLayout& layout,
+                     const std::vector<hmd_sim::TrajectoryRecord>& records,
+                     const std::string& title, const std::string& path);
+
+//! Length distributions of rounds 0..R as one line per round (share of trajectories per bin).
+void plotLengthHistograms(const std::vector<RoundStats>& rounds, const std::string& title,
+                          const std::string& path);
+
+//! A reference value from the paper at some round, drawn as a star.
+struct PaperPoint {
+  std::string label;
+  int round = 0;
+  double mean_length = 0.0;
+  double coverage = 0.0;  //!< 0..1
+};
+
+//! Mean length and coverage against round, one line per run (e.g. Linear and Exponential).
+void plotPteCurves(const std::vector<std::pair<std::string, std::vector<RoundStats>>>& runs,
+                   const std::vector<PaperPoint>& paper, const std::string& title,
+                   const std::string& path);
+
+//! For a run directory: coverage-round-NN.png for rounds 0..R (round 0 from `base_bag`) and
+//! lengths.png. Returns the paths written.
+std::vector<std::string> plotRun(const std::string& out_dir, const std::string& base_bag,
+                                 const hmd_sim::MazeLayout& layout, const std::string& label);
+
+}  // namespace hmd_pte

@@ -1,0 +1,128 @@
+#include "hmd_pte/round_stats.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+namespace hmd_pte {
+namespace {
+
+template <typename T>
+T field(const YAML::Node& node, const std::string& name, const std::string& path) {
+  if (!node[name]) throw std::runtime_error(path + ": missing field '" + name + "'");
+  try {
+    return node[name].as<T>();
+  } catch (const YAML::Exception&) {
+    throw std::runtime_error(path + ": field '" + name + "' has the wrong type");
+  }
+}
+
+}  // namespace
+
+void saveRoundStats(const RoundStats& stats, const std::string& path) {
+  const auto& d = stats.dataset;
+  const auto& c = stats.counts;
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  out << YAML::Key << "round" << YAML::Value << stats.round;
+  out << YAML::Key << "trajectories" << YAML::Value << d.trajectories;
+  out << YAML::Key << "transitions" << YAML::Value << d.transitions;
+  out << YAML::Key << "min_length" << YAML::Value << d.min_length;
+  out << YAML::Key << "mean_length" << YAML::Value << d.mean_length;
+  out << YAML::Key << "max_length" << YAML::Value << d.max_length;
+  out << YAML::Key << "coverage" << YAML::Value << d.coverage;
+  out << YAML::Key << "covered_pairs" << YAML::Value << d.covered_pairs;
+  out << YAML::Key << "total_pairs" << YAML::Value << d.total_pairs;
+  out << YAML::Key << "histogram" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "bin_width" << YAML::Value << d.histogram.bin_width;
+  out << YAML::Key << "first_bin" << YAML::Value << d.histogram.first_bin;
+  out << YAML::Key << "counts" << YAML::Value << YAML::Flow << d.histogram.counts;
+  out << YAML::EndMap;
+  out << YAML::Key << "stitches" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "attempted" << YAML::Value << c.attempted;
+  out << YAML::Key << "accepted" << YAML::Value << c.accepted;
+  out << YAML::Key << "no_target" << YAML::Value << c.no_target;
+  out << YAML::Key << "wall" << YAML::Value << c.wall;
+  out << YAML::Key << "step" << YAML::Value << c.step;
+  out << YAML::Key << "gap_sum" << YAML::Value << c.gap_sum;
+  out << YAML::Key << "mean_gap" << YAML::Value << stats.mean_gap();
+  out << YAML::Key << "denoise_seconds" << YAML::Value << c.denoise_seconds;
+  out << YAML::Key << "seconds" << YAML::Value << c.seconds;
+  out << YAML::EndMap;
+  out << YAML::EndMap;
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream file(tmp);
+    file << out.c_str() << "\n";
+    if (!file) throw std::runtime_error(path + ": cannot write round statistics");
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+RoundStats loadRoundStats(const std::string& path) {
+  YAML::Node node;
+  try {
+    node = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(path + ": cannot read round statistics (" + e.what() + ")");
+  }
+  RoundStats stats;
+  auto& d = stats.dataset;
+  stats.round = field<int>(node, "round", path);
+  d.trajectories = field<int64_t>(node, "trajectories", path);
+  d.transitions = field<int64_t>(node, "transitions", path);
+  d.min_length = field<int>(node, "min_length", path);
+  d.mean_length = field<double>(node, "mean_length", path);
+  d.max_length = field<int>(node, "max_length", path);
+  d.coverage = field<double>(node, "coverage", path);
+  d.covered_pairs = field<int64_t>(node, "covered_pairs", path);
+  d.total_pairs = field<int64_t>(node, "total_pairs", path);
+  const YAML::Node hist = node["histogram"];
+  if (!hist) throw std::runtime_error(path + ": missing field 'histogram'");
+  d.histogram.bin_width = field<int>(hist, "bin_width", path);
+  d.histogram.first_bin = field<int>(hist, "first_bin", path);
+  d.histogram.counts = field<std::vector<int64_t>>(hist, "counts", path);
+  const YAML::Node s = node["stitches"];
+  if (!s) throw std::runtime_error(path + ": missing field 'stitches'");
+  auto& c = stats.counts;
+  c.attempted = field<int64_t>(s, "attempted", path);
+  c.accepted = field<int64_t>(s, "accepted", path);
+  c.no_target = field<int64_t>(s, "no_target", path);
+  c.wall = field<int64_t>(s, "wall", path);
+  c.step = field<int64_t>(s, "step", path);
+  c.gap_sum = field<double>(s, "gap_sum", path);
+  c.denoise_seconds = field<double>(s, "denoise_seconds", path);
+  c.seconds = field<double>(s, "seconds", path);
+  return stats;
+}
+
+std::string formatRoundStats(const RoundStats& stats) {
+  const auto& d = stats.dataset;
+  const auto& c = stats.counts;
+  char line[320];
+  if (stats.round == 0) {
+    std::snprintf(line, sizeof(line),
+                  "round 0 (base): %lld trajectories, %lld transitions, mean length %.1f, max %d, "
+                  "coverage %.2f%%",
+                  static_cast<long long>(d.trajectories), static_cast<long long>(d.transitions),
+                  d.mean_length, d.max_length, 100.0 * d.coverage);
+  } else {
+    const double rate = c.seconds > 0.0 ? static_cast<double>(c.accepted) / c.seconds : 0.0;
+    std::snprintf(line, sizeof(line),
+                  "round %d: %lld trajectories, %lld transitions, mean length %.1f, max %d, "
+                  "coverage %.2f%%, mean gap %.3f, kept %lld of %lld (no target %lld, wall %lld, "
+                  "step %lld), %.1f stitches/s, denoising %.0f%% of %.1f s",
+                  stats.round, static_cast<long long>(d.trajectories),
+                  static_cast<long long>(d.transitions), d.mean_length, d.max_length,
+                  100.0 * d.coverage, stats.mean_gap(), static_cast<long long>(c.accepted),
+                  static_cast<long long>(c.attempted), static_cast<long long>(c.no_target),
+                  static_cast<long long>(c.wall), static_cast<long long>(c.step), rate,
+                  c.seconds > 0.0 ? 100.0 * c.denoise_seconds / c.seconds : 0.0, c.seconds);
+  }
+  return line;
+}
+
+}  // namespace hmd_pte

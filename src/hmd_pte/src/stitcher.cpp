@@ -1,0 +1,286 @@
+#include "hmd_pte/stitcher.h"
+
+#include <chrono>
+#include <stdexcept>
+
+#include "hmd_planner/model_files.h"
+#include "hmd_sim/maze2d_env.h"
+
+namespace hmd_pte {
+namespace {
+
+using hmd_planner::ModelError;
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+}  // namespace
+
+StitchModels loadStitchModels(const std::string& dir) {
+  StitchModels models;
+  models.stitcher = hmd_planner::loadDiffusionModel(dir + "/stitcher");
+  models.inverse_dynamics = hmd_planner::loadHeadModel(dir + "/inverse_dynamics", "inverse_dynamics");
+  const std::string where = dir + "/stitcher/config.yaml";
+  const auto& levels = models.stitcher.levels;
+  if (levels.size() != 1 || levels[0].level != 0) {
+    throw ModelError(where + ": field 'levels' must hold exactly one level 0 window (a flat "
+                     "Diffuser), found " + std::to_string(levels.size()));
+  }
+  const auto& window = levels[0].window;
+  if (window.stride != 1 || window.include_actions) {
+    throw ModelError(where + ": field 'levels[0].window' must have stride 1 and "
+                     "include_actions false: bridges are dense observation sequences");
+  }
+  models.horizon = window.horizon;
+  const auto& s = models.stitcher.header;
+  const auto& id = models.inverse_dynamics.header;
+  const std::string id_where = dir + "/inverse_dynamics/config.yaml";
+  if (id.scene != s.scene) {
+    throw ModelError(id_where + ": field 'scene' is '" + id.scene + "', the stitcher's is '" +
+                     s.scene + "'");
+  }
+  if (id.obs_dim != s.obs_dim || id.action_dim != s.action_dim) {
+    throw ModelError(id_where + ": fields 'obs_dim'/'action_dim' (" + std::to_string(id.obs_dim) +
+                     ", " + std::to_string(id.action_dim) + ") do not match the stitcher's (" +
+                     std::to_string(s.obs_dim) + ", " + std::to_string(s.action_dim) + ")");
+  }
+  return models;
+}
+
+StitchCounts& StitchCounts::operator+=(const StitchCounts& other) {
+  attempted += other.attempted;
+  accepted += other.accepted;
+  no_target += other.no_target;
+  wall += other.wall;
+  step += other.step;
+  gap_sum += other.gap_sum;
+  denoise_seconds += other.denoise_seconds;
+  seconds += other.seconds;
+  return *this;
+}
+
+Stitcher::Stitcher(StitchModels models, const hmd_sim::SceneSpec& scene, const StitchConfig& config,
+                   double max_step, double dt)
+    : models_(std::move(models)),
+      config_(config),
+      check_(scene.layout, max_step),
+      obs_dim_(models_.stitcher.header.obs_dim),
+      action_dim_(models_.stitcher.header.action_dim),
+      dt_(dt) {
+  if (!(dt > 0.0)) throw std::invalid_argument("stitcher: dt must be > 0");
+  if (models_.stitcher.header.scene != scene.name) {
+    throw std::invalid_argument("stitcher: the models are for scene '" +
+                                models_.stitcher.header.scene + "', the run is for '" +
+                                scene.name + "'");
+  }
+  if (config_.max_prefix + 3 > models_.horizon) {
+    throw std::invalid_argument("stitcher: max_prefix " + std::to_string(config_.max_prefix) +
+                                " leaves no free bridge state in a " +
+                                std::to_string(models_.horizon) +
+                                "-state window: expected max_prefix <= horizon - 3");
+  }
+  if (config_.min_bridge_index >= models_.horizon) {
+    throw std::invalid_argument("stitcher: min_bridge_index " +
+                                std::to_string(config_.min_bridge_index) +
+                                " must be below the bridge horizon " +
+                                std::to_string(models_.horizon));
+  }
+  sampler_.sampler = config_.sampler;
+  sampler_.steps = config_.steps;
+}
+
+torch::Tensor Stitcher::normalizeObs(const float* obs, int rows) const {
+  const torch::Tensor raw =
+      torch::from_blob(const_cast<float*>(obs), {rows, obs_dim_}, torch::kFloat32).clone();
+  return models_.stitcher.header.normalizer.normalizeColumns(raw, action_dim_);
+}
+
+void Stitcher::smoothPath(std::vector<float>& path) const {
+  const int rows = static_cast<int>(path.size()) / obs_dim_;
+  std::vector<float> next = path;
+  for (int pass = 0; pass < config_.smooth_iterations; ++pass) {
+    for (int q = 1; q + 1 < rows; ++q) {
+      for (int d = 0; d < 2; ++d) {
+        next[q * obs_dim_ + d] = 0.25F * (path[(q - 1) * obs_dim_ + d] +
+                                          2.0F * path[q * obs_dim_ + d] +
+                                          path[(q + 1) * obs_dim_ + d]);
+      }
+    }
+    path.swap(next);
+    next = path;
+  }
+  if (obs_dim_ < 4) return;
+  for (int q = 1; q + 1 < rows; ++q) {
+    for (int d = 0; d < 2; ++d) {
+      path[q * obs_dim_ + 2 + d] =
+          static_cast<float>((path[q * obs_dim_ + d] - path[(q - 1) * obs_dim_ + d]) / dt_);
+    }
+  }
+}
+
+torch::Tensor Stitcher::sampleBridges(const hmd_planner::Inpainting& condition,
+                                      at::Generator& generator, StitchCounts& counts) {
+  const auto start = Clock::now();
+  torch::NoGradGuard no_grad;
+  const torch::Tensor x =
+      hmd_planner::sampleWith(*models_.stitcher.diffusion, condition, {}, sampler_, generator);
+  const torch::Tensor bridges =
+      models_.stitcher.header.normalizer.unnormalizeColumns(x, action_dim_).contiguous();
+  counts.denoise_seconds += secondsSince(start);
+  return bridges;
+}
+
+int Stitcher::chooseHit(const std::vector<TargetHit>& hits, int64_t targets,
+                        std::mt19937_64& rng) const {
+  if (hits.empty()) return -1;
+  if (config_.candidates > 0) {
+    std::binomial_distribution<int64_t> reachable_draws(
+        config_.candidates, static_cast<double>(hits.size()) / static_cast<double>(targets));
+    if (reachable_draws(rng) == 0) return -1;
+  }
+  return static_cast<int>(std::uniform_int_distribution<size_t>(0, hits.size() - 1)(rng));
+}
+
+std::vector<hmd_sim::TrajectoryRecord> Stitcher::stitchBatch(
+    const std::vector<const hmd_sim::TrajectoryRecord*>& sources,
+    const std::vector<hmd_sim::TrajectoryRecord>& targets, const TargetIndex& index,
+    std::mt19937_64& rng, at::Generator& generator, StitchCounts& counts) {
+  const auto start = Clock::now();
+  const int horizon = models_.horizon;
+  const auto batch = static_cast<int64_t>(sources.size());
+  std::vector<hmd_sim::TrajectoryRecord> stitched;
+  if (batch == 0) return stitched;
+  for (const auto* source : sources) {
+    if (source->obs_dim != obs_dim_ || source->action_dim != action_dim_) {
+      throw std::invalid_argument("stitcher: source " + std::to_string(source->id) + " has dims (" +
+                                  std::to_string(source->obs_dim) + ", " +
+                                  std::to_string(source->action_dim) + "), the models (" +
+                                  std::to_string(obs_dim_) + ", " + std::to_string(action_dim_) +
+                                  ")");
+    }
+  }
+  counts.attempted += batch;
+
+  hmd_planner::Inpainting from_source(batch, horizon, obs_dim_);
+  for (int64_t b = 0; b < batch; ++b) {
+    const auto* s = sources[static_cast<size_t>(b)];
+    from_source.setSample(b, 0, 0, normalizeObs(s->observationAt(s->length() - 1), 1)[0]);
+  }
+  const torch::Tensor bridges = sampleBridges(from_source, generator, counts);
+
+  struct Choice {
+    int64_t source;
+    TargetHit hit;
+  };
+  std::vector<Choice> chosen;
+  for (int64_t b = 0; b < batch; ++b) {
+    const float* bridge = bridges[b].data_ptr<float>();
+    const auto hits = index.reachable(bridge, horizon, obs_dim_, config_.min_bridge_index);
+    const int pick = chooseHit(hits, index.targets(), rng);
+    if (pick < 0) {
+      ++counts.no_target;
+      continue;
+    }
+    chosen.push_back({b, hits[static_cast<size_t>(pick)]});
+  }
+  if (chosen.empty()) {
+    counts.seconds += secondsSince(start);
+    return stitched;
+  }
+
+  const auto n = static_cast<int64_t>(chosen.size());
+  hmd_planner::Inpainting joined(n, horizon, obs_dim_);
+  for (int64_t i = 0; i < n; ++i) {
+    const auto& c = chosen[static_cast<size_t>(i)];
+    const auto* s = sources[static_cast<size_t>(c.source)];
+    const auto& t = targets[static_cast<size_t>(c.hit.target)];
+    joined.setSample(i, 0, 0, normalizeObs(s->observationAt(s->length() - 1), 1)[0]);
+    const torch::Tensor head = normalizeObs(t.observationAt(0), c.hit.k + 1);
+    for (int q = 0; q <= c.hit.k; ++q) joined.setSample(i, horizon - 1 - c.hit.k + q, 0, head[q]);
+  }
+  const torch::Tensor refined = sampleBridges(joined, generator, counts);
+
+  // Emitted per stitch: source, the refined bridge's free interior [1, horizon - 1 - k), target.
+  std::vector<std::vector<float>> paths;
+  std::vector<Choice> kept;
+  for (int64_t i = 0; i < n; ++i) {
+    const auto& c = chosen[static_cast<size_t>(i)];
+    const auto* s = sources[static_cast<size_t>(c.source)];
+    const auto& t = targets[static_cast<size_t>(c.hit.target)];
+    const int interior = horizon - 2 - c.hit.k;
+    std::vector<float> path;
+    path.reserve(static_cast<size_t>((interior + 2) * obs_dim_));
+    const float* last = s->observationAt(s->length() - 1);
+    path.insert(path.end(), last, last + obs_dim_);
+    const float* r = refined[i].data_ptr<float>();
+    path.insert(path.end(), r + obs_dim_, r + (interior + 1) * obs_dim_);
+    path.insert(path.end(), t.observationAt(0), t.observationAt(0) + obs_dim_);
+    if (config_.smooth_iterations > 0) smoothPath(path);
+    const BridgeVerdict verdict = check_.check(path.data(), obs_dim_, 0, interior + 2);
+    if (verdict == BridgeVerdict::kWall) {
+      ++counts.wall;
+    } else if (verdict == BridgeVerdict::kStep) {
+      ++counts.step;
+    } else {
+      paths.push_back(std::move(path));
+      kept.push_back(c);
+    }
+  }
+  if (kept.empty()) {
+    counts.seconds += secondsSince(start);
+    return stitched;
+  }
+
+  // One inverse-dynamics call labels every transition out of the source's last state and
+  // through each bridge, up to the target's first state.
+  std::vector<float> pairs;
+  for (const auto& path : paths) {
+    const int rows = static_cast<int>(path.size()) / obs_dim_;
+    for (int q = 0; q + 1 < rows; ++q) {
+      pairs.insert(pairs.end(), path.begin() + q * obs_dim_, path.begin() + (q + 2) * obs_dim_);
+    }
+  }
+  auto& id = models_.inverse_dynamics;
+  torch::Tensor actions;
+  {
+    torch::NoGradGuard no_grad;
+    const auto count = static_cast<int64_t>(pairs.size()) / (2 * obs_dim_);
+    const torch::Tensor states =
+        id.header.normalizer.normalizeColumns(
+            torch::from_blob(pairs.data(), {count * 2, obs_dim_}, torch::kFloat32), action_dim_)
+            .view({count, 2 * obs_dim_});
+    actions = id.header.normalizer.unnormalizeColumns(id.mlp->forward(states), 0).contiguous();
+  }
+
+  const float* action = actions.data_ptr<float>();
+  for (size_t i = 0; i < kept.size(); ++i) {
+    const auto* s = sources[static_cast<size_t>(kept[i].source)];
+    const auto& t = targets[static_cast<size_t>(kept[i].hit.target)];
+    const auto& path = paths[i];
+    const int bridge_actions = static_cast<int>(path.size()) / obs_dim_ - 1;
+    hmd_sim::TrajectoryRecord out;
+    out.scene = s->scene;
+    out.obs_dim = obs_dim_;
+    out.action_dim = action_dim_;
+    out.source = hmd_sim::TrajectorySource::kPte;
+    out.parent_ids = {s->id, t.id};
+    out.observations = s->observations;
+    out.observations.insert(out.observations.end(), path.begin() + obs_dim_,
+                            path.end() - obs_dim_);
+    out.observations.insert(out.observations.end(), t.observations.begin(), t.observations.end());
+    out.actions.assign(s->actions.begin(), s->actions.end() - action_dim_);
+    out.actions.insert(out.actions.end(), action, action + bridge_actions * action_dim_);
+    action += bridge_actions * action_dim_;
+    out.actions.insert(out.actions.end(), t.actions.begin(), t.actions.end());
+    hmd_sim::setSparseGoalRewards(out, Eigen::Vector2d(t.goal.at(0), t.goal.at(1)));
+    counts.gap_sum += kept[i].hit.distance;
+    stitched.push_back(std::move(out));
+  }
+  counts.accepted += static_cast<int64_t>(kept.size());
+  counts.seconds += secondsSince(start);
+  return stitched;
+}
+
+}  // namespace hmd_pte

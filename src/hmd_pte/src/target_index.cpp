@@ -1,0 +1,88 @@
+#include "hmd_pte/target_index.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <unordered_map>
+
+namespace hmd_pte {
+
+TargetIndex::TargetIndex(const std::vector<hmd_sim::TrajectoryRecord>& targets, int max_prefix,
+                         double delta)
+    : delta_(delta), targets_(static_cast<int64_t>(targets.size())) {
+  if (targets.empty()) throw std::invalid_argument("target index: the target set T is empty");
+  if (!(delta > 0.0)) throw std::invalid_argument("target index: delta must be > 0");
+  if (max_prefix < 0) throw std::invalid_argument("target index: max_prefix must be >= 0");
+  std::vector<Entry> raw;
+  float max_x = std::numeric_limits<float>::lowest();
+  float max_y = std::numeric_limits<float>::lowest();
+  min_x_ = min_y_ = std::numeric_limits<float>::max();
+  for (size_t i = 0; i < targets.size(); ++i) {
+    const auto& t = targets[i];
+    if (t.obs_dim < 2) {
+      throw std::invalid_argument("target index: trajectory " + std::to_string(t.id) +
+                                  " has obs_dim " + std::to_string(t.obs_dim) +
+                                  ", expected >= 2 (x, y first)");
+    }
+    const int head = std::min(max_prefix + 1, t.length());
+    for (int k = 0; k < head; ++k) {
+      const float* s = t.observationAt(k);
+      raw.push_back({s[0], s[1], static_cast<int32_t>(i), k});
+      min_x_ = std::min(min_x_, s[0]);
+      min_y_ = std::min(min_y_, s[1]);
+      max_x = std::max(max_x, s[0]);
+      max_y = std::max(max_y, s[1]);
+    }
+  }
+  if (raw.empty()) throw std::invalid_argument("target index: every target trajectory is empty");
+  cols_ = static_cast<int64_t>(std::floor((max_x - min_x_) / delta_)) + 1;
+  rows_ = static_cast<int64_t>(std::floor((max_y - min_y_) / delta_)) + 1;
+  std::vector<int64_t> key(raw.size());
+  cell_start_.assign(static_cast<size_t>(cols_ * rows_ + 1), 0);
+  for (size_t i = 0; i < raw.size(); ++i) {
+    const auto ix = static_cast<int64_t>(std::floor((raw[i].x - min_x_) / delta_));
+    const auto iy = static_cast<int64_t>(std::floor((raw[i].y - min_y_) / delta_));
+    key[i] = cellKey(ix, iy);
+    ++cell_start_[static_cast<size_t>(key[i] + 1)];
+  }
+  for (size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
+  entries_.resize(raw.size());
+  std::vector<int64_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+  for (size_t i = 0; i < raw.size(); ++i) {
+    entries_[static_cast<size_t>(fill[static_cast<size_t>(key[i])]++)] = raw[i];
+  }
+}
+
+std::vector<TargetHit> TargetIndex::reachable(const float* bridge, int horizon, int obs_dim,
+                                              int min_index) const {
+  std::unordered_map<int32_t, TargetHit> best;
+  const auto limit = static_cast<float>(delta_);
+  for (int j = std::max(0, min_index); j < horizon; ++j) {
+    const float x = bridge[static_cast<size_t>(j) * static_cast<size_t>(obs_dim)];
+    const float y = bridge[static_cast<size_t>(j) * static_cast<size_t>(obs_dim) + 1];
+    const auto cx = static_cast<int64_t>(std::floor((x - min_x_) / delta_));
+    const auto cy = static_cast<int64_t>(std::floor((y - min_y_) / delta_));
+    for (int64_t ix = std::max<int64_t>(0, cx - 1); ix <= std::min(cols_ - 1, cx + 1); ++ix) {
+      for (int64_t iy = std::max<int64_t>(0, cy - 1); iy <= std::min(rows_ - 1, cy + 1); ++iy) {
+        const int64_t c = cellKey(ix, iy);
+        for (int64_t e = cell_start_[static_cast<size_t>(c)];
+             e < cell_start_[static_cast<size_t>(c + 1)]; ++e) {
+          const Entry& entry = entries_[static_cast<size_t>(e)];
+          const float d = std::hypot(entry.x - x, entry.y - y);
+          if (d > limit) continue;
+          auto [it, inserted] = best.try_emplace(entry.target, TargetHit{entry.target, entry.k, j, d});
+          if (!inserted && d < it->second.distance) it->second = {entry.target, entry.k, j, d};
+        }
+      }
+    }
+  }
+  std::vector<TargetHit> hits;
+  hits.reserve(best.size());
+  for (const auto& [target, hit] : best) hits.push_back(hit);
+  std::sort(hits.begin(), hits.end(),
+            [](const TargetHit& a, const TargetHit& b) { return a.target < b.target; });
+  return hits;
+}
+
+}  // namespace hmd_pte
