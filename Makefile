@@ -10,7 +10,13 @@ N ?= 1000000
 SEED ?= 0
 OUT ?= $(ROOT)/data/$(SCENE)-$(KIND).bag
 
-.PHONY: deps build test demo train eval bench collect stats reference-scores docs clean
+STRATEGY ?= linear
+ROUNDS ?= 5
+BASE ?= $(ROOT)/data/$(SCENE)-base.bag
+PTE_MODELS ?= $(ROOT)/models/$(SCENE)-pte
+PTE_OUT = $(if $(filter command line,$(origin OUT)),$(OUT),$(ROOT)/data/$(SCENE)-pte-$(STRATEGY))
+
+.PHONY: deps build test demo train eval bench collect stats reference-scores docs clean pte reproduce
 
 deps:
 	@bash $(ROOT)/scripts/install-deps
@@ -53,6 +59,18 @@ reference-scores: build
 
 docs: build
 	@bash $(ROOT)/scripts/make-dataset-docs
+
+# Progressive Trajectory Extension: make pte SCENE=<scene> STRATEGY=linear|exponential ROUNDS=5
+#   BASE=<D0 bag> PTE_MODELS=<dir with stitcher/ and inverse_dynamics/> OUT=<run dir>
+#   [STITCHES=2000 | TRANSITIONS=1000000]. Rerunning resumes at the first incomplete round.
+pte: build
+	@$(ENV) && $(DEVEL)/hmd_pte/hmd_pte --scene $(SCENE) --strategy $(STRATEGY) --rounds $(ROUNDS) \
+	  --base $(BASE) --models $(PTE_MODELS) --out $(PTE_OUT) \
+	  $(if $(STITCHES),--stitches $(STITCHES)) $(if $(TRANSITIONS),--transitions $(TRANSITIONS))
+
+# The paper's extendable pipeline for one scene, resumable step by step (see scripts/reproduce).
+reproduce: build
+	@bash $(ROOT)/scripts/reproduce $(SCENE)
 
 clean:
 	rm -rf $(ROOT)/catkin_ws/build $(ROOT)/catkin_ws/devel

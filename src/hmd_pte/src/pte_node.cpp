@@ -53,7 +53,8 @@ bool PteNode::init() {
   if (!ok) return false;
   pnh_.param<std::string>("sampler", c.stitch.sampler, c.stitch.sampler);
   pnh_.param("plots", plots_, plots_);
-  c.stitches = transitions > 0 && !pnh_.hasParam("stitches") ? 0 : stitches;
+  // A transition budget replaces the stitch budget.
+  c.stitches = transitions > 0 ? 0 : stitches;
   c.transitions = transitions;
   c.seed = static_cast<uint64_t>(seed);
   try {

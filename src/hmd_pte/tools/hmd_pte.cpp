@@ -85,6 +85,7 @@ int main(int argc, char** argv) {
     }
     return 0;
   } catch (const std::exception& e) {
+    std::cout << std::endl;  // end a progress line the error interrupted
     std::cerr << "hmd_pte: " << e.what() << "\n";
     return 1;
   }
