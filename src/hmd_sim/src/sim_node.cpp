@@ -9,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include "hmd_sim/maze_markers.h"
+
 namespace hmd_sim {
 namespace {
 
@@ -26,14 +28,6 @@ std::vector<float> toFloats(const Eigen::VectorXd& values) {
   return out;
 }
 
-std_msgs::ColorRGBA colour(float r, float g, float b, float a) {
-  std_msgs::ColorRGBA c;
-  c.r = r;
-  c.g = g;
-  c.b = b;
-  c.a = a;
-  return c;
-}
 
 }  // namespace
 
@@ -248,29 +242,7 @@ void SimNode::publishMazeLocked() {
   using P = Maze2dPhysics;
   visualization_msgs::MarkerArray markers;
 
-  // Stamp 0 asks rviz for the latest transform, whatever clock it runs on.
-  visualization_msgs::Marker walls;
-  walls.header.frame_id = frame_id_;
-  walls.ns = "walls";
-  walls.type = visualization_msgs::Marker::CUBE_LIST;
-  walls.action = visualization_msgs::Marker::ADD;
-  walls.pose.orientation.w = 1.0;
-  walls.scale.x = 1.0;
-  walls.scale.y = 1.0;
-  walls.scale.z = 2.0 * P::kWallHalfHeight;
-  walls.color = colour(0.4f, 0.4f, 0.45f, 1.0f);
-  const MazeLayout& layout = env_->layout();
-  for (int r = 0; r < layout.rows(); ++r) {
-    for (int c = 0; c < layout.cols(); ++c) {
-      if (!layout.isWall({r, c})) continue;
-      const Eigen::Vector2d centre = cellCenter({r, c});
-      geometry_msgs::Point point;
-      point.x = centre.x();
-      point.y = centre.y();
-      walls.points.push_back(point);
-    }
-  }
-  markers.markers.push_back(walls);
+  markers.markers.push_back(wallMarker(env_->layout(), frame_id_));
 
   visualization_msgs::Marker goal;
   goal.header.frame_id = frame_id_;
@@ -283,7 +255,7 @@ void SimNode::publishMazeLocked() {
   goal.scale.x = 2.0 * P::kGoalRadius;
   goal.scale.y = 2.0 * P::kGoalRadius;
   goal.scale.z = 0.02;
-  goal.color = colour(0.1f, 0.8f, 0.2f, 0.6f);
+  goal.color = rgba(0.1f, 0.8f, 0.2f, 0.6f);
   markers.markers.push_back(goal);
 
   // Drawn in the agent frame and re-transformed every frame, so it follows tf without being
@@ -295,7 +267,7 @@ void SimNode::publishMazeLocked() {
   agent.action = visualization_msgs::Marker::ADD;
   agent.pose.orientation.w = 1.0;
   agent.scale.x = agent.scale.y = agent.scale.z = 2.0 * P::kRadius;
-  agent.color = colour(0.2f, 0.6f, 1.0f, 1.0f);
+  agent.color = rgba(0.2f, 0.6f, 1.0f, 1.0f);
   agent.frame_locked = true;
   markers.markers.push_back(agent);
 
