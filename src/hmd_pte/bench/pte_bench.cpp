@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
   try {
     const hmd_sim::CliArgs args(argc, argv,
                                 {"scene", "base", "models", "transitions", "stitches", "batch",
-                                 "steps", "threads", "seed"});
+                                 "steps", "threads", "seed", "smooth", "delta", "source-context"});
     const hmd_sim::SceneSpec scene = hmd_sim::loadSceneSpec(args.requiredText("scene"));
     PteConfig config;
     config.transitions = args.integer("transitions", 0, 0, 1'000'000'000);
@@ -28,6 +28,11 @@ int main(int argc, char** argv) {
     config.stitch.batch = static_cast<int>(args.integer("batch", config.stitch.batch, 1, 4096));
     config.stitch.steps = static_cast<int>(args.integer("steps", config.stitch.steps, 1, 1000));
     config.threads = static_cast<int>(args.integer("threads", 2, 1, 64));
+    config.stitch.smooth_iterations =
+        static_cast<int>(args.integer("smooth", config.stitch.smooth_iterations, 0, 10000));
+    config.stitch.source_context =
+        static_cast<int>(args.integer("source-context", config.stitch.source_context, 1, 10000));
+    config.stitch.delta = args.real("delta", config.stitch.delta, 1e-6, 100.0);
     config.seed = args.unsignedInteger("seed", 0);
     config.validate();
     torch::set_num_threads(config.threads);

@@ -32,6 +32,7 @@ void PteConfig::validate() const {
   require(stitch.delta > 0.0, "delta", "> 0");
   require(stitch.candidates >= 0, "candidates", ">= 0 (0: all of T)");
   require(stitch.max_prefix >= 0, "max_prefix", ">= 0");
+  require(stitch.source_context >= 1, "source_context", ">= 1");
   require(stitch.min_bridge_index >= 1, "min_bridge_index", ">= 1");
   require(stitch.max_step >= 0.0, "max_step", ">= 0 (0: derived from D0)");
   require(stitch.step_margin >= 1.0, "step_margin", ">= 1");
@@ -49,6 +50,7 @@ void emitConfig(YAML::Emitter& out, const PteConfig& config) {
   out << YAML::Key << "seed" << YAML::Value << config.seed;
   out << YAML::Key << "delta" << YAML::Value << config.stitch.delta;
   out << YAML::Key << "candidates" << YAML::Value << config.stitch.candidates;
+  out << YAML::Key << "source_context" << YAML::Value << config.stitch.source_context;
   out << YAML::Key << "max_prefix" << YAML::Value << config.stitch.max_prefix;
   out << YAML::Key << "min_bridge_index" << YAML::Value << config.stitch.min_bridge_index;
   out << YAML::Key << "max_step" << YAML::Value << config.stitch.max_step;

@@ -45,6 +45,7 @@ bool PteNode::init() {
             positiveParam("threads", c.threads, 1) &&
             positiveParam("candidates", c.stitch.candidates, 0) &&
             positiveParam("max_prefix", c.stitch.max_prefix, 0) &&
+            positiveParam("source_context", c.stitch.source_context, 1) &&
             positiveParam("min_bridge_index", c.stitch.min_bridge_index, 1) &&
             positiveParam("steps", c.stitch.steps, 1) && positiveParam("batch", c.stitch.batch, 1) &&
             positiveParam("delta", c.stitch.delta, 1e-9) &&
@@ -125,7 +126,7 @@ int PteNode::run() {
     if (plots_) {
       const auto scene = hmd_sim::loadSceneSpec(spec_.scene);
       plotRun(spec_.out_dir, spec_.base_bag, scene.layout,
-              spec_.scene + " " + toString(spec_.config.strategy));
+              toString(spec_.config.strategy));
     }
     const RoundStats& final_round = rounds.back();
     publish(last, resumed, final_round.dataset.mean_length, final_round.dataset.coverage, true,

@@ -41,7 +41,7 @@ void plotCoverageMap(const hmd_sim::MazeLayout& layout,
   }
   const hmd_sim::DatasetStats stats = hmd_sim::computeDatasetStats(records, layout);
   char line[200];
-  std::snprintf(line, sizeof(line), "%s: coverage %.1f%%, mean length %.0f", title.c_str(),
+  std::snprintf(line, sizeof(line), "%s: %.1f%% covered, mean length %.0f", title.c_str(),
                 100.0 * stats.coverage, stats.mean_length);
   plot.drawTitle(line);
   plot.save(path);
@@ -104,8 +104,7 @@ std::vector<std::string> plotRun(const std::string& out_dir, const std::string& 
     char name[48];
     std::snprintf(name, sizeof(name), "/coverage-round-%02d.png", r.round);
     const std::string bag = r.round == 0 ? base_bag : roundBagPath(out_dir, r.round);
-    const std::string title =
-        label + (r.round == 0 ? ", base D0" : ", round " + std::to_string(r.round));
+    const std::string title = r.round == 0 ? "base D0" : label + " r" + std::to_string(r.round);
     plotCoverageMap(layout, hmd_sim::readDatasetBag(bag), title, out_dir + name);
     written.push_back(out_dir + name);
   }

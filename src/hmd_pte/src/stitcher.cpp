@@ -1,5 +1,6 @@
 #include "hmd_pte/stitcher.h"
 
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 
@@ -75,11 +76,12 @@ Stitcher::Stitcher(StitchModels models, const hmd_sim::SceneSpec& scene, const S
                                 models_.stitcher.header.scene + "', the run is for '" +
                                 scene.name + "'");
   }
-  if (config_.max_prefix + 3 > models_.horizon) {
-    throw std::invalid_argument("stitcher: max_prefix " + std::to_string(config_.max_prefix) +
-                                " leaves no free bridge state in a " +
+  if (config_.source_context + config_.max_prefix + 2 > models_.horizon) {
+    throw std::invalid_argument("stitcher: source_context " +
+                                std::to_string(config_.source_context) + " and max_prefix " +
+                                std::to_string(config_.max_prefix) + " leave no free state in a " +
                                 std::to_string(models_.horizon) +
-                                "-state window: expected max_prefix <= horizon - 3");
+                                "-state window: expected source_context + max_prefix <= horizon - 2");
   }
   if (config_.min_bridge_index >= models_.horizon) {
     throw std::invalid_argument("stitcher: min_bridge_index " +
@@ -163,10 +165,18 @@ std::vector<hmd_sim::TrajectoryRecord> Stitcher::stitchBatch(
   }
   counts.attempted += batch;
 
+  // The source's last `context` states lead the window (fewer when the source is shorter).
+  auto pinSource = [&](hmd_planner::Inpainting& condition, int64_t row,
+                       const hmd_sim::TrajectoryRecord& s) {
+    const int context = std::min(config_.source_context, s.length());
+    const torch::Tensor tail = normalizeObs(s.observationAt(s.length() - context), context);
+    for (int q = 0; q < context; ++q) condition.setSample(row, q, 0, tail[q]);
+    return context;
+  };
   hmd_planner::Inpainting from_source(batch, horizon, obs_dim_);
+  std::vector<int> context(static_cast<size_t>(batch));
   for (int64_t b = 0; b < batch; ++b) {
-    const auto* s = sources[static_cast<size_t>(b)];
-    from_source.setSample(b, 0, 0, normalizeObs(s->observationAt(s->length() - 1), 1)[0]);
+    context[static_cast<size_t>(b)] = pinSource(from_source, b, *sources[static_cast<size_t>(b)]);
   }
   const torch::Tensor bridges = sampleBridges(from_source, generator, counts);
 
@@ -177,7 +187,8 @@ std::vector<hmd_sim::TrajectoryRecord> Stitcher::stitchBatch(
   std::vector<Choice> chosen;
   for (int64_t b = 0; b < batch; ++b) {
     const float* bridge = bridges[b].data_ptr<float>();
-    const auto hits = index.reachable(bridge, horizon, obs_dim_, config_.min_bridge_index);
+    const int min_index = std::max(config_.min_bridge_index, context[static_cast<size_t>(b)]);
+    const auto hits = index.reachable(bridge, horizon, obs_dim_, min_index);
     const int pick = chooseHit(hits, index.targets(), rng);
     if (pick < 0) {
       ++counts.no_target;
@@ -196,26 +207,28 @@ std::vector<hmd_sim::TrajectoryRecord> Stitcher::stitchBatch(
     const auto& c = chosen[static_cast<size_t>(i)];
     const auto* s = sources[static_cast<size_t>(c.source)];
     const auto& t = targets[static_cast<size_t>(c.hit.target)];
-    joined.setSample(i, 0, 0, normalizeObs(s->observationAt(s->length() - 1), 1)[0]);
+    pinSource(joined, i, *s);
     const torch::Tensor head = normalizeObs(t.observationAt(0), c.hit.k + 1);
     for (int q = 0; q <= c.hit.k; ++q) joined.setSample(i, horizon - 1 - c.hit.k + q, 0, head[q]);
   }
   const torch::Tensor refined = sampleBridges(joined, generator, counts);
 
-  // Emitted per stitch: source, the refined bridge's free interior [1, horizon - 1 - k), target.
+  // Emitted per stitch: source, the refined bridge's free interior [context, horizon - 1 - k),
+  // target.
   std::vector<std::vector<float>> paths;
   std::vector<Choice> kept;
   for (int64_t i = 0; i < n; ++i) {
     const auto& c = chosen[static_cast<size_t>(i)];
     const auto* s = sources[static_cast<size_t>(c.source)];
     const auto& t = targets[static_cast<size_t>(c.hit.target)];
-    const int interior = horizon - 2 - c.hit.k;
+    const int first = context[static_cast<size_t>(c.source)];
+    const int interior = horizon - 1 - c.hit.k - first;
     std::vector<float> path;
     path.reserve(static_cast<size_t>((interior + 2) * obs_dim_));
     const float* last = s->observationAt(s->length() - 1);
     path.insert(path.end(), last, last + obs_dim_);
     const float* r = refined[i].data_ptr<float>();
-    path.insert(path.end(), r + obs_dim_, r + (interior + 1) * obs_dim_);
+    path.insert(path.end(), r + first * obs_dim_, r + (first + interior) * obs_dim_);
     path.insert(path.end(), t.observationAt(0), t.observationAt(0) + obs_dim_);
     if (config_.smooth_iterations > 0) smoothPath(path);
     const BridgeVerdict verdict = check_.check(path.data(), obs_dim_, 0, interior + 2);

@@ -87,6 +87,7 @@ class PteTest : public ::testing::Test {
     s.config.stitch.max_prefix = 3;
     s.config.stitch.min_bridge_index = 4;
     s.config.stitch.steps = 10;
+    s.config.stitch.smooth_iterations = 10;
     s.config.stitch.batch = 32;
     return s;
   }

@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
         argc, argv,
         {"scene", "strategy", "rounds", "base", "models", "out", "stitches", "transitions", "seed",
          "delta", "candidates", "max-prefix", "min-bridge-index", "max-step", "sampler", "steps",
-         "batch", "threads", "max-attempts", "smooth"},
+         "batch", "threads", "max-attempts", "smooth", "source-context"},
         {"no-plots"});
     PteRunSpec spec;
     spec.scene = args.requiredText("scene");
@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
         static_cast<int>(args.integer("min-bridge-index", s.min_bridge_index, 1, 10000));
     s.max_step = args.real("max-step", s.max_step, 0.0, 100.0);
     s.sampler = args.text("sampler", s.sampler);
+    s.source_context = static_cast<int>(args.integer("source-context", s.source_context, 1, 10000));
     s.smooth_iterations = static_cast<int>(args.integer("smooth", s.smooth_iterations, 0, 10000));
     s.steps = static_cast<int>(args.integer("steps", s.steps, 1, 10000));
     s.batch = static_cast<int>(args.integer("batch", s.batch, 1, 4096));
@@ -79,7 +80,7 @@ int main(int argc, char** argv) {
     if (!args.isSet("no-plots")) {
       for (const auto& path :
            plotRun(spec.out_dir, spec.base_bag, scene.layout,
-                   spec.scene + " " + toString(c.strategy))) {
+                   toString(c.strategy))) {
         std::cout << "wrote " << path << "\n";
       }
     }

@@ -24,6 +24,10 @@ struct StitchConfig {
   //! index answers the filter exactly, so drawing c is simulated by its hit count; 0 considers
   //! every target of T (the limit c -> infinity).
   int candidates = 0;
+  //! The bridge window starts with the source's last source_context states (the paper's "last
+  //! state" is 1); more context carries the source's heading into the bridge, so its first free
+  //! state continues the motion instead of jumping.
+  int source_context = 4;
   //! The refined bridge pins the target's first k + 1 states at its tail, k <= max_prefix.
   int max_prefix = 15;
   //! The closest approach must lie at bridge index >= this, so a bridge travels before joining.
@@ -36,9 +40,11 @@ struct StitchConfig {
   //! before the check: they remove the sampler's step-to-step jitter and keep the route and the
   //! pinned ends. Velocities are then rewritten as position differences over dt, so every bridge
   //! state is consistent with the integrator (x_t = x_(t-1) + dt v_t). 0 keeps raw samples.
-  int smooth_iterations = 10;
+  //! 300 passes smooth over about a dozen steps: with the 19k-step Large stitcher they raise the
+  //! share of bridges within the step limit from 16% (10 passes) to 63% (hmd_pte_bench).
+  int smooth_iterations = 300;
   std::string sampler = "ddim";  //!< ddim or ddpm
-  int steps = 20;                //!< DDIM steps
+  int steps = 10;                //!< DDIM steps
   int batch = 256;               //!< stitches per batched denoising call
 };
 

@@ -34,7 +34,7 @@ void plotPteCurves(const std::vector<std::pair<std::string, std::vector<RoundSta
                    const std::string& path);
 
 //! For a run directory: coverage-round-NN.png for rounds 0..R (round 0 from `base_bag`) and
-//! lengths.png. Returns the paths written.
+//! lengths.png. `label` names the run in titles (e.g. "linear"). Returns the paths written.
 std::vector<std::string> plotRun(const std::string& out_dir, const std::string& base_bag,
                                  const hmd_sim::MazeLayout& layout, const std::string& label);
 
