@@ -13,7 +13,7 @@ OUT ?= $(ROOT)/data/$(SCENE)-$(KIND).bag
 STRATEGY ?= linear
 ROUNDS ?= 5
 BASE ?= $(ROOT)/data/$(SCENE)-base.bag
-PTE_MODELS ?= $(ROOT)/models/$(SCENE)-pte
+PTE_MODELS ?= $(ROOT)/src/hmd_pte/models/$(SCENE)-pte
 PTE_OUT = $(if $(filter command line,$(origin OUT)),$(OUT),$(ROOT)/data/$(SCENE)-pte-$(STRATEGY))
 
 .PHONY: deps build test demo train eval bench collect stats reference-scores docs clean pte reproduce

@@ -1,0 +1,56 @@
+format: hmd_model/1
+kind: diffusion
+scene: maze2d-large
+obs_dim: 4
+action_dim: 2
+weights: weights.pt
+normalizer:
+  kind: limits
+  offset: [-1, -1, 0.84086745977401733, 0.84183388948440552, -5.2262554168701172, -5.2262554168701172]
+  scale: [1, 1, 3.1591522991657257, 4.6584511697292328, 5.2262554168701172, 5.2262554168701172]
+network:
+  unet:
+    transition_dim: 4
+    base_dim: 32
+    dim_mults: [1, 2, 4]
+    kernel_size: 5
+    num_levels: 0
+  diffusion:
+    n_steps: 256
+    predict_epsilon: false
+    clip_denoised: true
+    action_dim: 0
+    action_weight: 1
+  condition: start_goal
+  levels:
+    - level: 0
+      window:
+        horizon: 80
+        stride: 1
+        include_actions: false
+      conditions:
+        - [0]
+        - [0, 79]
+        - [0, 76, 77, 78, 79]
+        - [0, 72, 73, 74, 75, 76, 77, 78, 79]
+        - [0, 64, 65, 66, 67, 68, 69, 70, 71, 72, 73, 74, 75, 76, 77, 78, 79]
+trainer:
+  steps: 60000
+  batch: 64
+  learning_rate: 0.00050000000000000001
+  ema_decay: 0.995
+  ema_start: 1000
+  ema_every: 10
+  grad_clip: 1
+  log_every: 100
+  checkpoint_every: 1000
+  seed: 0
+  threads: 2
+provenance:
+  datasets:
+    - data/maze2d-large-base.bag
+  steps: 19000
+  seed: 0
+  git_commit: 156085e
+  train_seconds: 5721.9638165489969
+  written: 2026-12-15T00:53:25Z
