@@ -35,8 +35,8 @@ int main(int argc, char** argv) {
   const hmd_msgs::Plan& plan = call.response.plan;
   ROS_INFO_STREAM("plan_client_example: " << call.response.message);
   for (const auto& level : plan.levels) {
-    ROS_INFO_STREAM("  level " << level.level << ": stride " << level.stride << ", "
-                               << level.length << " states");
+    ROS_INFO_STREAM("  level " << level.level << ": stride " << level.stride << ", " << level.length
+                               << " states");
   }
   ROS_INFO_STREAM("  dense plan: " << plan.dense_length << " states, planned in "
                                    << plan.planning_time << " s");

@@ -40,8 +40,8 @@ int main(int argc, char** argv) {
     const auto base = hmd_sim::readDatasetBag(args.requiredText("base"));
     if (base.empty()) throw std::invalid_argument("--base: the base bag holds no trajectories");
     const double max_step = BridgeCheck::largestStep(base) * config.stitch.step_margin;
-    Stitcher stitcher(loadStitchModels(args.requiredText("models")), scene, config.stitch,
-                      max_step, hmd_sim::Maze2dPhysics::kTimestep);
+    Stitcher stitcher(loadStitchModels(args.requiredText("models")), scene, config.stitch, max_step,
+                      hmd_sim::Maze2dPhysics::kTimestep);
     const auto index_start = std::chrono::steady_clock::now();
     const TargetIndex index(base, config.stitch.max_prefix, config.stitch.delta);
     const double index_seconds =
@@ -70,12 +70,13 @@ int main(int argc, char** argv) {
     const auto& c = result.counts;
     std::printf("base: %zu trajectories, %lld indexed head states, index built in %.3f s\n",
                 base.size(), static_cast<long long>(index.indexedStates()), index_seconds);
-    std::printf("round: %lld stitches kept of %lld (no target %lld, wall %lld, step %lld), "
-                "%lld transitions in %.1f s; bag written in %.2f s\n",
-                static_cast<long long>(c.accepted), static_cast<long long>(c.attempted),
-                static_cast<long long>(c.no_target), static_cast<long long>(c.wall),
-                static_cast<long long>(c.step), static_cast<long long>(transitions), c.seconds,
-                write_seconds);
+    std::printf(
+        "round: %lld stitches kept of %lld (no target %lld, wall %lld, step %lld), "
+        "%lld transitions in %.1f s; bag written in %.2f s\n",
+        static_cast<long long>(c.accepted), static_cast<long long>(c.attempted),
+        static_cast<long long>(c.no_target), static_cast<long long>(c.wall),
+        static_cast<long long>(c.step), static_cast<long long>(transitions), c.seconds,
+        write_seconds);
     std::printf("stitches_per_s: %.2f\n", static_cast<double>(c.accepted) / c.seconds);
     std::printf("transitions_per_s: %.0f\n", static_cast<double>(transitions) / c.seconds);
     std::printf("denoise_share: %.3f\n", c.denoise_seconds / c.seconds);

@@ -1,12 +1,11 @@
 #include "hmd_pte/line_chart.h"
 
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
 namespace hmd_pte {
@@ -69,13 +68,12 @@ void LineChart::draw(cv::Mat& image, const cv::Rect& region) const {
   for (double x = std::ceil(x0 / x_step) * x_step; x <= x1 + 1e-9; x += x_step) {
     const cv::Point a = px({x, 0.0});
     cv::line(image, a, {a.x, a.y + 5}, kInk, 1);
-    cv::putText(image, tickText(x, x_step), {a.x - 8, a.y + 22}, kFont, 0.45, kInk, 1,
-                cv::LINE_AA);
+    cv::putText(image, tickText(x, x_step), {a.x - 8, a.y + 22}, kFont, 0.45, kInk, 1, cv::LINE_AA);
   }
   cv::rectangle(image, plot, kInk, 1);
   cv::putText(image, title_, {region.x + 70, region.y + 24}, kFont, 0.6, kInk, 1, cv::LINE_AA);
-  cv::putText(image, x_label_, {plot.x + plot.width / 2 - 40, region.y + region.height - 14},
-              kFont, 0.5, kInk, 1, cv::LINE_AA);
+  cv::putText(image, x_label_, {plot.x + plot.width / 2 - 40, region.y + region.height - 14}, kFont,
+              0.5, kInk, 1, cv::LINE_AA);
   cv::putText(image, y_label_, {plot.x + 6, plot.y + 16}, kFont, 0.45, kInk, 1, cv::LINE_AA);
 
   int legend_y = plot.y + 36;

@@ -13,24 +13,21 @@ template <typename T>
 bool PteNode::positiveParam(const std::string& name, T& value, T min) {
   pnh_.param(name, value, value);
   if (value < min) {
-    ROS_ERROR_STREAM("pte_node: parameter ~" << name << " is " << value << ", expected >= "
-                                             << min);
+    ROS_ERROR_STREAM("pte_node: parameter ~" << name << " is " << value << ", expected >= " << min);
     return false;
   }
   return true;
 }
 
 bool PteNode::init() {
-  for (const auto& [name, target] :
-       {std::pair<const char*, std::string*>{"scene", &spec_.scene},
-        {"base", &spec_.base_bag},
-        {"models", &spec_.models_dir},
-        {"out", &spec_.out_dir}}) {
+  for (const auto& [name, target] : {std::pair<const char*, std::string*>{"scene", &spec_.scene},
+                                     {"base", &spec_.base_bag},
+                                     {"models", &spec_.models_dir},
+                                     {"out", &spec_.out_dir}}) {
     if (!pnh_.getParam(name, *target) || target->empty()) {
-      ROS_ERROR_STREAM("pte_node: parameter ~" << name << " is required (a "
-                                               << (std::string(name) == "scene" ? "scene name"
-                                                                                : "path")
-                                               << ")");
+      ROS_ERROR_STREAM("pte_node: parameter ~"
+                       << name << " is required (a "
+                       << (std::string(name) == "scene" ? "scene name" : "path") << ")");
       return false;
     }
   }
@@ -47,7 +44,8 @@ bool PteNode::init() {
             positiveParam("max_prefix", c.stitch.max_prefix, 0) &&
             positiveParam("source_context", c.stitch.source_context, 1) &&
             positiveParam("min_bridge_index", c.stitch.min_bridge_index, 1) &&
-            positiveParam("steps", c.stitch.steps, 1) && positiveParam("batch", c.stitch.batch, 1) &&
+            positiveParam("steps", c.stitch.steps, 1) &&
+            positiveParam("batch", c.stitch.batch, 1) &&
             positiveParam("delta", c.stitch.delta, 1e-9) &&
             positiveParam("max_step", c.stitch.max_step, 0.0) &&
             positiveParam("smooth_iterations", c.stitch.smooth_iterations, 0);
@@ -87,10 +85,10 @@ void PteNode::publish(const RoundProgress& progress, bool resumed, double mean_l
       progress.budget_is_transitions ? progress.transitions : progress.accepted);
   msg.stitches_per_second =
       progress.seconds > 0.0 ? static_cast<double>(progress.accepted) / progress.seconds : 0.0;
-  msg.eta_seconds = done_units > 0.0 ? progress.seconds *
-                                           (static_cast<double>(progress.target) - done_units) /
-                                           done_units
-                                     : 0.0;
+  msg.eta_seconds =
+      done_units > 0.0
+          ? progress.seconds * (static_cast<double>(progress.target) - done_units) / done_units
+          : 0.0;
   msg.mean_length = mean_length;
   msg.coverage = coverage;
   msg.done = done;
@@ -125,8 +123,7 @@ int PteNode::run() {
     const auto rounds = runPte(spec_, events);
     if (plots_) {
       const auto scene = hmd_sim::loadSceneSpec(spec_.scene);
-      plotRun(spec_.out_dir, spec_.base_bag, scene.layout,
-              toString(spec_.config.strategy));
+      plotRun(spec_.out_dir, spec_.base_bag, scene.layout, toString(spec_.config.strategy));
     }
     const RoundStats& final_round = rounds.back();
     publish(last, resumed, final_round.dataset.mean_length, final_round.dataset.coverage, true,

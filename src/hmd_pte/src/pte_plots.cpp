@@ -1,9 +1,8 @@
 #include "hmd_pte/pte_plots.h"
 
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
 #include <cstdio>
+#include <opencv2/imgproc.hpp>
 
 #include "hmd_pte/line_chart.h"
 #include "hmd_pte/pte_run.h"
@@ -33,9 +32,8 @@ void plotCoverageMap(const hmd_sim::MazeLayout& layout,
   for (const auto& r : records) longest.push_back(&r);
   const size_t shown = std::min<size_t>(3, longest.size());
   std::partial_sort(longest.begin(), longest.begin() + static_cast<std::ptrdiff_t>(shown),
-                    longest.end(), [](const auto* a, const auto* b) {
-                      return a->length() > b->length();
-                    });
+                    longest.end(),
+                    [](const auto* a, const auto* b) { return a->length() > b->length(); });
   for (size_t i = 0; i < shown; ++i) {
     plot.drawTrajectory(*longest[i], hmd_sim::MazePlot::palette(static_cast<int>(i)), 2);
   }

@@ -80,8 +80,8 @@ void writeOrCheckRunFile(const PteRunSpec& spec, double max_step) {
   fs::rename(tmp, path);
 }
 
-void requireMatchingBase(const std::vector<hmd_sim::TrajectoryRecord>& base,
-                         const PteRunSpec& spec, const StitchModels& models) {
+void requireMatchingBase(const std::vector<hmd_sim::TrajectoryRecord>& base, const PteRunSpec& spec,
+                         const StitchModels& models) {
   if (base.empty()) throw std::invalid_argument(spec.base_bag + ": the base set D0 is empty");
   const auto& h = models.stitcher.header;
   for (const auto& r : base) {
@@ -169,12 +169,12 @@ std::vector<RoundStats> runPte(const PteRunSpec& spec, const PteRunEvents& event
     const std::vector<hmd_sim::TrajectoryRecord>& targets = linear ? base : previous;
     std::optional<TargetIndex> round_index;
     if (!linear) round_index.emplace(previous, config.stitch.max_prefix, config.stitch.delta);
-    StitchRoundResult result = runStitchRound(stitcher, previous, targets,
-                                              linear ? base_index : *round_index, r, config,
-                                              events.progress);
+    StitchRoundResult result =
+        runStitchRound(stitcher, previous, targets, linear ? base_index : *round_index, r, config,
+                       events.progress);
     hmd_sim::writeDatasetBag(bag, result.trajectories);
-    all.push_back({r, hmd_sim::computeDatasetStats(result.trajectories, scene.layout),
-                   result.counts});
+    all.push_back(
+        {r, hmd_sim::computeDatasetStats(result.trajectories, scene.layout), result.counts});
     saveRoundStats(all.back(), roundStatsPath(spec.out_dir, r));
     if (events.round_finished) events.round_finished(all.back());
     previous = std::move(result.trajectories);

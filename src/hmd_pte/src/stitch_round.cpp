@@ -19,8 +19,10 @@ StitchRoundResult runStitchRound(Stitcher& stitcher,
                                  const std::vector<hmd_sim::TrajectoryRecord>& targets,
                                  const TargetIndex& index, int round, const PteConfig& config,
                                  const RoundProgressFn& progress) {
-  if (sources.empty()) throw std::invalid_argument("round " + std::to_string(round) + ": S is empty");
-  if (targets.empty()) throw std::invalid_argument("round " + std::to_string(round) + ": T is empty");
+  if (sources.empty())
+    throw std::invalid_argument("round " + std::to_string(round) + ": S is empty");
+  if (targets.empty())
+    throw std::invalid_argument("round " + std::to_string(round) + ": T is empty");
   const auto start = std::chrono::steady_clock::now();
   const uint64_t seed = roundSeed(config.seed, round);
   std::mt19937_64 rng(seed);
@@ -45,8 +47,9 @@ StitchRoundResult runStitchRound(Stitcher& stitcher,
     if (result.counts.attempted >= max_attempts) {
       std::ostringstream message;
       message << "round " << round << ": only " << result.counts.accepted << " stitches kept after "
-              << result.counts.attempted << " attempts (no reachable target: "
-              << result.counts.no_target << ", bridge in a wall: " << result.counts.wall
+              << result.counts.attempted
+              << " attempts (no reachable target: " << result.counts.no_target
+              << ", bridge in a wall: " << result.counts.wall
               << ", bridge step too long: " << result.counts.step
               << "); raise delta or max_attempts_per_stitch, or train the stitcher longer";
       throw std::runtime_error(message.str());

@@ -22,16 +22,20 @@ double secondsSince(Clock::time_point start) {
 StitchModels loadStitchModels(const std::string& dir) {
   StitchModels models;
   models.stitcher = hmd_planner::loadDiffusionModel(dir + "/stitcher");
-  models.inverse_dynamics = hmd_planner::loadHeadModel(dir + "/inverse_dynamics", "inverse_dynamics");
+  models.inverse_dynamics =
+      hmd_planner::loadHeadModel(dir + "/inverse_dynamics", "inverse_dynamics");
   const std::string where = dir + "/stitcher/config.yaml";
   const auto& levels = models.stitcher.levels;
   if (levels.size() != 1 || levels[0].level != 0) {
-    throw ModelError(where + ": field 'levels' must hold exactly one level 0 window (a flat "
-                     "Diffuser), found " + std::to_string(levels.size()));
+    throw ModelError(where +
+                     ": field 'levels' must hold exactly one level 0 window (a flat "
+                     "Diffuser), found " +
+                     std::to_string(levels.size()));
   }
   const auto& window = levels[0].window;
   if (window.stride != 1 || window.include_actions) {
-    throw ModelError(where + ": field 'levels[0].window' must have stride 1 and "
+    throw ModelError(where +
+                     ": field 'levels[0].window' must have stride 1 and "
                      "include_actions false: bridges are dense observation sequences");
   }
   models.horizon = window.horizon;
@@ -73,21 +77,20 @@ Stitcher::Stitcher(StitchModels models, const hmd_sim::SceneSpec& scene, const S
   if (!(dt > 0.0)) throw std::invalid_argument("stitcher: dt must be > 0");
   if (models_.stitcher.header.scene != scene.name) {
     throw std::invalid_argument("stitcher: the models are for scene '" +
-                                models_.stitcher.header.scene + "', the run is for '" +
-                                scene.name + "'");
+                                models_.stitcher.header.scene + "', the run is for '" + scene.name +
+                                "'");
   }
   if (config_.source_context + config_.max_prefix + 2 > models_.horizon) {
-    throw std::invalid_argument("stitcher: source_context " +
-                                std::to_string(config_.source_context) + " and max_prefix " +
-                                std::to_string(config_.max_prefix) + " leave no free state in a " +
-                                std::to_string(models_.horizon) +
-                                "-state window: expected source_context + max_prefix <= horizon - 2");
+    throw std::invalid_argument(
+        "stitcher: source_context " + std::to_string(config_.source_context) + " and max_prefix " +
+        std::to_string(config_.max_prefix) + " leave no free state in a " +
+        std::to_string(models_.horizon) +
+        "-state window: expected source_context + max_prefix <= horizon - 2");
   }
   if (config_.min_bridge_index >= models_.horizon) {
-    throw std::invalid_argument("stitcher: min_bridge_index " +
-                                std::to_string(config_.min_bridge_index) +
-                                " must be below the bridge horizon " +
-                                std::to_string(models_.horizon));
+    throw std::invalid_argument(
+        "stitcher: min_bridge_index " + std::to_string(config_.min_bridge_index) +
+        " must be below the bridge horizon " + std::to_string(models_.horizon));
   }
   sampler_.sampler = config_.sampler;
   sampler_.steps = config_.steps;
@@ -105,9 +108,9 @@ void Stitcher::smoothPath(std::vector<float>& path) const {
   for (int pass = 0; pass < config_.smooth_iterations; ++pass) {
     for (int q = 1; q + 1 < rows; ++q) {
       for (int d = 0; d < 2; ++d) {
-        next[q * obs_dim_ + d] = 0.25F * (path[(q - 1) * obs_dim_ + d] +
-                                          2.0F * path[q * obs_dim_ + d] +
-                                          path[(q + 1) * obs_dim_ + d]);
+        next[q * obs_dim_ + d] =
+            0.25F * (path[(q - 1) * obs_dim_ + d] + 2.0F * path[q * obs_dim_ + d] +
+                     path[(q + 1) * obs_dim_ + d]);
       }
     }
     path.swap(next);
@@ -156,11 +159,10 @@ std::vector<hmd_sim::TrajectoryRecord> Stitcher::stitchBatch(
   if (batch == 0) return stitched;
   for (const auto* source : sources) {
     if (source->obs_dim != obs_dim_ || source->action_dim != action_dim_) {
-      throw std::invalid_argument("stitcher: source " + std::to_string(source->id) + " has dims (" +
-                                  std::to_string(source->obs_dim) + ", " +
-                                  std::to_string(source->action_dim) + "), the models (" +
-                                  std::to_string(obs_dim_) + ", " + std::to_string(action_dim_) +
-                                  ")");
+      throw std::invalid_argument(
+          "stitcher: source " + std::to_string(source->id) + " has dims (" +
+          std::to_string(source->obs_dim) + ", " + std::to_string(source->action_dim) +
+          "), the models (" + std::to_string(obs_dim_) + ", " + std::to_string(action_dim_) + ")");
     }
   }
   counts.attempted += batch;
@@ -261,8 +263,9 @@ std::vector<hmd_sim::TrajectoryRecord> Stitcher::stitchBatch(
     torch::NoGradGuard no_grad;
     const auto count = static_cast<int64_t>(pairs.size()) / (2 * obs_dim_);
     const torch::Tensor states =
-        id.header.normalizer.normalizeColumns(
-            torch::from_blob(pairs.data(), {count * 2, obs_dim_}, torch::kFloat32), action_dim_)
+        id.header.normalizer
+            .normalizeColumns(
+                torch::from_blob(pairs.data(), {count * 2, obs_dim_}, torch::kFloat32), action_dim_)
             .view({count, 2 * obs_dim_});
     actions = id.header.normalizer.unnormalizeColumns(id.mlp->forward(states), 0).contiguous();
   }
@@ -280,8 +283,7 @@ std::vector<hmd_sim::TrajectoryRecord> Stitcher::stitchBatch(
     out.source = hmd_sim::TrajectorySource::kPte;
     out.parent_ids = {s->id, t.id};
     out.observations = s->observations;
-    out.observations.insert(out.observations.end(), path.begin() + obs_dim_,
-                            path.end() - obs_dim_);
+    out.observations.insert(out.observations.end(), path.begin() + obs_dim_, path.end() - obs_dim_);
     out.observations.insert(out.observations.end(), t.observations.begin(), t.observations.end());
     out.actions.assign(s->actions.begin(), s->actions.end() - action_dim_);
     out.actions.insert(out.actions.end(), action, action + bridge_actions * action_dim_);

@@ -71,7 +71,8 @@ std::vector<TargetHit> TargetIndex::reachable(const float* bridge, int horizon, 
           const Entry& entry = entries_[static_cast<size_t>(e)];
           const float d = std::hypot(entry.x - x, entry.y - y);
           if (d > limit) continue;
-          auto [it, inserted] = best.try_emplace(entry.target, TargetHit{entry.target, entry.k, j, d});
+          auto [it, inserted] =
+              best.try_emplace(entry.target, TargetHit{entry.target, entry.k, j, d});
           if (!inserted && d < it->second.distance) it->second = {entry.target, entry.k, j, d};
         }
       }

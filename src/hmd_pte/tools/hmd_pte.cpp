@@ -14,10 +14,11 @@ int main(int argc, char** argv) {
   using namespace hmd_pte;
   try {
     const hmd_sim::CliArgs args(
-        argc, argv,
-        {"scene", "strategy", "rounds", "base", "models", "out", "stitches", "transitions", "seed",
-         "delta", "candidates", "max-prefix", "min-bridge-index", "max-step", "sampler", "steps",
-         "batch", "threads", "max-attempts", "smooth", "source-context"},
+        argc, argv, {"scene",         "strategy",   "rounds",           "base",         "models",
+                     "out",           "stitches",   "transitions",      "seed",         "delta",
+                     "candidates",    "max-prefix", "min-bridge-index", "max-step",     "sampler",
+                     "steps",         "batch",      "threads",          "max-attempts", "smooth",
+                     "source-context"},
         {"no-plots"});
     PteRunSpec spec;
     spec.scene = args.requiredText("scene");
@@ -60,10 +61,10 @@ int main(int argc, char** argv) {
         std::cout << "round " << round << ": complete on disk, loaded" << std::endl;
         return;
       }
-      line = std::make_unique<hmd_sim::ProgressLine>(
-          std::cout, "round " + std::to_string(round),
-          c.transitions > 0 ? c.transitions : c.stitches,
-          c.transitions > 0 ? "transitions" : "stitches");
+      line =
+          std::make_unique<hmd_sim::ProgressLine>(std::cout, "round " + std::to_string(round),
+                                                  c.transitions > 0 ? c.transitions : c.stitches,
+                                                  c.transitions > 0 ? "transitions" : "stitches");
     };
     events.progress = [&](const RoundProgress& p) {
       if (line) line->update(p.budget_is_transitions ? p.transitions : p.accepted);
@@ -79,8 +80,7 @@ int main(int argc, char** argv) {
     std::cout << "\n" << formatRoundStats(rounds.front()) << "\n";
     if (!args.isSet("no-plots")) {
       for (const auto& path :
-           plotRun(spec.out_dir, spec.base_bag, scene.layout,
-                   toString(c.strategy))) {
+           plotRun(spec.out_dir, spec.base_bag, scene.layout, toString(c.strategy))) {
         std::cout << "wrote " << path << "\n";
       }
     }

@@ -1,5 +1,6 @@
 // Linear vs Exponential curves of finished PTE runs:
-// `hmd_pte_plot --runs linear=DIR,exponential=DIR --title maze2d-xxlarge --paper xxlarge --out F.png`.
+// `hmd_pte_plot --runs linear=DIR,exponential=DIR --title maze2d-xxlarge --paper xxlarge --out
+// F.png`.
 #include <iostream>
 #include <sstream>
 
@@ -29,8 +30,10 @@ int main(int argc, char** argv) {
       // Exponential >1,500 steps and >80%.
       paper = {{"paper Linear (r5)", 5, 700.0, 0.65}, {"paper Exponential (r5)", 5, 1500.0, 0.80}};
     } else if (!reference.empty()) {
-      throw std::invalid_argument("--paper: expected xxlarge (the paper reports PTE curves for "
-                                  "XXLarge only), got '" + reference + "'");
+      throw std::invalid_argument(
+          "--paper: expected xxlarge (the paper reports PTE curves for "
+          "XXLarge only), got '" +
+          reference + "'");
     }
     const std::string out = args.requiredText("out");
     plotPteCurves(runs, paper, args.text("title", "PTE"), out);

@@ -27,9 +27,9 @@ void MazePlot::drawGoal() {
 }
 
 void MazePlot::fillCell(const Cell& cell, const cv::Scalar& colour) {
-  cv::rectangle(image_, cv::Rect(cell.col * ppc_ + 1, margin_top_ + cell.row * ppc_ + 1, ppc_ - 2,
-                                 ppc_ - 2),
-                colour, cv::FILLED);
+  cv::rectangle(
+      image_, cv::Rect(cell.col * ppc_ + 1, margin_top_ + cell.row * ppc_ + 1, ppc_ - 2, ppc_ - 2),
+      colour, cv::FILLED);
   drawGoal();
 }
 

@@ -18,7 +18,8 @@ bool ReplayNode::init() {
     return false;
   }
   maze_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("replay/maze", 1, true);
-  trajectories_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("replay/trajectories", 1, true);
+  trajectories_pub_ =
+      nh_.advertise<visualization_msgs::MarkerArray>("replay/trajectories", 1, true);
   trajectory_sub_ = nh_.subscribe(kTrajectoryTopic, 100, &ReplayNode::onTrajectory, this);
   return true;
 }

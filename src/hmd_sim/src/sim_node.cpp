@@ -28,7 +28,6 @@ std::vector<float> toFloats(const Eigen::VectorXd& values) {
   return out;
 }
 
-
 }  // namespace
 
 SimMode parseSimMode(const std::string& text) {

@@ -33,10 +33,10 @@ StitchModels loadStitchModels(const std::string& dir);
 struct StitchCounts {
   int64_t attempted = 0;
   int64_t accepted = 0;
-  int64_t no_target = 0;    //!< no target head within delta of the bridge
-  int64_t wall = 0;         //!< the refined bridge leaves free space
-  int64_t step = 0;         //!< the refined bridge moves further in a step than the dynamics allow
-  double gap_sum = 0.0;     //!< sum over kept stitches of the first bridge's distance to state k
+  int64_t no_target = 0;  //!< no target head within delta of the bridge
+  int64_t wall = 0;       //!< the refined bridge leaves free space
+  int64_t step = 0;       //!< the refined bridge moves further in a step than the dynamics allow
+  double gap_sum = 0.0;   //!< sum over kept stitches of the first bridge's distance to state k
   double denoise_seconds = 0.0;
   double seconds = 0.0;
 

@@ -46,8 +46,8 @@ class TargetIndex {
   int64_t targets_;
   float min_x_ = 0.0F;
   float min_y_ = 0.0F;
-  int64_t cols_ = 0;  // cells along x
-  int64_t rows_ = 0;  // cells along y
+  int64_t cols_ = 0;                 // cells along x
+  int64_t rows_ = 0;                 // cells along y
   std::vector<int64_t> cell_start_;  // CSR: entries of cell c are [cell_start_[c], [c + 1])
   std::vector<Entry> entries_;
 };
