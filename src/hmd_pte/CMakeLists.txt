@@ -48,4 +48,12 @@ target_link_libraries(pte_node hmd_pte_ros)
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_hmd_pte test/test_pte.cpp test/test_target_index.cpp)
   target_link_libraries(test_hmd_pte hmd_pte GTest::gtest_main)
+
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(test_pte_node test/pte_node.test test/test_pte_node.cpp)
+  target_link_libraries(test_pte_node hmd_pte ${catkin_LIBRARIES})
+  add_dependencies(test_pte_node pte_node ${catkin_EXPORTED_TARGETS})
+  target_compile_definitions(test_pte_node PRIVATE
+    PTE_NODE_BIN="$<TARGET_FILE:pte_node>"
+    PTE_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models/maze2d-large-pte")
 endif()
