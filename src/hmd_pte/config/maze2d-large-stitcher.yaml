@@ -1,6 +1,7 @@
-# PTE stitcher for maze2d-large: a Diffuser over 80-state windows of the base set D0. A bridge is
-# sampled from the source's last state (index 0 pinned); the refined bridge also pins the target's
-# first k + 1 states at the window's tail (k <= 15), so those patterns are trained here too.
+# PTE stitcher for maze2d-large: a Diffuser over 80-state windows of the base set D0. A bridge starts
+# from the source's last states (pinned at the head when sampling; training pins index 0); the
+# refined bridge also pins the target's first k + 1 states at the tail (k <= 15), so those
+# patterns are trained here too. Inpainting fixes any pattern at sampling time.
 kind: diffusion
 out: models/maze2d-large-pte/stitcher
 datasets: [data/maze2d-large-base.bag]
