@@ -7,20 +7,11 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "hmd_planner/model_files.h"
+
 namespace hmd_pte {
-namespace {
 
-template <typename T>
-T field(const YAML::Node& node, const std::string& name, const std::string& path) {
-  if (!node[name]) throw std::runtime_error(path + ": missing field '" + name + "'");
-  try {
-    return node[name].as<T>();
-  } catch (const YAML::Exception&) {
-    throw std::runtime_error(path + ": field '" + name + "' has the wrong type");
-  }
-}
-
-}  // namespace
+using hmd_planner::requireField;
 
 void saveRoundStats(const RoundStats& stats, const std::string& path) {
   const auto& d = stats.dataset;
@@ -63,39 +54,34 @@ void saveRoundStats(const RoundStats& stats, const std::string& path) {
 }
 
 RoundStats loadRoundStats(const std::string& path) {
-  YAML::Node node;
-  try {
-    node = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error(path + ": cannot read round statistics (" + e.what() + ")");
-  }
+  const YAML::Node node = hmd_planner::loadYamlFile(path);
   RoundStats stats;
   auto& d = stats.dataset;
-  stats.round = field<int>(node, "round", path);
-  d.trajectories = field<int64_t>(node, "trajectories", path);
-  d.transitions = field<int64_t>(node, "transitions", path);
-  d.min_length = field<int>(node, "min_length", path);
-  d.mean_length = field<double>(node, "mean_length", path);
-  d.max_length = field<int>(node, "max_length", path);
-  d.coverage = field<double>(node, "coverage", path);
-  d.covered_pairs = field<int64_t>(node, "covered_pairs", path);
-  d.total_pairs = field<int64_t>(node, "total_pairs", path);
+  stats.round = requireField<int>(node, "round", path);
+  d.trajectories = requireField<int64_t>(node, "trajectories", path);
+  d.transitions = requireField<int64_t>(node, "transitions", path);
+  d.min_length = requireField<int>(node, "min_length", path);
+  d.mean_length = requireField<double>(node, "mean_length", path);
+  d.max_length = requireField<int>(node, "max_length", path);
+  d.coverage = requireField<double>(node, "coverage", path);
+  d.covered_pairs = requireField<int64_t>(node, "covered_pairs", path);
+  d.total_pairs = requireField<int64_t>(node, "total_pairs", path);
   const YAML::Node hist = node["histogram"];
   if (!hist) throw std::runtime_error(path + ": missing field 'histogram'");
-  d.histogram.bin_width = field<int>(hist, "bin_width", path);
-  d.histogram.first_bin = field<int>(hist, "first_bin", path);
-  d.histogram.counts = field<std::vector<int64_t>>(hist, "counts", path);
+  d.histogram.bin_width = requireField<int>(hist, "bin_width", path);
+  d.histogram.first_bin = requireField<int>(hist, "first_bin", path);
+  d.histogram.counts = requireField<std::vector<int64_t>>(hist, "counts", path);
   const YAML::Node s = node["stitches"];
   if (!s) throw std::runtime_error(path + ": missing field 'stitches'");
   auto& c = stats.counts;
-  c.attempted = field<int64_t>(s, "attempted", path);
-  c.accepted = field<int64_t>(s, "accepted", path);
-  c.no_target = field<int64_t>(s, "no_target", path);
-  c.wall = field<int64_t>(s, "wall", path);
-  c.step = field<int64_t>(s, "step", path);
-  c.gap_sum = field<double>(s, "gap_sum", path);
-  c.denoise_seconds = field<double>(s, "denoise_seconds", path);
-  c.seconds = field<double>(s, "seconds", path);
+  c.attempted = requireField<int64_t>(s, "attempted", path);
+  c.accepted = requireField<int64_t>(s, "accepted", path);
+  c.no_target = requireField<int64_t>(s, "no_target", path);
+  c.wall = requireField<int64_t>(s, "wall", path);
+  c.step = requireField<int64_t>(s, "step", path);
+  c.gap_sum = requireField<double>(s, "gap_sum", path);
+  c.denoise_seconds = requireField<double>(s, "denoise_seconds", path);
+  c.seconds = requireField<double>(s, "seconds", path);
   return stats;
 }
 

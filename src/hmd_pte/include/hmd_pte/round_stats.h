@@ -22,7 +22,7 @@ struct RoundStats {
 
 //! Writes `path` atomically (temporary file, then rename).
 void saveRoundStats(const RoundStats& stats, const std::string& path);
-//! Throws std::runtime_error naming the file and field for a missing or malformed file.
+//! Throws hmd_planner::ModelError naming the file and field for a missing or malformed file.
 RoundStats loadRoundStats(const std::string& path);
 //! One line: round, count, mean and max length, coverage, gap, acceptance, rate.
 std::string formatRoundStats(const RoundStats& stats);
