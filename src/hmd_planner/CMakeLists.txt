@@ -83,4 +83,8 @@ if(CATKIN_ENABLE_TESTING)
     PLANNER_NODE_BIN="$<TARGET_FILE:planner_node>")
   target_link_libraries(test_planner_node ${catkin_LIBRARIES})
   add_dependencies(test_planner_node planner_node ${catkin_EXPORTED_TARGETS})
+
+  add_rostest_gtest(test_go_to_goal test/go_to_goal.test test/test_go_to_goal.cpp)
+  target_link_libraries(test_go_to_goal hmd_diffusion ${catkin_LIBRARIES})
+  add_dependencies(test_go_to_goal planner_node controller_node ${catkin_EXPORTED_TARGETS})
 endif()

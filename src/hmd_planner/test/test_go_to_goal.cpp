@@ -1,0 +1,137 @@
+// Closed loop through ROS: sim_node (lockstep) + planner_node + controller_node on maze2d-umaze.
+// Seeds 0 and 8 are starts the committed tiny model reaches in `hmd_eval` (first arrival 106 and
+// 166 of 300 steps); the same seeds through the nodes must reach the goal too.
+#include <actionlib/client/simple_action_client.h>
+#include <gtest/gtest.h>
+#include <hmd_msgs/GetInfo.h>
+#include <hmd_msgs/GoToGoalAction.h>
+#include <hmd_msgs/Reset.h>
+#include <ros/ros.h>
+
+#include <atomic>
+
+#include "hmd_planner/evaluation.h"
+
+namespace {
+
+using Client = actionlib::SimpleActionClient<hmd_msgs::GoToGoalAction>;
+
+class GoToGoalTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_TRUE(ros::service::waitForService("reset", ros::Duration(60)));
+    ASSERT_TRUE(ros::service::waitForService("get_plan", ros::Duration(60)));
+    hmd_msgs::GetInfo info;
+    ASSERT_TRUE(ros::service::call("get_info", info));
+    episode_steps_ = info.response.episode_steps;
+    scene_ = hmd_sim::loadSceneSpec(info.response.scene);
+    // Lockstep: simulated time stands still until someone acts, so wait in wall time.
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(60.0);
+    while (!client_.isServerConnected() && ros::WallTime::now() < deadline) {
+      ros::WallDuration(0.05).sleep();
+    }
+    ASSERT_TRUE(client_.isServerConnected());
+  }
+
+  //! Resets the simulator to the seed's evaluation start; returns the goal for the action.
+  hmd_msgs::GoToGoalGoal resetTo(uint64_t seed) {
+    const hmd_planner::EpisodeSetup setup = hmd_planner::episodeSetup(scene_, "single", seed);
+    hmd_msgs::Reset reset;
+    reset.request.seed = seed;
+    reset.request.start.assign(setup.start.data(), setup.start.data() + 4);
+    reset.request.goal = {static_cast<float>(setup.goal.x()), static_cast<float>(setup.goal.y())};
+    EXPECT_TRUE(ros::service::call("reset", reset));
+    EXPECT_TRUE(reset.response.success) << reset.response.message;
+    hmd_msgs::GoToGoalGoal goal;
+    goal.goal = reset.request.goal;
+    goal.seed = seed;
+    goal.level = -1;
+    return goal;
+  }
+
+  bool waitDone(double seconds) {
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(seconds);
+    while (!client_.getState().isDone() && ros::WallTime::now() < deadline) {
+      ros::WallDuration(0.01).sleep();
+    }
+    return client_.getState().isDone();
+  }
+
+  ros::NodeHandle nh_;
+  Client client_{nh_, "go_to_goal", true};
+  hmd_sim::SceneSpec scene_;
+  uint32_t episode_steps_ = 0;
+};
+
+}  // namespace
+
+TEST_F(GoToGoalTest, ReachesTheGoalFromSeededStartsWithFeedbackEveryStep) {
+  for (const uint64_t seed : {0U, 8U}) {
+    std::atomic<uint32_t> feedbacks{0};
+    std::atomic<uint32_t> last_step{0};
+    std::atomic<int> level{0};
+    client_.sendGoal(resetTo(seed), {}, {}, [&](const hmd_msgs::GoToGoalFeedbackConstPtr& f) {
+      ++feedbacks;
+      last_step = f->step;
+      level = f->plan_level;
+    });
+    ASSERT_TRUE(waitDone(120.0)) << "seed " << seed;
+    ASSERT_EQ(client_.getState(), actionlib::SimpleClientGoalState::SUCCEEDED) << "seed " << seed;
+    const auto result = client_.getResult();
+    EXPECT_TRUE(result->success) << "seed " << seed << ": " << result->message;
+    EXPECT_EQ(result->steps, episode_steps_);
+    EXPECT_LE(result->final_distance, 0.5F) << "seed " << seed;
+    EXPECT_GT(result->total_reward, 0.0F) << "seed " << seed;
+    // Feedback is published every step; the client may coalesce none of the last ones away.
+    ros::WallDuration(0.2).sleep();
+    EXPECT_GE(feedbacks.load(), episode_steps_ / 2) << "seed " << seed;
+    EXPECT_EQ(last_step.load(), episode_steps_) << "seed " << seed;
+    EXPECT_GE(level.load(), 1) << "seed " << seed;
+  }
+}
+
+TEST_F(GoToGoalTest, CancelPreemptsTheRunningGoalAndTheNextGoalIsServed) {
+  std::atomic<uint32_t> step{0};
+  client_.sendGoal(resetTo(8), {}, {},
+                   [&](const hmd_msgs::GoToGoalFeedbackConstPtr& f) { step = f->step; });
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(60.0);
+  while (step.load() < 20 && ros::WallTime::now() < deadline) ros::WallDuration(0.005).sleep();
+  ASSERT_GE(step.load(), 20U);
+  client_.cancelGoal();
+  ASSERT_TRUE(waitDone(30.0));
+  EXPECT_EQ(client_.getState(), actionlib::SimpleClientGoalState::PREEMPTED);
+  EXPECT_LT(client_.getResult()->steps, episode_steps_);
+
+  client_.sendGoal(resetTo(0));
+  ASSERT_TRUE(waitDone(120.0));
+  EXPECT_EQ(client_.getState(), actionlib::SimpleClientGoalState::SUCCEEDED);
+  EXPECT_TRUE(client_.getResult()->success) << client_.getResult()->message;
+}
+
+TEST_F(GoToGoalTest, MalformedGoalIsAbortedNamingTheFieldAndTheServerKeepsServing) {
+  hmd_msgs::GoToGoalGoal bad = resetTo(0);
+  bad.goal = {1.0F, 2.0F, 3.0F};
+  client_.sendGoal(bad);
+  ASSERT_TRUE(waitDone(30.0));
+  EXPECT_EQ(client_.getState(), actionlib::SimpleClientGoalState::ABORTED);
+  EXPECT_NE(client_.getResult()->message.find("goal: expected 2 finite values"), std::string::npos)
+      << client_.getResult()->message;
+
+  hmd_msgs::GoToGoalGoal short_run = resetTo(0);
+  short_run.max_steps = 25;
+  client_.sendGoal(short_run);
+  ASSERT_TRUE(waitDone(60.0));
+  EXPECT_EQ(client_.getState(), actionlib::SimpleClientGoalState::SUCCEEDED);
+  EXPECT_EQ(client_.getResult()->steps, 25U);
+  EXPECT_FALSE(client_.getResult()->success);
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_go_to_goal");
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  const int rc = RUN_ALL_TESTS();
+  ros::shutdown();
+  return rc;
+}
