@@ -1,9 +1,11 @@
 // Planning speed on maze2d-large, measured in one run on this machine: a full dense plan from
 // Diffuser with its original protocol (H 384, 256 DDPM steps), HD (jump 15, DDIM) and the
-// HM-Diffuser (DDIM), plus HM-Diffuser's replanning decision rate (first window of each level).
+// HM-Diffuser (DDIM), plus HM-Diffuser's replanning decision rate (first window of each level)
+// at the full step count and at `--replan-steps` DDIM steps per level (the closed-loop setting;
+// its scores come from `hmd_eval --replan-every N --replan-steps K`, docs/planner-speed.md).
 // Networks are untrained with the shipped shapes: speed does not depend on the weights.
-// `hmd_planner_bench [--repeats N] [--steps 20]`; prints `speedup_vs_diffuser: <x>` and
-// `replan_hz: <y>`.
+// `hmd_planner_bench [--repeats N] [--steps 20] [--replan-steps 2] [--threads 1]`; prints
+// `speedup_vs_diffuser: <x>` and `replan_hz: <y>`.
 #include <chrono>
 #include <cstdio>
 
@@ -46,10 +48,12 @@ double secondsPerPlan(Planner& planner, PlanRequest request, int repeats) {
 
 int main(int argc, char** argv) {
   try {
-    const hmd_sim::CliArgs args(argc, argv, {"repeats", "steps", "threads"});
+    const hmd_sim::CliArgs args(argc, argv, {"repeats", "steps", "replan-steps", "threads"});
     const int repeats = static_cast<int>(args.integer("repeats", 5, 1, 1000));
     const int steps = static_cast<int>(args.integer("steps", 20, 1, 256));
-    torch::set_num_threads(static_cast<int>(args.integer("threads", 2, 1, 64)));
+    const int replan_steps = static_cast<int>(args.integer("replan-steps", 2, 1, 256));
+    // One thread: at these batch sizes a second OpenMP thread costs more than it gives here.
+    torch::set_num_threads(static_cast<int>(args.integer("threads", 1, 1, 64)));
     const hmd_sim::SceneSpec scene = hmd_sim::loadSceneSpec("maze2d-large");
     const SamplerSettings ddim{"ddim", steps, 0.0};
     PlanRequest request;
@@ -77,15 +81,20 @@ int main(int argc, char** argv) {
     const double t_hmd = secondsPerPlan(hmd, top, repeats);
     PlanRequest replan = top;
     replan.first_segment_only = true;
-    const double t_replan = secondsPerPlan(hmd, replan, repeats);
+    const double t_replan_full = secondsPerPlan(hmd, replan, repeats);
+    replan.steps = replan_steps;
+    const double t_replan = secondsPerPlan(hmd, replan, repeats * 10);
     std::printf("dense maze2d-large plan, %d threads (DDIM %d steps for HD and HMD):\n",
                 torch::get_num_threads(), steps);
     std::printf("  diffuser (H 384, 256 DDPM steps, 3.68M params): %8.3f s\n", t_diffuser);
     std::printf("  hd (jump 15, two 3.68M-param U-Nets):          %8.3f s\n", t_hd);
     std::printf("  hmd (levels 1/5/15, one 1.0M-param U-Net):     %8.3f s\n", t_hmd);
-    std::printf("  hmd replanning decision (first window/level):  %8.3f s\n", t_replan);
+    std::printf("  hmd replanning decision (first window/level):  %8.3f s\n", t_replan_full);
+    std::printf("  the same with DDIM %d steps per level:          %8.4f s\n", replan_steps,
+                t_replan);
     std::printf("speedup_vs_diffuser: %.1f\n", t_diffuser / t_hmd);
     std::printf("speedup_hd_vs_diffuser: %.1f\n", t_diffuser / t_hd);
+    std::printf("replan_hz_full_steps: %.1f\n", 1.0 / t_replan_full);
     std::printf("replan_hz: %.1f\n", 1.0 / t_replan);
     return 0;
   } catch (const std::exception& e) {

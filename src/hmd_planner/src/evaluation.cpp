@@ -57,14 +57,29 @@ EpisodeResult runEpisode(Planner& planner, const EvalConfig& config, uint64_t se
   result.goal = setup.goal;
   result.executed.resize(env.episodeSteps() + 1, 4);
   result.executed.row(0) = setup.start.transpose();
-  const PlanFollower follower(plan.dense, setup.goal, config.free_radius);
+  PlanFollower follower(plan.dense, setup.goal, config.free_radius);
+  int planned_at = 0;
   for (int t = 0; t < env.episodeSteps(); ++t) {
-    const hmd_sim::StepResult step = env.step(follower.action(env.observation(), t));
+    if (config.replan_every > 0 && t > 0 && t % config.replan_every == 0) {
+      PlanRequest replan = request;
+      replan.start = env.observation();
+      replan.seed = seed * 1000003ULL + static_cast<uint64_t>(t);
+      replan.steps = config.replan_steps > 0 ? config.replan_steps : config.steps;
+      replan.sampler = config.replan_steps > 0 ? "ddim" : config.sampler;
+      replan.first_segment_only = true;
+      const PlanResult fresh = planner.plan(replan);
+      follower = PlanFollower(fresh.dense, setup.goal, config.free_radius);
+      planned_at = t;
+      ++result.replans;
+      result.replan_seconds += fresh.seconds;
+    }
+    const hmd_sim::StepResult step = env.step(follower.action(env.observation(), t - planned_at));
     result.executed.row(t + 1) = step.observation.transpose();
     const double reward = step.reward;
     if (reward > 0 && result.first_arrival < 0) result.first_arrival = t + 1;
     result.episode_return += reward;
   }
+  if (result.replans > 0) result.replan_seconds /= result.replans;
   result.score = planner.scene().reference.normalize(result.episode_return);
   result.plan = plan;
   return result;
@@ -75,6 +90,9 @@ EpisodeResult runEpisode(Planner& planner, const EvalConfig& config, uint64_t se
 EvalSummary evaluate(Planner& planner, const EvalConfig& config,
                      const std::function<void(int)>& progress) {
   if (config.seeds < 1) throw std::invalid_argument("seeds: expected at least 1");
+  if (config.replan_every < 0 || config.replan_steps < 0) {
+    throw std::invalid_argument("replan_every and replan_steps: expected >= 0");
+  }
   episodeSetup(planner.scene(), config.task, config.first_seed);  // validates the task
   EvalSummary summary;
   summary.scene = planner.scene().name;
@@ -112,11 +130,15 @@ EvalSummary evaluate(Planner& planner, const EvalConfig& config,
   if (failure) std::rethrow_exception(failure);
   const double n = static_cast<double>(summary.episodes.size());
   double successes = 0.0;
+  int replans = 0;
   for (const auto& e : summary.episodes) {
     summary.mean += e.score / n;
     summary.mean_plan_seconds += e.plan_seconds / n;
     successes += e.first_arrival >= 0 ? 1.0 : 0.0;
+    summary.mean_replan_seconds += e.replan_seconds * e.replans;
+    replans += e.replans;
   }
+  if (replans > 0) summary.mean_replan_seconds /= replans;
   summary.success_rate = successes / n;
   if (summary.episodes.size() > 1) {
     double var = 0.0;
@@ -134,7 +156,8 @@ std::string toJson(const EvalSummary& s) {
       << "\",\n  \"task\": \"" << s.task << "\",\n  \"seeds\": " << s.episodes.size()
       << ",\n  \"mean\": " << s.mean << ",\n  \"stderr\": " << s.stderr_
       << ",\n  \"success_rate\": " << s.success_rate
-      << ",\n  \"mean_plan_seconds\": " << s.mean_plan_seconds << ",\n  \"scores\": [";
+      << ",\n  \"mean_plan_seconds\": " << s.mean_plan_seconds
+      << ",\n  \"mean_replan_seconds\": " << s.mean_replan_seconds << ",\n  \"scores\": [";
   for (size_t i = 0; i < s.episodes.size(); ++i) out << (i ? ", " : "") << s.episodes[i].score;
   out << "],\n  \"episodes\": [\n";
   for (size_t i = 0; i < s.episodes.size(); ++i) {

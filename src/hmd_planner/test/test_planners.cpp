@@ -8,6 +8,7 @@
 #include "hmd_planner/recursive_planner.h"
 #include "hmd_planner/trainer.h"
 #include "hmd_sim/collector.h"
+#include "hmd_sim/maze2d_env.h"
 
 namespace fs = std::filesystem;
 using namespace hmd_planner;
@@ -246,6 +247,26 @@ TEST_F(PlannerTest, EvaluationReportsEverySeed) {
     EXPECT_NE(json.find(key), std::string::npos) << key;
   }
   config.task = "double";
+  EXPECT_THROW(evaluate(*planner, config), std::invalid_argument);
+}
+
+TEST_F(PlannerTest, ClosedLoopEvaluationReplansOnScheduleWithItsOwnStepCount) {
+  auto planner = loadPlanner((root_ / "hmd").string());
+  EvalConfig config;
+  config.seeds = 2;
+  config.replan_every = 5;
+  config.replan_steps = 2;
+  const EvalSummary summary = evaluate(*planner, config);
+  hmd_sim::Maze2dEnv env(planner->scene());
+  const int expected = (env.episodeSteps() - 1) / config.replan_every;
+  for (const auto& episode : summary.episodes) {
+    EXPECT_EQ(episode.replans, expected);
+    EXPECT_GT(episode.replan_seconds, 0.0);
+    EXPECT_EQ(episode.executed.rows(), env.episodeSteps() + 1);
+  }
+  EXPECT_GT(summary.mean_replan_seconds, 0.0);
+  EXPECT_NE(toJson(summary).find("\"mean_replan_seconds\""), std::string::npos);
+  config.replan_every = -1;
   EXPECT_THROW(evaluate(*planner, config), std::invalid_argument);
 }
 

@@ -1,5 +1,6 @@
 // Scores a planner on Maze2D without ROS: `hmd_eval --planner DIR [--seeds 200] [--task single]
-// [--out FILE.json] [--threads 2] [--candidates 1] [--sampler ddim] [--steps 20]`.
+// [--out FILE.json] [--threads 2] [--candidates 1] [--sampler ddim] [--steps 20]
+// [--replan-every N --replan-steps K]` (closed loop: a new first-window plan every N steps).
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -11,9 +12,10 @@
 int main(int argc, char** argv) {
   using namespace hmd_planner;
   try {
-    const hmd_sim::CliArgs args(argc, argv,
-                                {"planner", "seeds", "task", "out", "threads", "first-seed",
-                                 "candidates", "sampler", "steps", "free-radius", "png"});
+    const hmd_sim::CliArgs args(
+        argc, argv,
+        {"planner", "seeds", "task", "out", "threads", "first-seed", "candidates", "sampler",
+         "steps", "free-radius", "png", "replan-every", "replan-steps"});
     auto planner = loadPlanner(args.requiredText("planner"));
     EvalConfig config;
     config.task = args.text("task", config.task);
@@ -24,6 +26,8 @@ int main(int argc, char** argv) {
     config.sampler = args.text("sampler", "");
     config.steps = static_cast<int>(args.integer("steps", 0, 0, 10000));
     config.free_radius = args.real("free-radius", config.free_radius, 0.0, 100.0);
+    config.replan_every = static_cast<int>(args.integer("replan-every", 0, 0, 100000));
+    config.replan_steps = static_cast<int>(args.integer("replan-steps", 0, 0, 10000));
     hmd_sim::ProgressLine line(std::cout, "episodes", config.seeds, "episodes");
     const EvalSummary summary = evaluate(*planner, config, [&](int done) { line.update(done); });
     line.finish(config.seeds);
@@ -32,6 +36,11 @@ int main(int argc, char** argv) {
                 summary.planner.c_str(), summary.task.c_str(), summary.episodes.size(),
                 summary.mean, summary.stderr_, 100.0 * summary.success_rate,
                 summary.mean_plan_seconds);
+    if (config.replan_every > 0) {
+      std::printf("replanning every %d steps: %.4f s per decision (%.1f Hz)\n", config.replan_every,
+                  summary.mean_replan_seconds,
+                  summary.mean_replan_seconds > 0 ? 1.0 / summary.mean_replan_seconds : 0.0);
+    }
     if (args.has("png")) {
       const EpisodeResult& first = summary.episodes.front();
       char title[200];

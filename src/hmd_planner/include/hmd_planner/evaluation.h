@@ -23,6 +23,11 @@ struct EvalConfig {
   int candidates = 0;  //!< 0: the planner's default (1 = the paper's protocol)
   std::string sampler;
   int steps = 0;
+  //! Closed loop: every `replan_every` steps (0: never, the paper's protocol) a new plan from the
+  //! current state in replanning mode (first window of each level), denoised with `replan_steps`
+  //! DDIM steps (0: `steps`). Must not exceed the dense first window, or the agent would idle.
+  int replan_every = 0;
+  int replan_steps = 0;
 };
 
 struct EpisodeResult {
@@ -34,6 +39,8 @@ struct EpisodeResult {
   double score = 0.0;  //!< normalised x100
   int start_level = 0;
   double plan_seconds = 0.0;
+  int replans = 0;
+  double replan_seconds = 0.0;  //!< mean time of one replanning decision
   double feasibility = 0.0;
   int first_arrival = -1;  //!< first step within 0.5 of the goal, -1 if never
 };
@@ -45,6 +52,7 @@ struct EvalSummary {
   double mean = 0.0;
   double stderr_ = 0.0;
   double mean_plan_seconds = 0.0;
+  double mean_replan_seconds = 0.0;  //!< over every replanning decision of every episode
   double success_rate = 0.0;  //!< share of episodes that reached the goal
   std::vector<EpisodeResult> episodes;
 };
