@@ -16,7 +16,8 @@ BASE ?= $(ROOT)/data/$(SCENE)-base.bag
 PTE_MODELS ?= $(ROOT)/src/hmd_pte/models/$(SCENE)-pte
 PTE_OUT = $(if $(filter command line,$(origin OUT)),$(OUT),$(ROOT)/data/$(SCENE)-pte-$(STRATEGY))
 
-.PHONY: deps build test demo train eval bench collect stats reference-scores docs clean pte reproduce
+.PHONY: deps build test demo train eval bench collect stats reference-scores docs clean pte reproduce \
+	rviz-snapshot
 
 deps:
 	@bash $(ROOT)/scripts/install-deps
@@ -46,6 +47,11 @@ eval: build
 
 bench: build
 	@$(ENV) && bash $(ROOT)/scripts/bench
+
+# The demo with rviz under Xvfb: make rviz-snapshot [SEED=7] [OUT=png]; saves rviz's window
+# (default docs/rviz-maze2d-large-levels.png).
+rviz-snapshot: build
+	@$(ENV) && SEED=$(or $(SEED),0) bash $(ROOT)/scripts/rviz-snapshot $(OUT)
 
 collect: build
 	@mkdir -p $(dir $(OUT))

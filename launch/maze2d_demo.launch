@@ -1,6 +1,7 @@
 <!-- Maze2D planning demo: sim + planner + controller, one episode from a seeded start to the goal.
      roslaunch launch/maze2d_demo.launch [model:=DIR] [seed:=0] [task:=single|multi]
-       [rviz:=true] [record:=true] [bag:=episode.bag] [png:=plan.png] -->
+       [rviz:=true] [record:=true] [bag:=episode.bag] [png:=plan.png] [hold:=seconds]
+     hold: keep everything up that long after the episode (rviz screenshots). -->
 <launch>
   <arg name="model" default="$(dirname)/../src/hmd_planner/models/maze2d-large-hmd"/>
   <arg name="scene" default="maze2d-large"/>
@@ -11,6 +12,7 @@
   <arg name="bag" default="$(dirname)/../data/maze2d-demo-episode.bag"/>
   <arg name="png" default="$(dirname)/../data/maze2d-demo-plan.png"/>
   <arg name="replan_every" default="0"/>
+  <arg name="hold" default="0"/>
   <param name="/use_sim_time" value="true"/>
   <node pkg="hmd_sim" type="sim_node" name="sim_node" output="log">
     <param name="scene" value="$(arg scene)"/>
@@ -26,6 +28,7 @@
     <param name="seed" value="$(arg seed)"/>
     <param name="task" value="$(arg task)"/>
     <param name="png" value="$(arg png)"/>
+    <param name="hold" value="$(arg hold)"/>
   </node>
   <node if="$(arg record)" pkg="rosbag" type="record" name="record"
         args="--lz4 -O $(arg bag) /observation /action /plan /plan_levels /maze"/>

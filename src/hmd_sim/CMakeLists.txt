@@ -56,6 +56,12 @@ foreach(tool hmd_collect hmd_dataset_stats hmd_reference_scores)
   target_link_libraries(${tool} hmd_sim_dataset)
 endforeach()
 
+# Screenshots of an X display (rviz under Xvfb for `make rviz-snapshot`).
+find_package(X11 REQUIRED)
+add_executable(hmd_screenshot tools/hmd_screenshot.cpp)
+target_include_directories(hmd_screenshot PRIVATE ${X11_INCLUDE_DIR})
+target_link_libraries(hmd_screenshot hmd_sim ${X11_LIBRARIES})
+
 add_library(hmd_sim_ros src/sim_node.cpp src/maze_markers.cpp src/replay_node.cpp)
 target_link_libraries(hmd_sim_ros PUBLIC hmd_sim_dataset ${catkin_LIBRARIES})
 add_dependencies(hmd_sim_ros ${catkin_EXPORTED_TARGETS})

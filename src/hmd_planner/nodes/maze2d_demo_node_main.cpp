@@ -1,6 +1,7 @@
 // One Maze2D episode through the ROS stack: reset the simulator to a seeded start, send the goal
 // to controller_node's go_to_goal action, show progress, then print `normalized score: <x>` and
-// draw every plan level and the executed path into ~png.
+// draw every plan level and the executed path into ~png. ~hold keeps the node (and with it a
+// launch file that requires it) up for that many wall seconds afterwards, for rviz screenshots.
 #include <actionlib/client/simple_action_client.h>
 #include <hmd_msgs/GetInfo.h>
 #include <hmd_msgs/GoToGoalAction.h>
@@ -35,7 +36,9 @@ int main(int argc, char** argv) {
   int seed = 0;
   std::string task;
   std::string png;
+  double hold = 0.0;
   pnh.param("seed", seed, 0);
+  pnh.param("hold", hold, 0.0);
   pnh.param<std::string>("task", task, "single");
   pnh.param<std::string>("png", png, "");
   ros::AsyncSpinner spinner(2);
@@ -136,6 +139,10 @@ int main(int argc, char** argv) {
                   scene.reference.normalize(result->total_reward));
     hmd_planner::plotEpisode(scene, episode, title, png);
     std::printf("plan levels drawn to %s\n", png.c_str());
+  }
+  if (hold > 0.0) {
+    std::printf("holding for %.0f s\n", hold);
+    ros::WallDuration(hold).sleep();
   }
   ros::shutdown();
   return 0;
