@@ -4,9 +4,8 @@
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "pte_node");
-  ros::NodeHandle nh;
   ros::NodeHandle pnh("~");
-  hmd_pte::PteNode node(nh, pnh);
+  hmd_pte::PteNode node(pnh);
   if (!node.init()) return 1;
   const int code = node.run();
   // Let latched subscribers receive the final report before the node goes away.

@@ -7,7 +7,7 @@
 
 namespace hmd_pte {
 
-PteNode::PteNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : nh_(nh), pnh_(pnh) {}
+PteNode::PteNode(ros::NodeHandle& pnh) : pnh_(pnh) {}
 
 template <typename T>
 bool PteNode::positiveParam(const std::string& name, T& value, T min) {

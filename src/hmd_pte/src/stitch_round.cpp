@@ -62,12 +62,14 @@ StitchRoundResult runStitchRound(Stitcher& stitcher,
     chosen.reserve(static_cast<size_t>(batch));
     for (int64_t b = 0; b < batch; ++b) chosen.push_back(&sources[pick_source(rng)]);
     auto stitched = stitcher.stitchBatch(chosen, targets, index, rng, generator, result.counts);
-    for (auto& t : stitched) {
+    for (auto& s : stitched) {
       if (met()) break;
+      hmd_sim::TrajectoryRecord& t = s.trajectory;
       t.id = (static_cast<uint64_t>(round) << 40) | result.trajectories.size();
       t.round = static_cast<uint32_t>(round);
       t.seed = config.seed;
       transitions += t.length();
+      result.counts.gap_sum += s.gap;
       result.trajectories.push_back(std::move(t));
     }
     if (progress) {

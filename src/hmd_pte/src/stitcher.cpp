@@ -148,14 +148,14 @@ int Stitcher::chooseHit(const std::vector<TargetHit>& hits, int64_t targets,
   return static_cast<int>(std::uniform_int_distribution<size_t>(0, hits.size() - 1)(rng));
 }
 
-std::vector<hmd_sim::TrajectoryRecord> Stitcher::stitchBatch(
+std::vector<StitchedTrajectory> Stitcher::stitchBatch(
     const std::vector<const hmd_sim::TrajectoryRecord*>& sources,
     const std::vector<hmd_sim::TrajectoryRecord>& targets, const TargetIndex& index,
     std::mt19937_64& rng, at::Generator& generator, StitchCounts& counts) {
   const auto start = Clock::now();
   const int horizon = models_.horizon;
   const auto batch = static_cast<int64_t>(sources.size());
-  std::vector<hmd_sim::TrajectoryRecord> stitched;
+  std::vector<StitchedTrajectory> stitched;
   if (batch == 0) return stitched;
   for (const auto* source : sources) {
     if (source->obs_dim != obs_dim_ || source->action_dim != action_dim_) {
@@ -290,8 +290,7 @@ std::vector<hmd_sim::TrajectoryRecord> Stitcher::stitchBatch(
     action += bridge_actions * action_dim_;
     out.actions.insert(out.actions.end(), t.actions.begin(), t.actions.end());
     hmd_sim::setSparseGoalRewards(out, Eigen::Vector2d(t.goal.at(0), t.goal.at(1)));
-    counts.gap_sum += kept[i].hit.distance;
-    stitched.push_back(std::move(out));
+    stitched.push_back({std::move(out), kept[i].hit.distance});
   }
   counts.accepted += static_cast<int64_t>(kept.size());
   counts.seconds += secondsSince(start);

@@ -13,7 +13,7 @@ namespace hmd_pte {
 //! batch and round. The node runs the rounds once and then exits.
 class PteNode {
  public:
-  PteNode(ros::NodeHandle& nh, ros::NodeHandle& pnh);
+  explicit PteNode(ros::NodeHandle& pnh);
   //! Reads and checks the parameters; false (with the reason logged) when one is wrong.
   bool init();
   //! Runs every round; returns the process exit code (0 done, 1 failed).
@@ -25,7 +25,6 @@ class PteNode {
   void publish(const RoundProgress& progress, bool resumed, double mean_length, double coverage,
                bool done, const std::string& message);
 
-  ros::NodeHandle nh_;
   ros::NodeHandle pnh_;
   ros::Publisher progress_pub_;
   PteRunSpec spec_;

@@ -36,11 +36,19 @@ struct StitchCounts {
   int64_t no_target = 0;  //!< no target head within delta of the bridge
   int64_t wall = 0;       //!< the refined bridge leaves free space
   int64_t step = 0;       //!< the refined bridge moves further in a step than the dynamics allow
-  double gap_sum = 0.0;   //!< sum over kept stitches of the first bridge's distance to state k
+  //! Sum over the stitches a round keeps of the first bridge's distance to state k (added by
+  //! the round, which may drop stitches of its last batch once the budget is met).
+  double gap_sum = 0.0;
   double denoise_seconds = 0.0;
   double seconds = 0.0;
 
   StitchCounts& operator+=(const StitchCounts& other);
+};
+
+//! A stitched trajectory and the distance of its first bridge's end to the target state k.
+struct StitchedTrajectory {
+  hmd_sim::TrajectoryRecord trajectory;
+  double gap = 0.0;
 };
 
 //! One PTE stitch, batched: for each source, a bridge from its last state; the reachability
@@ -56,8 +64,8 @@ class Stitcher {
            double max_step, double dt);
 
   //! Stitches every source once. Kept trajectories come back in source order, with parent_ids
-  //! {source id, target id}; the caller sets id, round and seed.
-  std::vector<hmd_sim::TrajectoryRecord> stitchBatch(
+  //! {source id, target id} and their bridge gap; the caller sets id, round and seed.
+  std::vector<StitchedTrajectory> stitchBatch(
       const std::vector<const hmd_sim::TrajectoryRecord*>& sources,
       const std::vector<hmd_sim::TrajectoryRecord>& targets, const TargetIndex& index,
       std::mt19937_64& rng, at::Generator& generator, StitchCounts& counts);
