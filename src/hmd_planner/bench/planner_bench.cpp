@@ -4,7 +4,7 @@
 // at the full step count and at `--replan-steps` DDIM steps per level (the closed-loop setting;
 // its scores come from `hmd_eval --replan-every N --replan-steps K`, docs/planner-speed.md).
 // Networks are untrained with the shipped shapes: speed does not depend on the weights.
-// `hmd_planner_bench [--repeats N] [--steps 20] [--replan-steps 2] [--threads 1]`; prints
+// `hmd_planner_bench [--repeats N] [--steps 10] [--replan-steps 2] [--threads 1]`; prints
 // `speedup_vs_diffuser: <x>` and `replan_hz: <y>`.
 #include <chrono>
 #include <cstdio>
@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
   try {
     const hmd_sim::CliArgs args(argc, argv, {"repeats", "steps", "replan-steps", "threads"});
     const int repeats = static_cast<int>(args.integer("repeats", 5, 1, 1000));
-    const int steps = static_cast<int>(args.integer("steps", 20, 1, 256));
+    const int steps = static_cast<int>(args.integer("steps", 10, 1, 256));
     const int replan_steps = static_cast<int>(args.integer("replan-steps", 2, 1, 256));
     // One thread: at these batch sizes a second OpenMP thread costs more than it gives here.
     torch::set_num_threads(static_cast<int>(args.integer("threads", 1, 1, 64)));

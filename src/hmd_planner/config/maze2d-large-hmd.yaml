@@ -19,6 +19,9 @@ network:
     - level: 3
       window: {horizon: 28, stride: 15, include_actions: false}
       conditions: [[0, 26]]
+# Plan validity at every checkpoint: 32 held-out Multi2D start-goal pairs planned from level 3
+# with DDIM 10 (the shipped planner's layout and steps) -> plan_validity.csv beside train_log.csv.
+validity: {strides: [1, 5, 15], top_intervals: 26, window: 28, pairs: 32, seed: 1000000, steps: 10}
 trainer:
   steps: 200000
   batch: 64

@@ -154,6 +154,7 @@ void Trainer::run(bool resume, const std::function<void(const TrainLogRow&)>& on
     }
     const bool writer = averager_.config().rank == 0;
     if (writer && (step_ % config_.checkpoint_every == 0 || step_ == config_.steps)) {
+      if (probe_) runProbe();
       saveCheckpoint();
       exportModel();
     }
@@ -188,6 +189,15 @@ void Trainer::exportModel() const {
   writeLog();
 }
 
+void Trainer::runProbe() {
+  if (!validity_.empty() && validity_.back().step == step_) return;
+  const auto start = std::chrono::steady_clock::now();
+  const double share = probe_(ema_);
+  validity_.push_back(
+      {step_, share,
+       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
+}
+
 void Trainer::writeLog() const {
   std::ostringstream csv;
   csv << "step,loss,steps_per_second,seconds\n";
@@ -195,6 +205,13 @@ void Trainer::writeLog() const {
     csv << row.step << "," << row.loss << "," << row.steps_per_second << "," << row.seconds << "\n";
   }
   writeTextAtomically(dir_ + "/train_log.csv", csv.str());
+  if (validity_.empty()) return;
+  std::ostringstream validity;
+  validity << "step,valid_share,probe_seconds\n";
+  for (const auto& row : validity_) {
+    validity << row.step << "," << row.valid_share << "," << row.seconds << "\n";
+  }
+  writeTextAtomically(dir_ + "/plan_validity.csv", validity.str());
 }
 
 void Trainer::saveCheckpoint() const {
@@ -214,11 +231,20 @@ void Trainer::saveCheckpoint() const {
   for (const auto& row : log_) {
     log << row.step << " " << row.loss << " " << row.steps_per_second << " " << row.seconds << "\n";
   }
+  std::ostringstream validity;
+  validity.precision(17);
+  for (const auto& row : validity_) {
+    validity << row.step << " " << row.valid_share << " " << row.seconds << "\n";
+  }
   YAML::Emitter state;
   state << YAML::BeginMap << YAML::Key << "step" << YAML::Value << step_ << YAML::Key << "seconds"
         << YAML::Value << seconds_ << YAML::Key << "sampler" << YAML::Value << YAML::Literal
         << objective_.samplerState() << YAML::Key << "log" << YAML::Value << YAML::Literal
-        << (log_.empty() ? std::string("\n") : log.str()) << YAML::EndMap;
+        << (log_.empty() ? std::string("\n") : log.str());
+  if (!validity_.empty()) {
+    state << YAML::Key << "validity" << YAML::Value << YAML::Literal << validity.str();
+  }
+  state << YAML::EndMap;
   writeTextAtomically((tmp_dir / "state.yaml").string(), std::string(state.c_str()) + "\n");
   fs::remove_all(old_dir);
   if (fs::exists(final_dir)) fs::rename(final_dir, old_dir);
@@ -250,6 +276,11 @@ void Trainer::loadCheckpoint() {
   std::istringstream log(requireField<std::string>(state, "log", state_file));
   TrainLogRow row;
   while (log >> row.step >> row.loss >> row.steps_per_second >> row.seconds) log_.push_back(row);
+  // Checkpoints written before the probe existed have no validity log.
+  validity_.clear();
+  std::istringstream validity(optionalField<std::string>(state, "validity", "", state_file));
+  ValidityRow point;
+  while (validity >> point.step >> point.valid_share >> point.seconds) validity_.push_back(point);
 }
 
 }  // namespace hmd_planner

@@ -24,6 +24,25 @@ TrainingRecipe loadTrainingRecipe(const std::string& path) {
   }
   recipe.network = root["network"] ? root["network"] : YAML::Node(YAML::NodeType::Map);
   recipe.trainer = parseTrainerConfig(root["trainer"], path + ": trainer");
+  if (const YAML::Node v = root["validity"]) {
+    if (recipe.kind != "diffusion") {
+      throw ModelError(path + ": field 'validity' applies to kind diffusion only");
+    }
+    const std::string at = path + ": validity";
+    PlanValidityConfig c;
+    c.layout.strides = requireField<std::vector<int>>(v, "strides", at);
+    c.layout.top_intervals = requireField<int>(v, "top_intervals", at);
+    c.layout.window = requireField<int>(v, "window", at);
+    c.pairs = optionalField<int>(v, "pairs", c.pairs, at);
+    c.seed = optionalField<uint64_t>(v, "seed", c.seed, at);
+    c.steps = optionalField<int>(v, "steps", c.steps, at);
+    try {
+      c.validate();
+    } catch (const std::invalid_argument& e) {
+      throw ModelError(at + ": " + e.what());
+    }
+    recipe.validity = c;
+  }
   return recipe;
 }
 

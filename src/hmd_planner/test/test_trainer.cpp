@@ -1,8 +1,10 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "hmd_planner/model_files.h"
+#include "hmd_planner/plan_validity.h"
 #include "hmd_planner/trained_models.h"
 #include "hmd_planner/trainer.h"
 #include "hmd_sim/collector.h"
@@ -125,4 +127,70 @@ TEST_F(TrainerTest, InverseDynamicsHeadLearnsTheExpertsActions) {
   const HeadModel loaded = loadHeadModel((dir_ / "inv").string(), "inverse_dynamics");
   EXPECT_EQ(loaded.mlp->config().input_dim, 8);
   EXPECT_THROW(loadHeadModel((dir_ / "inv").string(), "reward"), ModelError);
+}
+
+TEST_F(TrainerTest, ProbeRunsAtEveryCheckpointLeavesTrainingUnchangedAndSurvivesResume) {
+  const TrajectoryDataset dataset(records_, Normalizer::Kind::kLimits);
+  auto plain_objective = objective(dataset);
+  Trainer plain(*plain_objective, dataset.normalizer(), config(20), provenance(),
+                (dir_ / "plain").string());
+  plain.run(false);
+
+  int calls = 0;
+  const TrainingProbe probe = [&](const std::shared_ptr<torch::nn::Module>& ema) {
+    EXPECT_TRUE(ema != nullptr);
+    torch::randn({4});  // a probe that draws from the global generator must not matter
+    return 0.25 * (++calls % 4);
+  };
+  auto first_objective = objective(dataset);
+  Trainer first(*first_objective, dataset.normalizer(), config(10), provenance(),
+                (dir_ / "probed").string());
+  first.setProbe(probe);
+  first.run(false);
+  auto second_objective = objective(dataset);
+  Trainer second(*second_objective, dataset.normalizer(), config(20), provenance(),
+                 (dir_ / "probed").string());
+  second.setProbe(probe);
+  second.run(true);
+
+  ASSERT_EQ(second.log().size(), plain.log().size());
+  for (size_t i = 0; i < plain.log().size(); ++i) {
+    EXPECT_DOUBLE_EQ(second.log()[i].loss, plain.log()[i].loss) << "step " << i + 1;
+  }
+  ASSERT_EQ(second.validity().size(), 4U);
+  for (size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(second.validity()[i].step, static_cast<int64_t>(5 * (i + 1)));
+    EXPECT_DOUBLE_EQ(second.validity()[i].valid_share, 0.25 * ((i + 1) % 4));
+  }
+  std::ifstream csv(dir_ / "probed" / "plan_validity.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "step,valid_share,probe_seconds");
+  int rows = 0;
+  for (std::string line; std::getline(csv, line);) ++rows;
+  EXPECT_EQ(rows, 4);
+  EXPECT_FALSE(fs::exists(dir_ / "plain" / "plan_validity.csv"));
+}
+
+TEST_F(TrainerTest, PlanValidityProbeSamplesHeldOutPairsDeterministically) {
+  const TrajectoryDataset dataset(records_, Normalizer::Kind::kLimits);
+  PlanValidityConfig config;
+  config.layout = LevelLayout{{1, 2, 4}, 6, 8};
+  config.pairs = 6;
+  config.steps = 3;
+  const PlanValidityProbe probe(
+      hmd_sim::loadSceneSpec("maze2d-umaze"), config,
+      ModelHeader{"memory", "diffusion", "maze2d-umaze", 4, 2, dataset.normalizer()},
+      DiffusionConfig{10, false, true, 0, 1.0});
+  torch::manual_seed(0);
+  TemporalUNet net(UNetConfig{4, 16, {1, 2}, 5, 3});
+  const double share = probe.measure(net.ptr());
+  EXPECT_GE(share, 0.0);
+  EXPECT_LE(share, 1.0);
+  EXPECT_DOUBLE_EQ(probe.measure(net.ptr()), share);
+  EXPECT_THROW(probe.measure(std::make_shared<torch::nn::LinearImpl>(2, 2)), std::invalid_argument);
+  TemporalUNet flat(UNetConfig{4, 16, {1, 2}, 5, 0});
+  EXPECT_THROW(probe.measure(flat.ptr()), std::invalid_argument);
+  config.pairs = 0;
+  EXPECT_THROW(config.validate(), std::invalid_argument);
 }

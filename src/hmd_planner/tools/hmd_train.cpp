@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "hmd_planner/model_files.h"
 #include "hmd_planner/trainer.h"
@@ -53,17 +54,34 @@ int main(int argc, char** argv) {
         *objective, dataset.normalizer(), recipe.trainer,
         {dataset.scene(), dataset.obsDim(), dataset.actionDim(), recipe.datasets, gitCommit()},
         recipe.out, parallel);
+    std::optional<PlanValidityProbe> probe;
+    if (recipe.validity) {
+      auto* diffusion = dynamic_cast<DiffusionObjective*>(objective.get());
+      probe.emplace(hmd_sim::loadSceneSpec(dataset.scene()), *recipe.validity,
+                    ModelHeader{recipe.out, "diffusion", dataset.scene(), dataset.obsDim(),
+                                dataset.actionDim(), dataset.normalizer()},
+                    diffusion->diffusion().config());
+      trainer.setProbe(
+          [&](const std::shared_ptr<torch::nn::Module>& ema) { return probe->measure(ema); });
+    }
     trainer.run(resume, [&](const TrainLogRow& row) {
       const double eta =
           row.steps_per_second > 0
               ? static_cast<double>(recipe.trainer.steps - row.step) / row.steps_per_second
               : 0.0;
-      std::printf("\rstep %lld/%lld  loss %.5f  %.1f steps/s  ETA %.0f s   ",
+      std::printf("\rstep %lld/%lld  loss %.5f  %.1f steps/s  ETA %.0f s",
                   static_cast<long long>(row.step), static_cast<long long>(recipe.trainer.steps),
                   row.loss, row.steps_per_second, eta);
+      if (!trainer.validity().empty()) {
+        std::printf("  valid plans %.0f%% (step %lld)",
+                    100.0 * trainer.validity().back().valid_share,
+                    static_cast<long long>(trainer.validity().back().step));
+      }
+      std::printf("   ");
       std::fflush(stdout);
     });
-    std::printf("\nwrote %s (config.yaml, weights.pt, train_log.csv)\n", recipe.out.c_str());
+    std::printf("\nwrote %s (config.yaml, weights.pt, train_log.csv%s)\n", recipe.out.c_str(),
+                probe ? ", plan_validity.csv" : "");
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "hmd_train: " << e.what() << "\n";

@@ -46,10 +46,21 @@ struct TrainLogRow {
   double seconds = 0.0;
 };
 
+//! One point of the plan-validity curve.
+struct ValidityRow {
+  int64_t step = 0;
+  double valid_share = 0.0;
+  double seconds = 0.0;  //!< time the probe took
+};
+
+//! Measures the EMA network while it trains (plan validity); sees the network, returns a share.
+using TrainingProbe = std::function<double(const std::shared_ptr<torch::nn::Module>& ema)>;
+
 //! Adam + EMA + gradient clipping over a TrainingObjective. Writes into `model_dir`:
-//! config.yaml and weights.pt (the EMA network, what planners sample with), train_log.csv, and
-//! checkpoint/ (raw and EMA weights, optimiser, RNG states) from which resume() continues the
-//! exact run. Every file is replaced atomically.
+//! config.yaml and weights.pt (the EMA network, what planners sample with), train_log.csv,
+//! plan_validity.csv when a probe is set (measured at every checkpoint), and checkpoint/ (raw
+//! and EMA weights, optimiser, RNG states, both logs) from which resume() continues the exact
+//! run. Every file is replaced atomically.
 //!
 //! Data parallel (world_size > 1): ranks start from the average of their initial weights,
 //! average gradients after every backward, and only rank 0 writes files. Resume restores rank
@@ -63,8 +74,13 @@ class Trainer {
   //! `on_log` sees every logged row (for progress lines).
   void run(bool resume, const std::function<void(const TrainLogRow&)>& on_log = {});
 
+  //! Runs `probe` on the EMA network at every checkpoint (rank 0 only); it must not touch the
+  //! trainer's generator, so a probed run trains exactly as an unprobed one.
+  void setProbe(TrainingProbe probe) { probe_ = std::move(probe); }
+
   int64_t step() const { return step_; }
   const std::vector<TrainLogRow>& log() const { return log_; }
+  const std::vector<ValidityRow>& validity() const { return validity_; }
   //! Writes config.yaml and weights.pt for the current EMA network.
   void exportModel() const;
 
@@ -73,6 +89,7 @@ class Trainer {
   void saveCheckpoint() const;
   void loadCheckpoint();
   void writeLog() const;
+  void runProbe();
 
   TrainingObjective& objective_;
   Normalizer normalizer_;
@@ -87,6 +104,8 @@ class Trainer {
   int64_t step_ = 0;
   double seconds_ = 0.0;
   std::vector<TrainLogRow> log_;
+  TrainingProbe probe_;
+  std::vector<ValidityRow> validity_;
 };
 
 }  // namespace hmd_planner

@@ -1,9 +1,11 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "hmd_planner/plan_validity.h"
 #include "hmd_planner/trainer.h"
 #include "hmd_planner/training_objective.h"
 
@@ -18,6 +20,9 @@ struct TrainingRecipe {
   Normalizer::Kind normalizer = Normalizer::Kind::kLimits;
   YAML::Node network;
   TrainerConfig trainer;
+  //! `validity:` (HM-Diffuser recipes): plan validity of the EMA network at every checkpoint,
+  //! fields strides, top_intervals, window (the planner's layout), pairs, seed, steps.
+  std::optional<PlanValidityConfig> validity;
 };
 
 //! Throws ModelError naming the file and field at fault. Paths inside are used as written

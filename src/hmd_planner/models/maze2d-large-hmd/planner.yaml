@@ -8,4 +8,4 @@ strides: [1, 5, 15]
 top_intervals: 26
 window: 28
 sampler: ddim
-steps: 20
+steps: 10
