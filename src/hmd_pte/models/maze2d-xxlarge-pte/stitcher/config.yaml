@@ -1,0 +1,56 @@
+format: hmd_model/1
+kind: diffusion
+scene: maze2d-xxlarge
+obs_dim: 4
+action_dim: 2
+weights: weights.pt
+normalizer:
+  kind: limits
+  offset: [-1, -1, 0.841133713722229, 0.8417510986328125, -5.2262554168701172, -5.2262554168701172]
+  scale: [1, 1, 7.6588179469108582, 10.658485412597656, 5.2262554168701172, 5.2262554168701172]
+network:
+  unet:
+    transition_dim: 4
+    base_dim: 32
+    dim_mults: [1, 2, 4]
+    kernel_size: 5
+    num_levels: 0
+  diffusion:
+    n_steps: 256
+    predict_epsilon: false
+    clip_denoised: true
+    action_dim: 0
+    action_weight: 1
+  condition: start_goal
+  levels:
+    - level: 0
+      window:
+        horizon: 80
+        stride: 1
+        include_actions: false
+      conditions:
+        - [0]
+        - [0, 79]
+        - [0, 76, 77, 78, 79]
+        - [0, 72, 73, 74, 75, 76, 77, 78, 79]
+        - [0, 64, 65, 66, 67, 68, 69, 70, 71, 72, 73, 74, 75, 76, 77, 78, 79]
+trainer:
+  steps: 60000
+  batch: 64
+  learning_rate: 0.00050000000000000001
+  ema_decay: 0.995
+  ema_start: 1000
+  ema_every: 10
+  grad_clip: 1
+  log_every: 100
+  checkpoint_every: 1000
+  seed: 0
+  threads: 2
+provenance:
+  datasets:
+    - data/maze2d-xxlarge-base.bag
+  steps: 26000
+  seed: 0
+  git_commit: 9520e67
+  train_seconds: 4667.4986573090009
+  written: 2026-12-15T03:40:14Z
