@@ -57,12 +57,12 @@ trainer:
   log_every: 100
   checkpoint_every: 2000
   seed: 0
-  threads: 2
+  threads: 1
 provenance:
   datasets:
     - data/maze2d-large-standard.bag
-  steps: 34000
+  steps: 54000
   seed: 0
-  git_commit: b604825
-  train_seconds: 5862.1249724460031
-  written: 2026-12-14T23:01:24Z
+  git_commit: cf212b4
+  train_seconds: 7749.9906033810066
+  written: 2026-12-15T04:17:23Z
