@@ -2,8 +2,6 @@
 
 #include <stdexcept>
 
-#include "hmd_planner/evaluation.h"
-
 namespace hmd_planner {
 
 void PlanValidityConfig::validate() const {
@@ -19,6 +17,9 @@ PlanValidityProbe::PlanValidityProbe(hmd_sim::SceneSpec scene, PlanValidityConfi
       header_(std::move(header)),
       diffusion_(diffusion) {
   config_.validate();
+  for (int i = 0; i < config_.pairs; ++i) {
+    pairs_.push_back(episodeSetup(scene_, "multi", config_.seed + static_cast<uint64_t>(i)));
+  }
 }
 
 double PlanValidityProbe::measure(const std::shared_ptr<torch::nn::Module>& network) const {
@@ -31,14 +32,12 @@ double PlanValidityProbe::measure(const std::shared_ptr<torch::nn::Module>& netw
   RecursivePlanner planner(scene_, std::move(model), std::nullopt, std::nullopt, config_.layout,
                            SamplerSettings{"ddim", config_.steps, 0.0}, 1);
   int valid = 0;
-  for (int i = 0; i < config_.pairs; ++i) {
-    const uint64_t seed = config_.seed + static_cast<uint64_t>(i);
-    const EpisodeSetup setup = episodeSetup(scene_, "multi", seed);
+  for (size_t i = 0; i < pairs_.size(); ++i) {
     PlanRequest request;
-    request.start = setup.start;
-    request.goal = setup.goal;
+    request.start = pairs_[i].start;
+    request.goal = pairs_[i].goal;
     request.level = config_.layout.levels();
-    request.seed = seed;
+    request.seed = config_.seed + i;
     if (planner.plan(request).feasibility >= 1.0) ++valid;
   }
   return static_cast<double>(valid) / config_.pairs;

@@ -3,7 +3,9 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
+#include "hmd_planner/evaluation.h"
 #include "hmd_planner/recursive_planner.h"
 #include "hmd_sim/scene_spec.h"
 
@@ -38,6 +40,7 @@ class PlanValidityProbe {
   PlanValidityConfig config_;
   ModelHeader header_;
   DiffusionConfig diffusion_;
+  std::vector<EpisodeSetup> pairs_;  //!< fixed for the whole run, drawn once
 };
 
 }  // namespace hmd_planner
