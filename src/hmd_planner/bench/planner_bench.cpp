@@ -2,7 +2,7 @@
 // Diffuser with its original protocol (H 384, 256 DDPM steps), HD (jump 15, DDIM) and the
 // HM-Diffuser (DDIM), plus HM-Diffuser's replanning decision rate (first window of each level)
 // at the full step count and at `--replan-steps` DDIM steps per level (the closed-loop setting;
-// its scores come from `hmd_eval --replan-every N --replan-steps K`, docs/planner-speed.md).
+// its scores come from `hmd_eval --replan-every N --replan-steps K`, README Measurements).
 // Networks are untrained with the shipped shapes: speed does not depend on the weights.
 // `hmd_planner_bench [--repeats N] [--steps 10] [--replan-steps 2] [--threads 1]`; prints
 // `speedup_vs_diffuser: <x>` and `replan_hz: <y>`.

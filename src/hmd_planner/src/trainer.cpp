@@ -190,7 +190,6 @@ void Trainer::exportModel() const {
 }
 
 void Trainer::runProbe() {
-  if (!validity_.empty() && validity_.back().step == step_) return;
   const auto start = std::chrono::steady_clock::now();
   const double share = probe_(ema_);
   validity_.push_back(

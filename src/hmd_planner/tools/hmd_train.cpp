@@ -57,6 +57,14 @@ int main(int argc, char** argv) {
     std::optional<PlanValidityProbe> probe;
     if (recipe.validity) {
       auto* diffusion = dynamic_cast<DiffusionObjective*>(objective.get());
+      // Refuse a layout the network cannot plan now, not at the first checkpoint.
+      const int levels = diffusion->diffusion().model()->config().num_levels;
+      if (levels != recipe.validity->layout.levels()) {
+        throw std::invalid_argument(config_path + ": field 'validity.strides' has " +
+                                    std::to_string(recipe.validity->layout.levels()) +
+                                    " levels, network.unet.num_levels is " +
+                                    std::to_string(levels));
+      }
       probe.emplace(hmd_sim::loadSceneSpec(dataset.scene()), *recipe.validity,
                     ModelHeader{recipe.out, "diffusion", dataset.scene(), dataset.obsDim(),
                                 dataset.actionDim(), dataset.normalizer()},
