@@ -37,9 +37,16 @@ TASK ?= single
 demo: build
 	@bash $(ROOT)/scripts/demo $(MODEL) $(DEMO_SEED)
 
-# Train one network from a recipe: make train CONFIG=src/hmd_planner/config/<recipe>.yaml [RESUME=1]
+# Train a whole planner: make train SCENE=maze2d-large PLANNER=diffuser|hd|hmd DATA=<bag,...> OUT=<dir>
+#   (recipes written to OUT/recipes/, resumable; THREADS=2 STEP_SCALE=1)
+# or one network from a recipe: make train CONFIG=src/hmd_planner/config/<recipe>.yaml [RESUME=1]
 train: build
+ifdef CONFIG
 	@$(ENV) && $(DEVEL)/hmd_planner/hmd_train --config $(CONFIG) $(if $(RESUME),--resume)
+else
+	@bash $(ROOT)/scripts/train-planner $(SCENE) $(or $(PLANNER),$(error PLANNER=diffuser|hd|hmd or CONFIG=<recipe> is required)) \
+	  $(or $(DATA),$(ROOT)/data/$(SCENE)-standard.bag) $(if $(filter command line,$(origin OUT)),$(OUT),$(ROOT)/models/$(SCENE)-$(PLANNER))
+endif
 
 # Score a planner without ROS: make eval MODEL=<planner dir> SEEDS=200 TASK=single|multi OUT=<file.json>
 eval: build

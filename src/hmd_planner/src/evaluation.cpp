@@ -4,12 +4,14 @@
 #include <cmath>
 #include <exception>
 #include <mutex>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
 
 #include "hmd_planner/plan_follower.h"
+#include "hmd_planner/route_keeper.h"
 #include "hmd_sim/maze2d_env.h"
 #include "hmd_sim/maze_plot.h"
 
@@ -59,6 +61,10 @@ EpisodeResult runEpisode(Planner& planner, const EvalConfig& config, uint64_t se
   result.executed.row(0) = setup.start.transpose();
   PlanFollower follower(plan.dense, setup.goal, config.free_radius);
   int planned_at = 0;
+  std::optional<RouteKeeper> route;
+  if (config.replan_every > 0 && planner.sizesPlan()) {
+    route.emplace(plan, setup.goal, config.replan_lookahead);
+  }
   for (int t = 0; t < env.episodeSteps(); ++t) {
     if (config.replan_every > 0 && t > 0 && t % config.replan_every == 0) {
       PlanRequest replan = request;
@@ -67,6 +73,11 @@ EpisodeResult runEpisode(Planner& planner, const EvalConfig& config, uint64_t se
       replan.steps = config.replan_steps > 0 ? config.replan_steps : config.steps;
       replan.sampler = config.replan_steps > 0 ? "ddim" : config.sampler;
       replan.first_segment_only = true;
+      if (route) {
+        const RouteKeeper::Target target = route->targetAt(t, planner.scene().layout);
+        replan.goal = target.goal;
+        replan.budget_steps = target.budget_steps;
+      }
       const PlanResult fresh = planner.plan(replan);
       follower = PlanFollower(fresh.dense, setup.goal, config.free_radius);
       planned_at = t;
@@ -93,6 +104,7 @@ EvalSummary evaluate(Planner& planner, const EvalConfig& config,
   if (config.replan_every < 0 || config.replan_steps < 0) {
     throw std::invalid_argument("replan_every and replan_steps: expected >= 0");
   }
+  if (config.replan_lookahead < 1) throw std::invalid_argument("replan_lookahead: expected >= 1");
   episodeSetup(planner.scene(), config.task, config.first_seed);  // validates the task
   EvalSummary summary;
   summary.scene = planner.scene().name;

@@ -74,6 +74,11 @@ ValidatedRequest Planner::validate(const PlanRequest& request) const {
   }
   if (request.steps < 0) throw std::invalid_argument("steps: must be >= 0");
   if (request.steps > 0) settings.steps = request.steps;
+  if (request.budget_steps < 0) throw std::invalid_argument("budget_steps: must be >= 0");
+  if (request.budget_steps > 0 && !sizesPlan()) {
+    throw std::invalid_argument("budget_steps: the " + kind() +
+                                " planner plans a fixed horizon, expected 0");
+  }
   if (request.candidates < 0 || request.candidates > 256) {
     throw std::invalid_argument("candidates: expected 0 (default) to 256");
   }

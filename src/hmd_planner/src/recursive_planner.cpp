@@ -1,5 +1,6 @@
 #include "hmd_planner/recursive_planner.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace hmd_planner {
@@ -51,6 +52,18 @@ void LevelLayout::validate() const {
   if (top_intervals < 1 || top_intervals >= window) {
     throw std::invalid_argument("levels: top_intervals must be in [1, window)");
   }
+}
+
+int LevelLayout::levelFor(int budget_steps) const {
+  for (int level = 1; level <= levels(); ++level) {
+    if (span(level) >= budget_steps) return level;
+  }
+  return levels();
+}
+
+int LevelLayout::intervalsFor(int level, int budget_steps) const {
+  const int stride = strides[static_cast<size_t>(level - 1)];
+  return std::clamp((budget_steps + stride - 1) / stride, 1, top_intervals);
 }
 
 RecursivePlanner::RecursivePlanner(hmd_sim::SceneSpec scene, DiffusionModel diffusion,
@@ -124,15 +137,19 @@ PlanResult RecursivePlanner::sample(const ValidatedRequest& validated, at::Gener
   const Eigen::VectorXd& goal = validated.goal;
   const SamplerSettings& settings = validated.settings;
   const int candidates = validated.candidates;
-  const int top =
-      request.level > 0 ? request.level : ponder(request.start.head<2>(), goal.head<2>());
+  const int budget = request.budget_steps;
+  int top = request.level;
+  if (top <= 0) {
+    top = budget > 0 ? layout_.levelFor(budget) : ponder(request.start.head<2>(), goal.head<2>());
+  }
+  const int intervals = budget > 0 ? layout_.intervalsFor(top, budget) : layout_.top_intervals;
   const int64_t dim = obs_dim_;
   Inpainting condition(candidates, layout_.window, dim);
   condition.set(0, 0, normalizeObs(model_, request.start));
-  condition.set(layout_.top_intervals, 0, normalizeObs(model_, goal));
+  condition.set(intervals, 0, normalizeObs(model_, goal));
   const torch::Tensor top_levels = torch::full({candidates}, top, torch::kLong);
   torch::Tensor states = sampleWith(*model_.diffusion, condition, top_levels, settings, generator)
-                             .slice(1, 0, layout_.top_intervals + 1);
+                             .slice(1, 0, intervals + 1);
   std::vector<torch::Tensor> per_level{states};
   for (int level = top - 1; level >= 1; --level) {
     states = refine(states, level, request.first_segment_only, settings, generator);

@@ -6,6 +6,7 @@
 #include "hmd_planner/evaluation.h"
 #include "hmd_planner/model_files.h"
 #include "hmd_planner/recursive_planner.h"
+#include "hmd_planner/route_keeper.h"
 #include "hmd_planner/trainer.h"
 #include "hmd_sim/collector.h"
 #include "hmd_sim/maze2d_env.h"
@@ -153,6 +154,79 @@ TEST_F(PlannerTest, ReplanningRefinesOnlyTheFirstWindow) {
   EXPECT_LT((plan.dense.row(0).transpose() - r.start).norm(), kExact);
 }
 
+TEST_F(PlannerTest, ABudgetSizesTheTopPlanAndPicksTheLowestLevelThatSpansIt) {
+  LevelLayout layout;
+  layout.strides = {1, 2, 4};
+  layout.top_intervals = 6;
+  layout.window = 8;
+  EXPECT_EQ(layout.levelFor(5), 1);
+  EXPECT_EQ(layout.levelFor(6), 1);
+  EXPECT_EQ(layout.levelFor(7), 2);
+  EXPECT_EQ(layout.levelFor(24), 3);
+  EXPECT_EQ(layout.levelFor(100), 3);
+  EXPECT_EQ(layout.intervalsFor(3, 9), 3);    // ceil(9 / 4)
+  EXPECT_EQ(layout.intervalsFor(3, 100), 6);  // at most top_intervals
+  EXPECT_EQ(layout.intervalsFor(2, 1), 1);
+  auto planner = loadPlanner((root_ / "hmd").string());
+  ASSERT_TRUE(planner->sizesPlan());
+  auto r = request({3.0, 1.0, 0.0, 0.0}, {1.0, 1.0});
+  r.budget_steps = 10;  // level 2 (span 12), ceil(10 / 2) = 5 intervals
+  const PlanResult plan = planner->plan(r);
+  EXPECT_EQ(plan.start_level, 2);
+  ASSERT_EQ(plan.levels.front().states.rows(), 6);
+  EXPECT_EQ(plan.dense.rows(), 11);
+  EXPECT_LT((plan.dense.row(0).transpose() - r.start).norm(), kExact);
+  EXPECT_LT((plan.dense.row(10).head<2>().transpose() - r.goal).norm(), kExact);
+  for (Eigen::Index k = 0; k < 6; ++k) {
+    EXPECT_LT((plan.dense.row(2 * k) - plan.levels.front().states.row(k)).norm(), kExact) << k;
+  }
+  r.level = 3;  // a forced level keeps the level and sizes its window: ceil(10 / 4) = 3
+  EXPECT_EQ(planner->plan(r).dense.rows(), 13);
+}
+
+TEST_F(PlannerTest, FixedHorizonPlannersRefuseABudget) {
+  for (const char* kind : {"hd", "diffuser"}) {
+    auto planner = loadPlanner((root_ / kind).string());
+    EXPECT_FALSE(planner->sizesPlan());
+    auto r = request({3.0, 1.0, 0.0, 0.0}, {1.0, 1.0});
+    r.budget_steps = 8;
+    try {
+      planner->plan(r);
+      ADD_FAILURE() << kind << " accepted a budget";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("budget_steps: the " + std::string(kind) +
+                                           " planner plans a fixed horizon"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+}
+
+TEST_F(PlannerTest, RouteKeeperAimsAtTheFirstPlanStateDueAfterTheLookahead) {
+  const hmd_sim::SceneSpec scene = hmd_sim::loadSceneSpec("maze2d-umaze");
+  PlanResult first;
+  first.dense.resize(6, 4);
+  first.dense << 3.0, 1.0, 0, 0,  //
+      3.0, 1.5, 0, 0,             //
+      3.0, 2.0, 0, 0,             // due at step 2
+      3.0, 2.5, 0, 0,             //
+      0.0, 0.0, 0, 0,             // due at 4, in a wall cell: skipped
+      1.0, 1.0, 0, 0;             // the goal, due at 5
+  const RouteKeeper keeper(first, {1.0, 1.0}, 2);
+  RouteKeeper::Target target = keeper.targetAt(0, scene.layout);
+  EXPECT_EQ(target.goal.head<2>(), Eigen::Vector2d(3.0, 2.0));
+  EXPECT_EQ(target.budget_steps, 2);
+  target = keeper.targetAt(1, scene.layout);
+  EXPECT_EQ(target.goal.head<2>(), Eigen::Vector2d(3.0, 2.5));
+  EXPECT_EQ(target.budget_steps, 2);
+  target = keeper.targetAt(2, scene.layout);  // state 4 is in a wall, then only the goal
+  EXPECT_EQ(target.goal.head<2>(), Eigen::Vector2d(1.0, 1.0));
+  EXPECT_EQ(target.budget_steps, 3);
+  EXPECT_EQ(keeper.targetAt(9, scene.layout).budget_steps, 2);  // overdue: the lookahead
+  EXPECT_THROW(RouteKeeper(PlanResult{}, {1.0, 1.0}, 2), std::invalid_argument);
+  EXPECT_THROW(RouteKeeper(first, {1.0, 1.0}, 0), std::invalid_argument);
+}
+
 TEST_F(PlannerTest, AppPicksALowerLevelForANearGoalThanForAFarOne) {
   auto planner = loadPlanner((root_ / "hmd").string());
   auto* hmd = dynamic_cast<RecursivePlanner*>(planner.get());
@@ -207,6 +281,9 @@ TEST_F(PlannerTest, BadRequestsNameTheProblem) {
   r = request(start, {1.0, 1.0});
   r.sampler = "euler";
   expectError(r, "sampler: 'euler' is unknown");
+  r = request(start, {1.0, 1.0});
+  r.budget_steps = -1;
+  expectError(r, "budget_steps: must be >= 0");
   EXPECT_NO_THROW(planner->plan(request(start, {1.0, 1.0})));  // still serves
 }
 
@@ -266,6 +343,9 @@ TEST_F(PlannerTest, ClosedLoopEvaluationReplansOnScheduleWithItsOwnStepCount) {
   }
   EXPECT_GT(summary.mean_replan_seconds, 0.0);
   EXPECT_NE(toJson(summary).find("\"mean_replan_seconds\""), std::string::npos);
+  config.replan_lookahead = 0;
+  EXPECT_THROW(evaluate(*planner, config), std::invalid_argument);
+  config.replan_lookahead = 30;
   config.replan_every = -1;
   EXPECT_THROW(evaluate(*planner, config), std::invalid_argument);
 }

@@ -1,6 +1,7 @@
 // Scores a planner on Maze2D without ROS: `hmd_eval --planner DIR [--seeds 200] [--task single]
 // [--out FILE.json] [--threads 2] [--candidates 1] [--sampler ddim] [--steps 20]
-// [--replan-every N --replan-steps K]` (closed loop: a new first-window plan every N steps).
+// [--replan-every N --replan-steps K [--replan-lookahead S]]` (closed loop: a new first-window
+// plan every N steps; HM-Diffuser keeps its first route and replans to its state S steps ahead).
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -15,7 +16,7 @@ int main(int argc, char** argv) {
     const hmd_sim::CliArgs args(
         argc, argv,
         {"planner", "seeds", "task", "out", "threads", "first-seed", "candidates", "sampler",
-         "steps", "free-radius", "png", "replan-every", "replan-steps"});
+         "steps", "free-radius", "png", "replan-every", "replan-steps", "replan-lookahead"});
     auto planner = loadPlanner(args.requiredText("planner"));
     EvalConfig config;
     config.task = args.text("task", config.task);
@@ -28,6 +29,8 @@ int main(int argc, char** argv) {
     config.free_radius = args.real("free-radius", config.free_radius, 0.0, 100.0);
     config.replan_every = static_cast<int>(args.integer("replan-every", 0, 0, 100000));
     config.replan_steps = static_cast<int>(args.integer("replan-steps", 0, 0, 10000));
+    config.replan_lookahead =
+        static_cast<int>(args.integer("replan-lookahead", config.replan_lookahead, 1, 100000));
     hmd_sim::ProgressLine line(std::cout, "episodes", config.seeds, "episodes");
     const EvalSummary summary = evaluate(*planner, config, [&](int done) { line.update(done); });
     line.finish(config.seeds);

@@ -26,8 +26,12 @@ struct EvalConfig {
   //! Closed loop: every `replan_every` steps (0: never, the paper's protocol) a new plan from the
   //! current state in replanning mode (first window of each level), denoised with `replan_steps`
   //! DDIM steps (0: `steps`). Must not exceed the dense first window, or the agent would idle.
+  //! A planner that sizes its plans (HM-Diffuser) keeps the first plan's route and replans to
+  //! its state `replan_lookahead` steps ahead (RouteKeeper; 26 = one dense window of the
+  //! shipped layout).
   int replan_every = 0;
   int replan_steps = 0;
+  int replan_lookahead = 26;
 };
 
 struct EpisodeResult {
@@ -53,7 +57,7 @@ struct EvalSummary {
   double stderr_ = 0.0;
   double mean_plan_seconds = 0.0;
   double mean_replan_seconds = 0.0;  //!< over every replanning decision of every episode
-  double success_rate = 0.0;  //!< share of episodes that reached the goal
+  double success_rate = 0.0;         //!< share of episodes that reached the goal
   std::vector<EpisodeResult> episodes;
 };
 

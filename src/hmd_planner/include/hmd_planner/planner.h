@@ -33,6 +33,9 @@ struct PlanRequest {
   int steps = 0;                    //!< 0: the planner's default
   int candidates = 0;               //!< 0: the planner's default; > 1 keeps the most feasible
   bool first_segment_only = false;  //!< replanning: refine only the first window of each level
+  //! > 0: reach the goal in about this many steps (planners that size their plan, see
+  //! Planner::sizesPlan); 0: the start level's full span.
+  int budget_steps = 0;
 };
 
 //! One level of a plan (unnormalised states, one per row).
@@ -65,10 +68,12 @@ class Planner {
   virtual ~Planner() = default;
   virtual std::string kind() const = 0;
   virtual int levels() const = 0;
+  //! Whether the planner honours PlanRequest::budget_steps (the others plan a fixed horizon).
+  virtual bool sizesPlan() const { return false; }
   //! Validates, then samples without gradients from a generator seeded by the request, and
   //! fills feasibility and timing. Throws std::invalid_argument naming the field for a bad
   //! request (wrong dims, NaN, start or goal in a wall or off the map, level out of range,
-  //! unknown sampler).
+  //! unknown sampler, a budget for a planner that cannot size its plan).
   PlanResult plan(const PlanRequest& request);
   const hmd_sim::SceneSpec& scene() const { return scene_; }
   int obsDim() const { return obs_dim_; }

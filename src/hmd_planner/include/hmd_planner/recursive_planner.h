@@ -22,6 +22,10 @@ struct LevelLayout {
   int ratio(int level) const { return strides[level] / strides[level - 1]; }  // level >= 1
   int segmentsPerWindow(int level) const { return (window - 1) / ratio(level); }
   int span(int level) const { return top_intervals * strides[level - 1]; }
+  //! The lowest level whose full span covers `budget_steps` (the top level if none does).
+  int levelFor(int budget_steps) const;
+  //! Top-plan intervals at `level` for a budget: ceil(budget / stride), in [1, top_intervals].
+  int intervalsFor(int level, int budget_steps) const;
   //! Throws std::invalid_argument unless strides start at 1, grow by integer ratios and every
   //! level fits at least one parent segment per window.
   void validate() const;
@@ -37,6 +41,9 @@ class RecursivePlanner : public Planner {
 
   std::string kind() const override { return "hmd"; }
   int levels() const override { return layout_.levels(); }
+  //! A budget puts the goal at index intervalsFor(level, budget) of the top window instead of
+  //! top_intervals, at the forced level or else at levelFor(budget).
+  bool sizesPlan() const override { return true; }
 
   const LevelLayout& layout() const { return layout_; }
   //! The level APP picks for a start and goal position (the top level without a predictor).

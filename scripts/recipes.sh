@@ -1,0 +1,143 @@
+# Sourced by scripts/train-planner and scripts/reproduce: writes training recipes and planner.yaml
+# files and runs hmd_train on them. Callers set: scene, bin (catkin devel/lib), threads,
+# step_scale (multiplies every step count).
+
+# Plan geometry per Maze2D scene: top intervals of the jumpy level (stride 15) and Diffuser's flat
+# horizon (the original Diffuser horizons for U-Maze, Medium and Large; a multiple of 4 that covers
+# the top span for the extendable mazes).
+scene_geometry() {
+  case "$1" in
+    maze2d-umaze) top=9; flat=128 ;;
+    maze2d-medium) top=17; flat=256 ;;
+    maze2d-large) top=26; flat=384 ;;   # 26 x 15 = 390 steps
+    maze2d-giant) top=34; flat=512 ;;   # 510 >= 500
+    maze2d-xxlarge) top=52; flat=780 ;;
+    *) echo "scene '$1' has no plan geometry: expected maze2d-umaze, maze2d-medium, maze2d-large, maze2d-giant or maze2d-xxlarge" >&2
+       return 2 ;;
+  esac
+  window=$((top + 2))
+}
+
+steps() { python3 -c "print(max(1, int($1 * ${step_scale:-1})))"; }
+# hmd_conditions TOP WINDOW RATIO: one level's inpainting patterns, YAML flow: the goal at every
+# even index up to TOP (and TOP), from index FIRST on, so a plan can be sized to a budget; with a
+# RATIO, every prefix of the refinement pins 0, m, 2m, ... (the last window of a level is shorter).
+hmd_conditions() {  # hmd_conditions FIRST TOP WINDOW [RATIO]
+  python3 - "$@" <<'PY'
+import sys
+first, top, window = (int(v) for v in sys.argv[1:4])
+ratio = int(sys.argv[4]) if len(sys.argv) > 4 else 0
+goals = sorted(set(range(first, top, 2)) | {top})
+patterns = [[0, k] for k in goals]
+if ratio:
+    patterns += [list(range(0, ratio * c + 1, ratio)) for c in range(1, (window - 1) // ratio + 1)]
+print('[' + ', '.join('[' + ', '.join(map(str, p)) + ']' for p in patterns) + ']')
+PY
+}
+
+train() {  # train RECIPE: a fresh run, or --resume when a checkpoint exists
+  local out; out=$(sed -n 's/^out: //p' "$1")
+  if [[ -d "$out/checkpoint" ]]; then "$bin/hmd_planner/hmd_train" --config "$1" --resume
+  else "$bin/hmd_planner/hmd_train" --config "$1"; fi
+}
+
+trainer_yaml() {  # trainer_yaml STEPS BATCH LR
+  echo "trainer: {steps: $1, batch: $2, learning_rate: $3, ema_decay: 0.995, ema_start: 1000, ema_every: 10, grad_clip: 1.0, log_every: 100, checkpoint_every: 2000, seed: 0, threads: ${threads:-2}}"
+}
+
+head_recipe() {  # head_recipe KIND OUT DATASETS EXTRA_NETWORK_FIELDS
+  cat <<YAML
+kind: $1
+out: $2
+datasets: $3
+normalizer: limits
+network: {hidden: [256, 256]$4}
+trainer: {steps: $(steps 4000), batch: 256, learning_rate: 1.0e-3, ema_start: 500, log_every: 200, checkpoint_every: 2000, seed: 0, threads: ${threads:-2}}
+YAML
+}
+
+diffusion_recipe() {  # diffusion_recipe OUT DATASETS NUM_LEVELS LEVELS_YAML STEPS [EXTRA_YAML]
+  cat <<YAML
+kind: diffusion
+out: $1
+datasets: $2
+normalizer: limits
+network:
+  unet: {base_dim: 32, dim_mults: [1, 2, 4], kernel_size: 5, num_levels: $3}
+  diffusion: {n_steps: 256, predict_epsilon: false, clip_denoised: true}
+  levels:
+$4
+${6:-}
+$(trainer_yaml "$5" 64 5.0e-4)
+YAML
+}
+
+planner_yaml() {  # planner_yaml DIR KIND BODY
+  mkdir -p "$1"
+  printf 'format: hmd_planner/1\nkind: %s\nscene: %s\n%s\n' "$2" "$scene" "$3" > "$1/planner.yaml"
+}
+
+# write_planner_recipes PLANNER OUT DATASETS: the recipes of one planner into OUT/recipes/, echoing
+# their paths in training order. Needs scene_geometry first.
+write_planner_recipes() {
+  local planner="$1" out="$2" data="$3" r="$2/recipes"
+  mkdir -p "$r"
+  case "$planner" in
+    diffuser)
+      diffusion_recipe "$out/diffusion" "$data" 0 "    - level: 0
+      window: {horizon: $flat, stride: 1, include_actions: true}
+      conditions: [[0, $((flat - 1))]]" "$(steps 100000)" > "$r/diffusion.yaml"
+      echo "$r/diffusion.yaml" ;;
+    hd)
+      diffusion_recipe "$out/high" "$data" 0 "    - level: 0
+      window: {horizon: $window, stride: 15, include_actions: false}
+      conditions: [[0, $top]]" "$(steps 100000)" > "$r/high.yaml"
+      diffusion_recipe "$out/low" "$data" 0 "    - level: 0
+      window: {horizon: 20, stride: 1, include_actions: false}
+      conditions: [[0, 15]]" "$(steps 60000)" > "$r/low.yaml"
+      head_recipe inverse_dynamics "$out/inverse_dynamics" "$data" "" > "$r/inverse_dynamics.yaml"
+      printf '%s\n' "$r/high.yaml" "$r/low.yaml" "$r/inverse_dynamics.yaml" ;;
+    hmd)
+      # Level 2 starts at 6 intervals (30 steps, past level 1's span); level 3 at a third of
+      # its window (level 2 spans 26 x 5 = 130 steps, about 9 level-3 intervals).
+      diffusion_recipe "$out/diffusion" "$data" 3 "    - level: 1
+      window: {horizon: $window, stride: 1, include_actions: false}
+      conditions: $(hmd_conditions 2 "$top" "$window" 5)
+    - level: 2
+      window: {horizon: $window, stride: 5, include_actions: false}
+      conditions: $(hmd_conditions 6 "$top" "$window" 3)
+    - level: 3
+      window: {horizon: $window, stride: 15, include_actions: false}
+      conditions: $(hmd_conditions 9 "$top" "$window")" "$(steps 200000)" \
+        "validity: {strides: [1, 5, 15], top_intervals: $top, window: $window, pairs: 32, seed: 1000000, steps: 10}" \
+        > "$r/diffusion.yaml"
+      head_recipe depth "$out/depth" "$data" ", level_spans: [$top, $((top * 5)), $((top * 15))]" > "$r/depth.yaml"
+      head_recipe inverse_dynamics "$out/inverse_dynamics" "$data" "" > "$r/inverse_dynamics.yaml"
+      printf '%s\n' "$r/diffusion.yaml" "$r/depth.yaml" "$r/inverse_dynamics.yaml" ;;
+    *) echo "planner '$planner' is unknown: expected diffuser, hd or hmd" >&2; return 2 ;;
+  esac
+}
+
+# write_planner_yaml PLANNER OUT: the planner.yaml that loads what write_planner_recipes trained.
+write_planner_yaml() {
+  case "$1" in
+    diffuser) planner_yaml "$2" diffuser "diffusion: diffusion
+sampler: ddim
+steps: 10" ;;
+    hd) planner_yaml "$2" hd "high: high
+low: low
+inverse_dynamics: inverse_dynamics
+jump: 15
+top_intervals: $top
+sampler: ddim
+steps: 10" ;;
+    hmd) planner_yaml "$2" hmd "diffusion: diffusion
+depth: depth
+inverse_dynamics: inverse_dynamics
+strides: [1, 5, 15]
+top_intervals: $top
+window: $window
+sampler: ddim
+steps: 10" ;;
+  esac
+}
