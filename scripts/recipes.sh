@@ -19,21 +19,7 @@ scene_geometry() {
 }
 
 steps() { python3 -c "print(max(1, int($1 * ${step_scale:-1})))"; }
-# hmd_conditions TOP WINDOW RATIO: one level's inpainting patterns, YAML flow: the goal at every
-# even index up to TOP (and TOP), from index FIRST on, so a plan can be sized to a budget; with a
-# RATIO, every prefix of the refinement pins 0, m, 2m, ... (the last window of a level is shorter).
-hmd_conditions() {  # hmd_conditions FIRST TOP WINDOW [RATIO]
-  python3 - "$@" <<'PY'
-import sys
-first, top, window = (int(v) for v in sys.argv[1:4])
-ratio = int(sys.argv[4]) if len(sys.argv) > 4 else 0
-goals = sorted(set(range(first, top, 2)) | {top})
-patterns = [[0, k] for k in goals]
-if ratio:
-    patterns += [list(range(0, ratio * c + 1, ratio)) for c in range(1, (window - 1) // ratio + 1)]
-print('[' + ', '.join('[' + ', '.join(map(str, p)) + ']' for p in patterns) + ']')
-PY
-}
+list() { python3 -c "print('[' + ', '.join(str(i) for i in range($1, $2, $3)) + ']')"; }
 
 train() {  # train RECIPE: a fresh run, or --resume when a checkpoint exists
   local out; out=$(sed -n 's/^out: //p' "$1")
@@ -98,17 +84,15 @@ write_planner_recipes() {
       head_recipe inverse_dynamics "$out/inverse_dynamics" "$data" "" > "$r/inverse_dynamics.yaml"
       printf '%s\n' "$r/high.yaml" "$r/low.yaml" "$r/inverse_dynamics.yaml" ;;
     hmd)
-      # Level 2 starts at 6 intervals (30 steps, past level 1's span); level 3 at a third of
-      # its window (level 2 spans 26 x 5 = 130 steps, about 9 level-3 intervals).
       diffusion_recipe "$out/diffusion" "$data" 3 "    - level: 1
       window: {horizon: $window, stride: 1, include_actions: false}
-      conditions: $(hmd_conditions 2 "$top" "$window" 5)
+      conditions: [[0, $top], $(list 0 "$window" 5)]
     - level: 2
       window: {horizon: $window, stride: 5, include_actions: false}
-      conditions: $(hmd_conditions 6 "$top" "$window" 3)
+      conditions: [[0, $top], $(list 0 "$window" 3)]
     - level: 3
       window: {horizon: $window, stride: 15, include_actions: false}
-      conditions: $(hmd_conditions 9 "$top" "$window")" "$(steps 200000)" \
+      conditions: [[0, $top]]" "$(steps 200000)" \
         "validity: {strides: [1, 5, 15], top_intervals: $top, window: $window, pairs: 32, seed: 1000000, steps: 10}" \
         > "$r/diffusion.yaml"
       head_recipe depth "$out/depth" "$data" ", level_spans: [$top, $((top * 5)), $((top * 15))]" > "$r/depth.yaml"

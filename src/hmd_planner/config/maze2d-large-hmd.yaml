@@ -1,11 +1,7 @@
 # HM-Diffuser for maze2d-large: ONE level-conditioned U-Net for three levels with strides
-# (1, 5, 15). Every plan window holds 28 states. A top-level plan puts the start at index 0 and
-# the goal at index k <= 26 (26 x 15 = 390 steps at level 3), so a plan can be sized to the time
-# left; a refinement window pins c parent subgoals at every m-th index (m = 5 at level 1, 3 at
-# level 2), c = 1 .. (27 / m) for the last, shorter window of a level. Each batch trains one
-# level with one pattern drawn uniformly. See README "HM-Diffuser refinement".
-# Provenance of the shipped model: steps 0-54k used only [[0, 26]] and the full refinement
-# patterns; from 54k on it trains with the patterns below.
+# (1, 5, 15). Every plan window holds 28 states; a top-level plan uses indices 0..26 (26 x 15 = 390
+# steps) with the goal at 26, and a refinement window pins the parent subgoals at every m-th index
+# (m = 5 at level 1, 3 at level 2). See README "HM-Diffuser refinement".
 kind: diffusion
 out: models/maze2d-large-hmd/diffusion
 datasets: [data/maze2d-large-standard.bag]
@@ -16,13 +12,13 @@ network:
   levels:
     - level: 1
       window: {horizon: 28, stride: 1, include_actions: false}
-      conditions: [[0, 2], [0, 4], [0, 6], [0, 8], [0, 10], [0, 12], [0, 14], [0, 16], [0, 18], [0, 20], [0, 22], [0, 24], [0, 26], [0, 5], [0, 5, 10], [0, 5, 10, 15], [0, 5, 10, 15, 20], [0, 5, 10, 15, 20, 25]]
+      conditions: [[0, 26], [0, 5, 10, 15, 20, 25]]
     - level: 2
       window: {horizon: 28, stride: 5, include_actions: false}
-      conditions: [[0, 6], [0, 8], [0, 10], [0, 12], [0, 14], [0, 16], [0, 18], [0, 20], [0, 22], [0, 24], [0, 26], [0, 3], [0, 3, 6], [0, 3, 6, 9], [0, 3, 6, 9, 12], [0, 3, 6, 9, 12, 15], [0, 3, 6, 9, 12, 15, 18], [0, 3, 6, 9, 12, 15, 18, 21], [0, 3, 6, 9, 12, 15, 18, 21, 24], [0, 3, 6, 9, 12, 15, 18, 21, 24, 27]]
+      conditions: [[0, 26], [0, 3, 6, 9, 12, 15, 18, 21, 24, 27]]
     - level: 3
       window: {horizon: 28, stride: 15, include_actions: false}
-      conditions: [[0, 9], [0, 11], [0, 13], [0, 15], [0, 17], [0, 19], [0, 21], [0, 23], [0, 25], [0, 26]]
+      conditions: [[0, 26]]
 # Plan validity at every checkpoint: 32 held-out Multi2D start-goal pairs planned from level 3
 # with DDIM 10 (the shipped planner's layout and steps) -> plan_validity.csv beside train_log.csv.
 validity: {strides: [1, 5, 15], top_intervals: 26, window: 28, pairs: 32, seed: 1000000, steps: 10}

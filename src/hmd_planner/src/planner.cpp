@@ -1,5 +1,7 @@
 #include "hmd_planner/planner.h"
 
+#include <c10/core/InferenceMode.h>
+
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -41,7 +43,9 @@ Planner::Planner(hmd_sim::SceneSpec scene, int obs_dim, int action_dim, SamplerS
 PlanResult Planner::plan(const PlanRequest& request) {
   const auto started = std::chrono::steady_clock::now();
   const ValidatedRequest validated = validate(request);
-  torch::NoGradGuard no_grad;
+  // Inference mode also skips autograd's version counting and view tracking, which is a large
+  // share of the cost of the small tensors a replanning decision is made of.
+  c10::InferenceMode inference;
   at::Generator generator = makeGenerator(request.seed);
   PlanResult result = sample(validated, generator);
   result.feasibility = feasibility(result.dense);
