@@ -3,15 +3,16 @@
 # step_scale (multiplies every step count).
 
 # Plan geometry per Maze2D scene: top intervals of the jumpy level (stride 15) and Diffuser's flat
-# horizon (the original Diffuser horizons for U-Maze, Medium and Large; a multiple of 4 that covers
-# the top span for the extendable mazes).
+# horizon (the original Diffuser horizons for U-Maze, Medium and Large; one that covers the top
+# span for the extendable mazes). The U-Net halves a window twice: window = top + 2 and the flat
+# horizon must be multiples of 4.
 scene_geometry() {
   case "$1" in
-    maze2d-umaze) top=9; flat=128 ;;
-    maze2d-medium) top=17; flat=256 ;;
-    maze2d-large) top=26; flat=384 ;;   # 26 x 15 = 390 steps
+    maze2d-umaze) top=10; flat=128 ;;   # 150 steps
+    maze2d-medium) top=18; flat=256 ;;  # 270
+    maze2d-large) top=26; flat=384 ;;   # 390
     maze2d-giant) top=34; flat=512 ;;   # 510 >= 500
-    maze2d-xxlarge) top=52; flat=780 ;;
+    maze2d-xxlarge) top=54; flat=780 ;; # 810 >= 780
     *) echo "scene '$1' has no plan geometry: expected maze2d-umaze, maze2d-medium, maze2d-large, maze2d-giant or maze2d-xxlarge" >&2
        return 2 ;;
   esac

@@ -78,6 +78,11 @@ if(CATKIN_ENABLE_TESTING)
     test/test_data_parallel.cpp
     test/test_planners.cpp)
   target_link_libraries(test_hmd_diffusion hmd_diffusion GTest::gtest_main)
+  # Runs scripts/train-planner, which trains with the hmd_train built beside it.
+  catkin_add_gtest(test_train_planner test/test_train_planner.cpp)
+  target_link_libraries(test_train_planner hmd_diffusion GTest::gtest_main)
+  target_compile_definitions(test_train_planner PRIVATE HMD_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  add_dependencies(test_train_planner hmd_train)
 
   find_package(rostest REQUIRED)
   add_rostest_gtest(test_planner_node test/planner_node.test test/test_planner_node.cpp)
