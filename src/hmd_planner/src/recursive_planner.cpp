@@ -63,7 +63,9 @@ int LevelLayout::levelFor(int budget_steps) const {
 
 int LevelLayout::intervalsFor(int level, int budget_steps) const {
   const int stride = strides[static_cast<size_t>(level - 1)];
-  return std::clamp((budget_steps + stride - 1) / stride, 1, top_intervals);
+  // Rounded up without forming budget + stride, which overflows for budgets near INT_MAX.
+  const int intervals = budget_steps / stride + (budget_steps % stride != 0 ? 1 : 0);
+  return std::clamp(intervals, 1, top_intervals);
 }
 
 RecursivePlanner::RecursivePlanner(hmd_sim::SceneSpec scene, DiffusionModel diffusion,

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "hmd_planner/evaluation.h"
 #include "hmd_planner/model_files.h"
@@ -166,6 +167,7 @@ TEST_F(PlannerTest, ABudgetSizesTheTopPlanAndPicksTheLowestLevelThatSpansIt) {
   EXPECT_EQ(layout.levelFor(100), 3);
   EXPECT_EQ(layout.intervalsFor(3, 9), 3);    // ceil(9 / 4)
   EXPECT_EQ(layout.intervalsFor(3, 100), 6);  // at most top_intervals
+  EXPECT_EQ(layout.intervalsFor(3, std::numeric_limits<int>::max()), 6);
   EXPECT_EQ(layout.intervalsFor(2, 1), 1);
   auto planner = loadPlanner((root_ / "hmd").string());
   ASSERT_TRUE(planner->sizesPlan());
