@@ -4,6 +4,9 @@
 #include <nav_msgs/Path.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <algorithm>
+#include <limits>
+
 #include "hmd_planner/plan_messages.h"
 
 namespace hmd_planner {
@@ -58,6 +61,10 @@ bool PlannerNode::onGetPlan(hmd_msgs::GetPlan::Request& req, hmd_msgs::GetPlan::
   request.sampler = req.sampler.empty() ? sampler_ : req.sampler;
   request.steps = req.steps > 0 ? static_cast<int>(req.steps) : steps_;
   request.candidates = candidates_;
+  // uint32 on the wire: a budget beyond int range means the same as the full top window.
+  request.budget_steps = static_cast<int>(
+      std::min<uint32_t>(req.budget_steps, std::numeric_limits<int>::max()));
+  request.first_segment_only = req.first_segment_only;
   std::lock_guard<std::mutex> lock(mutex_);
   try {
     const PlanResult plan = planner_->plan(request);

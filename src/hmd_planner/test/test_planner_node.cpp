@@ -72,6 +72,27 @@ TEST_F(PlannerNodeTest, RoundTripReturnsEveryLevelAndTheDensePlan) {
   EXPECT_EQ(namespaces, (std::set<std::string>{"level_1", "level_2", "level_3"}));
 }
 
+TEST_F(PlannerNodeTest, BudgetSizesThePlanAndReplanningModeRefinesTheFirstWindow) {
+  auto srv = request({3.0F, 1.0F, 0.0F, 0.0F}, {1.0F, 1.0F});
+  srv.request.budget_steps = 10;  // level 2 (span 12 of the tiny model), ceil(10 / 2) = 5
+  ASSERT_TRUE(client_.call(srv));
+  ASSERT_TRUE(srv.response.success) << srv.response.message;
+  ASSERT_EQ(srv.response.plan.levels.size(), 2U);
+  EXPECT_EQ(srv.response.plan.levels.front().level, 2U);
+  EXPECT_EQ(srv.response.plan.dense_length, 11U);
+  const auto& dense = srv.response.plan.dense_states;
+  const size_t last = 10 * srv.response.plan.state_dim;
+  EXPECT_NEAR(dense[last], 1.0, 1e-4);
+  EXPECT_NEAR(dense[last + 1], 1.0, 1e-4);
+
+  auto replan = request({3.0F, 1.0F, 0.0F, 0.0F}, {1.0F, 1.0F}, 3);
+  replan.request.first_segment_only = true;  // 3 of 6 parent segments per level: 7 states
+  ASSERT_TRUE(client_.call(replan));
+  ASSERT_TRUE(replan.response.success) << replan.response.message;
+  EXPECT_EQ(replan.response.plan.dense_length, 7U);
+  EXPECT_NEAR(replan.response.plan.dense_states[0], 3.0, 1e-4);
+}
+
 TEST_F(PlannerNodeTest, EveryBadRequestIsRefusedWithItsReason) {
   EXPECT_NE(refusal(request({3.0F, 1.0F}, {1.0F, 1.0F})).find("start: expected 4 values"),
             std::string::npos);
@@ -89,6 +110,11 @@ TEST_F(PlannerNodeTest, EveryBadRequestIsRefusedWithItsReason) {
             std::string::npos);
   EXPECT_NE(refusal(request({3.0F, 1.0F, 0.0F, 0.0F}, {1.0F, 1.0F}, 7)).find("level: 7"),
             std::string::npos);
+  auto too_long = request({3.0F, 1.0F, 0.0F, 0.0F}, {1.0F, 1.0F});
+  too_long.request.budget_steps = 4000000000U;  // beyond int32: must not wrap to a negative
+  ASSERT_TRUE(client_.call(too_long));
+  EXPECT_TRUE(too_long.response.success) << too_long.response.message;  // the full top window
+  EXPECT_EQ(too_long.response.plan.dense_length, 25U);
   auto bad_sampler = request({3.0F, 1.0F, 0.0F, 0.0F}, {1.0F, 1.0F});
   bad_sampler.request.sampler = "euler";
   EXPECT_NE(refusal(bad_sampler).find("sampler"), std::string::npos);
