@@ -5,6 +5,9 @@
 
 #include <chrono>
 
+#include "hmd_planner/route_keeper.h"
+#include "hmd_sim/scene_spec.h"
+
 namespace hmd_planner {
 
 ControllerNode::ControllerNode(ros::NodeHandle nh, ros::NodeHandle pnh)
@@ -13,12 +16,15 @@ ControllerNode::ControllerNode(ros::NodeHandle nh, ros::NodeHandle pnh)
 bool ControllerNode::init() {
   pnh_.param("free_radius", free_radius_, 0.5);
   pnh_.param("replan_every", replan_every_, 0);
+  pnh_.param("replan_lookahead", replan_lookahead_, 26);
+  pnh_.param("replan_steps", replan_steps_, 0);
   pnh_.param("use_plan_actions", use_plan_actions_, false);
   pnh_.param("observation_timeout", observation_timeout_, 2.0);
-  if (free_radius_ < 0 || replan_every_ < 0 || observation_timeout_ <= 0) {
+  if (free_radius_ < 0 || replan_every_ < 0 || replan_steps_ < 0 || replan_lookahead_ < 1 ||
+      observation_timeout_ <= 0) {
     ROS_FATAL(
-        "controller_node: ~free_radius and ~replan_every must be >= 0, "
-        "~observation_timeout > 0");
+        "controller_node: ~free_radius, ~replan_every and ~replan_steps must be >= 0, "
+        "~replan_lookahead >= 1, ~observation_timeout > 0");
     return false;
   }
   action_pub_ = nh_.advertise<hmd_msgs::Action>("action", 1);
@@ -49,13 +55,10 @@ std::optional<hmd_msgs::Observation> ControllerNode::waitForObservation(uint64_t
   return latest_;
 }
 
-bool ControllerNode::plan(const Eigen::Vector4d& start, const hmd_msgs::GoToGoalGoal& goal,
-                          PlanFollower* out, int* level, std::string* error) {
+bool ControllerNode::plan(hmd_msgs::GetPlan::Request request, const Eigen::Vector2d& episode_goal,
+                          PlanFollower* out, hmd_msgs::Plan* plan, std::string* error) {
   hmd_msgs::GetPlan srv;
-  srv.request.start.assign(start.data(), start.data() + 4);
-  srv.request.goal = goal.goal;
-  srv.request.level = goal.level;
-  srv.request.seed = goal.seed;
+  srv.request = std::move(request);
   if (!plan_client_.call(srv)) {
     *error = "get_plan is not available";
     return false;
@@ -76,8 +79,8 @@ bool ControllerNode::plan(const Eigen::Vector4d& start, const hmd_msgs::GoToGoal
     for (uint32_t d = 0; d < p.action_dim; ++d)
       plan_actions_(t, d) = p.actions[t * p.action_dim + d];
   }
-  *out = PlanFollower(dense, Eigen::Vector2d(goal.goal[0], goal.goal[1]), free_radius_);
-  *level = p.levels.empty() ? 1 : static_cast<int>(p.levels.front().level);
+  *out = PlanFollower(dense, episode_goal, free_radius_);
+  *plan = p;
   return true;
 }
 
@@ -112,7 +115,35 @@ void ControllerNode::execute(const hmd_msgs::GoToGoalGoalConstPtr& goal) {
   auto state = [](const hmd_msgs::Observation& o) {
     return Eigen::Vector4d(o.state[0], o.state[1], o.state[2], o.state[3]);
   };
-  if (!plan(state(*observation), *goal, &follower, &level, &error)) return abort(error);
+  hmd_msgs::GetPlan::Request request;
+  request.start = {observation->state[0], observation->state[1], observation->state[2],
+                   observation->state[3]};
+  request.goal = goal->goal;
+  request.level = goal->level;
+  request.seed = goal->seed;
+  hmd_msgs::Plan first_plan;
+  if (!plan(request, target, &follower, &first_plan, &error)) return abort(error);
+  auto startLevel = [](const hmd_msgs::Plan& p) {
+    return p.levels.empty() ? 1 : static_cast<int>(p.levels.front().level);
+  };
+  level = startLevel(first_plan);
+  // The same closed loop as hmd_eval: an HM-Diffuser plan is sized, so replans keep its route.
+  std::optional<RouteKeeper> route;
+  std::optional<hmd_sim::SceneSpec> scene;
+  if (replan_every_ > 0 && first_plan.planner == "hmd" && first_plan.dense_length >= 2) {
+    try {
+      scene = hmd_sim::loadSceneSpec(first_plan.scene);
+    } catch (const std::exception& e) {
+      return abort("plan.scene '" + first_plan.scene + "': " + e.what());
+    }
+    PlanResult dense_route;
+    dense_route.dense.resize(first_plan.dense_length, first_plan.state_dim);
+    for (uint32_t t = 0; t < first_plan.dense_length; ++t) {
+      for (uint32_t d = 0; d < first_plan.state_dim; ++d)
+        dense_route.dense(t, d) = first_plan.dense_states[t * first_plan.state_dim + d];
+    }
+    route.emplace(dense_route, target, replan_lookahead_);
+  }
   int since_plan = 0;
   bool reached = false;
   for (uint32_t step = 0; step < max_steps; ++step) {
@@ -123,7 +154,21 @@ void ControllerNode::execute(const hmd_msgs::GoToGoalGoalConstPtr& goal) {
       return;
     }
     if (replan_every_ > 0 && step > 0 && step % static_cast<uint32_t>(replan_every_) == 0) {
-      if (!plan(state(*observation), *goal, &follower, &level, &error)) return abort(error);
+      hmd_msgs::GetPlan::Request replan = request;
+      replan.start = {observation->state[0], observation->state[1], observation->state[2],
+                      observation->state[3]};
+      replan.seed = goal->seed * 1000003ULL + step;
+      replan.steps = static_cast<uint32_t>(replan_steps_);
+      replan.sampler = replan_steps_ > 0 ? "ddim" : "";
+      replan.first_segment_only = true;
+      if (route) {
+        const RouteKeeper::Target aim = route->targetAt(static_cast<int>(step), scene->layout);
+        replan.goal.assign(aim.goal.data(), aim.goal.data() + aim.goal.size());
+        replan.budget_steps = static_cast<uint32_t>(aim.budget_steps);
+      }
+      hmd_msgs::Plan fresh;
+      if (!plan(replan, target, &follower, &fresh, &error)) return abort(error);
+      level = startLevel(fresh);
       since_plan = 0;
       ++feedback.replans;
     }

@@ -126,6 +126,24 @@ TEST_F(GoToGoalTest, MalformedGoalIsAbortedNamingTheFieldAndTheServerKeepsServin
   EXPECT_FALSE(client_.getResult()->success);
 }
 
+// Run by go_to_goal_replanning.test (controller ~replan_every 5, ~replan_lookahead 12): seeds 4
+// and 5 are starts the tiny model's first plan misses open loop (`hmd_eval --planner
+// test/models/tiny-umaze-hmd --seeds 20`) but reaches when replans keep its route
+// (`--replan-every 5 --replan-lookahead 12`: first arrival 162 and 168).
+TEST_F(GoToGoalTest, ReplanningKeepsTheRouteAndReachesGoalsTheFirstPlanMisses) {
+  for (const uint64_t seed : {4U, 5U}) {
+    std::atomic<uint32_t> replans{0};
+    client_.sendGoal(resetTo(seed), {}, {},
+                     [&](const hmd_msgs::GoToGoalFeedbackConstPtr& f) { replans = f->replans; });
+    ASSERT_TRUE(waitDone(120.0)) << "seed " << seed;
+    ASSERT_EQ(client_.getState(), actionlib::SimpleClientGoalState::SUCCEEDED) << "seed " << seed;
+    EXPECT_TRUE(client_.getResult()->success) << "seed " << seed << ": "
+                                              << client_.getResult()->message;
+    ros::WallDuration(0.2).sleep();
+    EXPECT_EQ(replans.load(), (episode_steps_ - 1) / 5) << "seed " << seed;
+  }
+}
+
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   ros::init(argc, argv, "test_go_to_goal");

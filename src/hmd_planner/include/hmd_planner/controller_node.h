@@ -2,6 +2,7 @@
 
 #include <actionlib/server/simple_action_server.h>
 #include <hmd_msgs/Action.h>
+#include <hmd_msgs/GetPlan.h>
 #include <hmd_msgs/GoToGoalAction.h>
 #include <hmd_msgs/Observation.h>
 #include <ros/ros.h>
@@ -18,7 +19,9 @@ namespace hmd_planner {
 //!
 //! Private parameters: ~free_radius (0.5, the paper's near-goal freedom of the PD rule),
 //! ~replan_every (0: plan once, as Diffuser's protocol; N: a new plan from the current state
-//! every N steps), ~use_plan_actions (false: Diffuser's PD rule on the dense states; true: the
+//! every N steps, in replanning mode, with ~replan_steps denoising steps, 0 = the model's; an
+//! HM-Diffuser plan keeps the first plan's route and aims at its state ~replan_lookahead (26)
+//! steps ahead with that budget, as RouteKeeper does in hmd_eval), ~use_plan_actions (false: Diffuser's PD rule on the dense states; true: the
 //! plan's inverse-dynamics actions), ~observation_timeout (2.0 s of wall time).
 //! Subscribes `observation`, publishes `action`, calls `get_plan` and `get_info`.
 //! Feedback: step, distance to the goal, the level the current plan started from, replans.
@@ -33,13 +36,16 @@ class ControllerNode {
   void execute(const hmd_msgs::GoToGoalGoalConstPtr& goal);
   //! Waits (wall time) for an observation newer than `after`; empty on timeout.
   std::optional<hmd_msgs::Observation> waitForObservation(uint64_t after_sequence);
-  bool plan(const Eigen::Vector4d& start, const hmd_msgs::GoToGoalGoal& goal, PlanFollower* out,
-            int* level, std::string* error);
+  //! Calls get_plan; on success `out` follows the plan towards `episode_goal`.
+  bool plan(hmd_msgs::GetPlan::Request request, const Eigen::Vector2d& episode_goal,
+            PlanFollower* out, hmd_msgs::Plan* plan, std::string* error);
 
   ros::NodeHandle nh_;
   ros::NodeHandle pnh_;
   double free_radius_ = 0.5;
   int replan_every_ = 0;
+  int replan_lookahead_ = 26;
+  int replan_steps_ = 0;
   bool use_plan_actions_ = false;
   double observation_timeout_ = 2.0;
   Eigen::MatrixXd plan_actions_;
