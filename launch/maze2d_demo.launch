@@ -12,6 +12,7 @@
   <arg name="bag" default="$(dirname)/../data/maze2d-demo-episode.bag"/>
   <arg name="png" default="$(dirname)/../data/maze2d-demo-plan.png"/>
   <arg name="replan_every" default="0"/>
+  <arg name="replan_lookahead" default="26"/>
   <arg name="hold" default="0"/>
   <param name="/use_sim_time" value="true"/>
   <node pkg="hmd_sim" type="sim_node" name="sim_node" output="log">
@@ -23,6 +24,7 @@
   </node>
   <node pkg="hmd_planner" type="controller_node" name="controller_node" output="log">
     <param name="replan_every" value="$(arg replan_every)"/>
+    <param name="replan_lookahead" value="$(arg replan_lookahead)"/>
   </node>
   <node pkg="hmd_planner" type="maze2d_demo_node" name="maze2d_demo" output="screen" required="true">
     <param name="seed" value="$(arg seed)"/>
