@@ -62,8 +62,8 @@ bool PlannerNode::onGetPlan(hmd_msgs::GetPlan::Request& req, hmd_msgs::GetPlan::
   request.steps = req.steps > 0 ? static_cast<int>(req.steps) : steps_;
   request.candidates = candidates_;
   // uint32 on the wire: a budget beyond int range means the same as the full top window.
-  request.budget_steps = static_cast<int>(
-      std::min<uint32_t>(req.budget_steps, std::numeric_limits<int>::max()));
+  request.budget_steps =
+      static_cast<int>(std::min<uint32_t>(req.budget_steps, std::numeric_limits<int>::max()));
   request.first_segment_only = req.first_segment_only;
   std::lock_guard<std::mutex> lock(mutex_);
   try {

@@ -137,8 +137,8 @@ TEST_F(GoToGoalTest, ReplanningKeepsTheRouteAndReachesGoalsTheFirstPlanMisses) {
                      [&](const hmd_msgs::GoToGoalFeedbackConstPtr& f) { replans = f->replans; });
     ASSERT_TRUE(waitDone(120.0)) << "seed " << seed;
     ASSERT_EQ(client_.getState(), actionlib::SimpleClientGoalState::SUCCEEDED) << "seed " << seed;
-    EXPECT_TRUE(client_.getResult()->success) << "seed " << seed << ": "
-                                              << client_.getResult()->message;
+    EXPECT_TRUE(client_.getResult()->success)
+        << "seed " << seed << ": " << client_.getResult()->message;
     ros::WallDuration(0.2).sleep();
     EXPECT_EQ(replans.load(), (episode_steps_ - 1) / 5) << "seed " << seed;
   }

@@ -21,11 +21,11 @@ namespace hmd_planner {
 //! ~replan_every (0: plan once, as Diffuser's protocol; N: a new plan from the current state
 //! every N steps, in replanning mode, with ~replan_steps denoising steps, 0 = the model's; an
 //! HM-Diffuser plan keeps the first plan's route and aims at its state ~replan_lookahead (26)
-//! steps ahead with that budget, as RouteKeeper does in hmd_eval), ~use_plan_actions (false: Diffuser's PD rule on the dense states; true: the
-//! plan's inverse-dynamics actions), ~observation_timeout (2.0 s of wall time).
-//! Subscribes `observation`, publishes `action`, calls `get_plan` and `get_info`.
-//! Feedback: step, distance to the goal, the level the current plan started from, replans.
-//! A new goal preempts the running one.
+//! steps ahead with that budget, as RouteKeeper does in hmd_eval), ~use_plan_actions (false:
+//! Diffuser's PD rule on the dense states; true: the plan's inverse-dynamics actions),
+//! ~observation_timeout (2.0 s of wall time). Subscribes `observation`, publishes `action`, calls
+//! `get_plan` and `get_info`. Feedback: step, distance to the goal, the level the current plan
+//! started from, replans. A new goal preempts the running one.
 class ControllerNode {
  public:
   ControllerNode(ros::NodeHandle nh, ros::NodeHandle pnh);
