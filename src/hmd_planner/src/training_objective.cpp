@@ -81,13 +81,14 @@ void requireConditionIndices(const LevelWindow& level) {
 
 DiffusionObjective::DiffusionObjective(const TrajectoryDataset& dataset, UNetConfig unet,
                                        DiffusionConfig diffusion, std::vector<LevelWindow> levels,
-                                       ConditionMode condition, uint64_t seed)
+                                       ConditionMode condition, uint64_t seed, bool mixed_levels)
     : unet_(unet),
       diffusion_(seededUNet(unet, seed), diffusion),
       levels_(std::move(levels)),
       condition_(condition),
       obs_first_column_(diffusion.action_dim),
-      level_rng_(seed ^ 0x4C45564CULL) {
+      level_rng_(seed ^ 0x4C45564CULL),
+      mixed_levels_(mixed_levels) {
   if (levels_.empty()) throw std::invalid_argument("diffusion objective: no level windows");
   for (size_t i = 0; i < levels_.size(); ++i) {
     const WindowSpec& w = levels_[i].window;
@@ -120,8 +121,25 @@ std::shared_ptr<torch::nn::Module> DiffusionObjective::makeTwin() const {
 }
 
 torch::Tensor DiffusionObjective::loss(int64_t batch, at::Generator& generator) {
-  std::uniform_int_distribution<size_t> pick(0, levels_.size() - 1);
-  const size_t i = pick(level_rng_);
+  if (!mixed_levels_) {
+    std::uniform_int_distribution<size_t> pick(0, levels_.size() - 1);
+    return levelLoss(pick(level_rng_), batch, generator);
+  }
+  // The loss is a mean over samples, so the share-weighted sum of per-level sub-batch losses is
+  // the loss of one batch that mixes the levels.
+  const auto count = static_cast<int64_t>(levels_.size());
+  torch::Tensor total;
+  for (int64_t i = 0; i < count; ++i) {
+    const int64_t share = batch / count + (i < batch % count ? 1 : 0);
+    if (share == 0) continue;
+    const torch::Tensor part = levelLoss(static_cast<size_t>(i), share, generator) *
+                               (static_cast<double>(share) / static_cast<double>(batch));
+    total = total.defined() ? total + part : part;
+  }
+  return total;
+}
+
+torch::Tensor DiffusionObjective::levelLoss(size_t i, int64_t batch, at::Generator& generator) {
   const torch::Tensor x0 = samplers_[i].sample(batch);
   torch::Tensor level;
   if (levels_[i].level > 0) level = torch::full({batch}, levels_[i].level, torch::kLong);
@@ -143,6 +161,7 @@ void DiffusionObjective::describe(YAML::Emitter& out) const {
   out << YAML::Key << "diffusion" << YAML::Value;
   emitConfig(out, diffusion_.config());
   out << YAML::Key << "condition" << YAML::Value << toString(condition_);
+  out << YAML::Key << "level_batches" << YAML::Value << (mixed_levels_ ? "mixed" : "single");
   out << YAML::Key << "levels" << YAML::Value << YAML::BeginSeq;
   for (const auto& level : levels_) {
     out << YAML::BeginMap << YAML::Key << "level" << YAML::Value << level.level << YAML::Key

@@ -101,9 +101,15 @@ std::unique_ptr<TrainingObjective> makeObjective(const TrainingRecipe& recipe,
   } catch (const std::invalid_argument& e) {
     throw ModelError(where + ": field 'network.condition': " + e.what());
   }
+  const auto level_batches = optionalField<std::string>(network, "level_batches", "single", where);
+  if (level_batches != "single" && level_batches != "mixed") {
+    throw ModelError(where + ": field 'network.level_batches' is '" + level_batches +
+                     "', expected single (one level per batch) or mixed (every level in every "
+                     "batch)");
+  }
   try {
     return std::make_unique<DiffusionObjective>(dataset, unet, diffusion, windows, condition,
-                                                recipe.trainer.seed);
+                                                recipe.trainer.seed, level_batches == "mixed");
   } catch (const std::invalid_argument& e) {
     throw ModelError(where + ": " + e.what());
   }

@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "hmd_planner/model_files.h"
 #include "hmd_planner/plan_validity.h"
@@ -78,6 +80,34 @@ TEST_F(TrainerTest, ResumeContinuesTheSameLossCurve) {
   }
   EXPECT_TRUE(fs::exists(dir_ / "split" / "train_log.csv"));
   EXPECT_FALSE(fs::exists(dir_ / "split" / "checkpoint.tmp"));
+}
+
+// A fine-tune resumes a checkpoint with a lower learning rate in its recipe; the optimizer state
+// LibTorch saves must not bring the old rate back.
+TEST_F(TrainerTest, ResumeTakesTheRecipesLearningRateNotTheCheckpoints) {
+  const TrajectoryDataset dataset(records_, Normalizer::Kind::kLimits);
+  auto straight_objective = objective(dataset);
+  Trainer straight(*straight_objective, dataset.normalizer(), config(20), provenance(),
+                   (dir_ / "straight").string());
+  straight.run(false);
+
+  auto first_objective = objective(dataset);
+  Trainer first(*first_objective, dataset.normalizer(), config(10), provenance(),
+                (dir_ / "fine_tune").string());
+  first.run(false);
+  TrainerConfig lower = config(20);
+  lower.learning_rate = 1e-5;
+  auto second_objective = objective(dataset);
+  Trainer second(*second_objective, dataset.normalizer(), lower, provenance(),
+                 (dir_ / "fine_tune").string());
+  second.run(true);
+
+  ASSERT_EQ(second.log().size(), straight.log().size());
+  for (size_t i = 0; i < 10; ++i) EXPECT_DOUBLE_EQ(second.log()[i].loss, straight.log()[i].loss);
+  // Step 11 samples the same batch from the same weights; from step 12 on the weights differ.
+  int differing = 0;
+  for (size_t i = 11; i < 20; ++i) differing += second.log()[i].loss != straight.log()[i].loss;
+  EXPECT_EQ(differing, 9);
 }
 
 TEST_F(TrainerTest, ExportedModelLoadsAndSamplesLikeTheTrainedEma) {
@@ -193,4 +223,33 @@ TEST_F(TrainerTest, PlanValidityProbeSamplesHeldOutPairsDeterministically) {
   EXPECT_THROW(probe.measure(flat.ptr()), std::invalid_argument);
   config.pairs = 0;
   EXPECT_THROW(config.validate(), std::invalid_argument);
+}
+
+TEST_F(TrainerTest, MixedLevelBatchesDrawEveryLevelInEveryBatch) {
+  const TrajectoryDataset dataset(records_, Normalizer::Kind::kLimits);
+  const std::vector<LevelWindow> levels{{1, WindowSpec{8, 1, false}, {{0, 7}}},
+                                        {2, WindowSpec{8, 2, false}, {{0, 7}}},
+                                        {3, WindowSpec{8, 4, false}, {{0, 7}}}};
+  auto samplers_drawn = [&](bool mixed) {
+    DiffusionObjective objective(dataset, UNetConfig{4, 16, {1, 2}, 5, 3},
+                                 DiffusionConfig{10, false, true, 0, 1.0}, levels,
+                                 ConditionMode::kStartGoal, 3, mixed);
+    auto lines = [](const std::string& state) {
+      std::vector<std::string> out;
+      std::istringstream in(state);
+      for (std::string line; std::getline(in, line);) out.push_back(line);
+      return out;
+    };
+    const auto before = lines(objective.samplerState());
+    auto generator = makeGenerator(5);
+    const torch::Tensor loss = objective.loss(7, generator);
+    EXPECT_TRUE(std::isfinite(loss.item<double>()));
+    const auto after = lines(objective.samplerState());
+    EXPECT_EQ(after.size(), levels.size() + 1);  // the level draw, then one line per level
+    int drawn = 0;
+    for (size_t i = 1; i < after.size(); ++i) drawn += after[i] != before[i] ? 1 : 0;
+    return drawn;
+  };
+  EXPECT_EQ(samplers_drawn(true), 3);
+  EXPECT_EQ(samplers_drawn(false), 1);
 }

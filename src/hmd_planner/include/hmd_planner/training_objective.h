@@ -58,8 +58,11 @@ void requireConditionIndices(const LevelWindow& level);
 //! Trains the diffusion model on windows of every level, drawing one level per batch uniformly.
 class DiffusionObjective : public TrainingObjective {
  public:
+  //! `mixed_levels`: every batch holds every level in equal shares, each share with its own
+  //! conditioning pattern, instead of one level (and one pattern) drawn per batch.
   DiffusionObjective(const TrajectoryDataset& dataset, UNetConfig unet, DiffusionConfig diffusion,
-                     std::vector<LevelWindow> levels, ConditionMode condition, uint64_t seed);
+                     std::vector<LevelWindow> levels, ConditionMode condition, uint64_t seed,
+                     bool mixed_levels = false);
 
   std::string kind() const override { return "diffusion"; }
   std::shared_ptr<torch::nn::Module> module() override { return diffusion_.model().ptr(); }
@@ -72,6 +75,8 @@ class DiffusionObjective : public TrainingObjective {
   GaussianDiffusion& diffusion() { return diffusion_; }
 
  private:
+  torch::Tensor levelLoss(size_t level_index, int64_t batch, at::Generator& generator);
+
   UNetConfig unet_;
   GaussianDiffusion diffusion_;
   std::vector<LevelWindow> levels_;
@@ -79,6 +84,7 @@ class DiffusionObjective : public TrainingObjective {
   int obs_first_column_;
   std::vector<WindowSampler> samplers_;
   std::mt19937_64 level_rng_;  // draws the level, then the conditioning pattern
+  bool mixed_levels_;
 };
 
 //! Inverse dynamics (s_t, s_t+1) -> a_t or reward (s_t, a_t) -> r_t, MSE in normalised units.
