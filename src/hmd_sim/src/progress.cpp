@@ -1,5 +1,6 @@
 #include "hmd_sim/progress.h"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace hmd_sim {
@@ -30,7 +31,9 @@ void ProgressLine::finish(int64_t done) { draw(done, true); }
 void ProgressLine::draw(int64_t done, bool final) {
   const double elapsed = elapsedSeconds();
   const double rate = elapsed > 0 ? static_cast<double>(done) / elapsed : 0.0;
-  const double eta = rate > 0 ? static_cast<double>(total_ - done) / rate : 0.0;
+  // Work done in whole pieces (base trajectories) may overshoot the total by the last piece.
+  const double eta =
+      rate > 0 ? static_cast<double>(std::max<int64_t>(0, total_ - done)) / rate : 0.0;
   char line[256];
   std::snprintf(
       line, sizeof(line), "\r%s: %lld/%lld %s (%5.1f%%) %.0f %s/s, %s %.1f s", label_.c_str(),
