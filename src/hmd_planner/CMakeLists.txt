@@ -38,6 +38,7 @@ add_library(hmd_diffusion
   src/planner_loader.cpp
   src/evaluation.cpp
   src/route_keeper.cpp
+  src/continuous_join.cpp
   src/plan_validity.cpp
   src/plan_follower.cpp)
 target_include_directories(hmd_diffusion PUBLIC include ${catkin_INCLUDE_DIRS})

@@ -22,6 +22,12 @@ TrainingRecipe loadTrainingRecipe(const std::string& path) {
   } catch (const std::invalid_argument& e) {
     throw ModelError(path + ": field 'normalizer': " + e.what());
   }
+  const auto trajectories = optionalField<std::string>(root, "trajectories", "as_recorded", path);
+  if (trajectories != "as_recorded" && trajectories != "joined") {
+    throw ModelError(path + ": field 'trajectories' is '" + trajectories +
+                     "', expected as_recorded or joined (legs that continue one another as one)");
+  }
+  recipe.join_trajectories = trajectories == "joined";
   recipe.network = root["network"] ? root["network"] : YAML::Node(YAML::NodeType::Map);
   recipe.trainer = parseTrainerConfig(root["trainer"], path + ": trainer");
   if (const YAML::Node v = root["validity"]) {

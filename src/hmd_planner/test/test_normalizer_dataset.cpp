@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "hmd_planner/continuous_join.h"
 #include "hmd_planner/trajectory_dataset.h"
 #include "hmd_sim/collector.h"
 
@@ -78,4 +81,56 @@ TEST(TrajectoryDataset, RejectsMixedDims) {
   records[1].observations.resize(records[1].rewards.size() * 2);
   EXPECT_THROW(TrajectoryDataset(records, Normalizer::Kind::kLimits), std::invalid_argument);
   EXPECT_THROW(TrajectoryDataset({}, Normalizer::Kind::kLimits), std::invalid_argument);
+}
+
+namespace {
+
+hmd_sim::TrajectoryRecord leg(float x0, float y0, int steps, uint64_t id) {
+  hmd_sim::TrajectoryRecord r;
+  r.scene = "maze2d-umaze";
+  r.id = id;
+  r.obs_dim = 4;
+  r.action_dim = 2;
+  for (int t = 0; t < steps; ++t) {
+    r.observations.insert(r.observations.end(), {x0 + 0.05F * t, y0, 5.0F, 0.0F});
+    r.actions.insert(r.actions.end(), {1.0F, 0.0F});
+    r.rewards.push_back(0.0F);
+  }
+  return r;
+}
+
+}  // namespace
+
+TEST(ContinuousJoin, AppendsLegsThatStartWhereThePreviousEnded) {
+  // Leg 1 starts one step after leg 0's last state; leg 2 starts elsewhere (a reset).
+  std::vector<hmd_sim::TrajectoryRecord> legs{leg(1.0F, 1.0F, 4, 0), leg(1.2F, 1.0F, 3, 1),
+                                              leg(3.0F, 3.0F, 5, 2)};
+  const auto joined = hmd_planner::joinContinuous(legs, 1.5 * hmd_planner::maze2dStepReach());
+  ASSERT_EQ(joined.size(), 2U);
+  EXPECT_EQ(joined[0].length(), 7);
+  EXPECT_EQ(joined[0].id, 0U);
+  EXPECT_EQ(joined[0].actions.size(), 14U);
+  EXPECT_FLOAT_EQ(joined[0].observationAt(4)[0], 1.2F);
+  EXPECT_FLOAT_EQ(joined[0].observationAt(6)[0], 1.3F);
+  EXPECT_EQ(joined[1].length(), 5);
+  EXPECT_EQ(hmd_planner::joinContinuous(legs, 0.01).size(), 3U);  // 0.05 apart: not joined
+  EXPECT_THROW(hmd_planner::joinContinuous(legs, -1.0), std::invalid_argument);
+}
+
+TEST(ContinuousJoin, RejoinsTheStandardCollectorsStreams) {
+  // The collector runs 8 streams without resets and cuts each at every arrival.
+  const auto legs = smallData();
+  ASSERT_GT(legs.size(), 8U);
+  const auto joined = hmd_planner::joinContinuous(legs, 1.5 * hmd_planner::maze2dStepReach());
+  EXPECT_EQ(joined.size(), 8U);
+  int64_t before = 0;
+  int64_t after = 0;
+  for (const auto& r : legs) before += r.length();
+  for (const auto& r : joined) after += r.length();
+  EXPECT_EQ(after, before);
+  const TrajectoryDataset as_recorded(legs, Normalizer::Kind::kLimits);
+  const TrajectoryDataset continuous(joined, Normalizer::Kind::kLimits);
+  const WindowSpec long_window{28, 15, false};  // 406 steps: longer than every leg, not a stream
+  EXPECT_THROW(WindowSampler(as_recorded, long_window, 0), std::invalid_argument);
+  EXPECT_GT(WindowSampler(continuous, long_window, 0).validWindows(), 0);
 }

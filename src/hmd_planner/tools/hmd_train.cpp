@@ -5,6 +5,7 @@
 #include <iostream>
 #include <optional>
 
+#include "hmd_planner/continuous_join.h"
 #include "hmd_planner/model_files.h"
 #include "hmd_planner/trainer.h"
 #include "hmd_planner/training_recipe.h"
@@ -45,7 +46,11 @@ int main(int argc, char** argv) {
     // Each rank draws its own batches; the trainer averages the initial weights.
     recipe.trainer.seed += static_cast<uint64_t>(parallel.rank);
     std::cout << "loading " << recipe.datasets.size() << " dataset bag(s)\n";
-    const auto records = TrajectoryDataset::readBags(recipe.datasets);
+    auto records = TrajectoryDataset::readBags(recipe.datasets);
+    if (recipe.join_trajectories) {
+      // Half a step of slack over the reach: contacts may nudge the state after the last action.
+      records = joinContinuous(std::move(records), 1.5 * maze2dStepReach());
+    }
     const TrajectoryDataset dataset(records, recipe.normalizer);
     std::cout << dataset.trajectories() << " trajectories, " << dataset.transitions()
               << " transitions (" << dataset.scene() << ")\n";

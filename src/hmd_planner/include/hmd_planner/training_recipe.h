@@ -18,6 +18,9 @@ struct TrainingRecipe {
   std::string out;
   std::vector<std::string> datasets;
   Normalizer::Kind normalizer = Normalizer::Kind::kLimits;
+  //! `trajectories: joined` trains on runs of legs that continue one another (joinContinuous);
+  //! `as_recorded` (the default) on the bags' trajectories as they are.
+  bool join_trajectories = false;
   YAML::Node network;
   TrainerConfig trainer;
   //! `validity:` (HM-Diffuser recipes): plan validity of the EMA network at every checkpoint,
