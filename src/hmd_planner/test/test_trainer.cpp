@@ -9,6 +9,7 @@
 #include "hmd_planner/plan_validity.h"
 #include "hmd_planner/trained_models.h"
 #include "hmd_planner/trainer.h"
+#include "hmd_planner/training_recipe.h"
 #include "hmd_sim/collector.h"
 
 namespace fs = std::filesystem;
@@ -252,4 +253,45 @@ TEST_F(TrainerTest, MixedLevelBatchesDrawEveryLevelInEveryBatch) {
   };
   EXPECT_EQ(samplers_drawn(true), 3);
   EXPECT_EQ(samplers_drawn(false), 1);
+}
+
+TEST_F(TrainerTest, RecipeFieldsForTrajectoriesAndLevelBatchesAreCheckedByName) {
+  fs::create_directories(dir_);
+  auto write = [&](const std::string& extra_top, const std::string& extra_network) {
+    const std::string path = (dir_ / "recipe.yaml").string();
+    std::ofstream(path) << "kind: diffusion\nout: " << (dir_ / "out").string()
+                        << "\ndatasets: [data.bag]\n"
+                        << extra_top << "network:\n"
+                        << extra_network
+                        << "  unet: {base_dim: 16, dim_mults: [1, 2], num_levels: 2}\n"
+                           "  levels:\n"
+                           "    - {level: 1, window: {horizon: 8, stride: 1, include_actions: "
+                           "false}, conditions: [[0, 7]]}\n"
+                           "    - {level: 2, window: {horizon: 8, stride: 2, include_actions: "
+                           "false}, conditions: [[0, 7]]}\n"
+                           "trainer: {steps: 1}\n";
+    return path;
+  };
+  EXPECT_FALSE(loadTrainingRecipe(write("", "")).join_trajectories);
+  EXPECT_TRUE(loadTrainingRecipe(write("trajectories: joined\n", "")).join_trajectories);
+  try {
+    loadTrainingRecipe(write("trajectories: glued\n", ""));
+    ADD_FAILURE() << "accepted trajectories: glued";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("field 'trajectories' is 'glued', expected as_recorded"),
+              std::string::npos)
+        << e.what();
+  }
+  const TrajectoryDataset dataset(records_, Normalizer::Kind::kLimits);
+  const std::string mixed = write("", "  level_batches: mixed\n");
+  EXPECT_NO_THROW(makeObjective(loadTrainingRecipe(mixed), dataset, mixed));
+  const std::string bad = write("", "  level_batches: alternate\n");
+  try {
+    makeObjective(loadTrainingRecipe(bad), dataset, bad);
+    ADD_FAILURE() << "accepted level_batches: alternate";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("field 'network.level_batches' is 'alternate'"),
+              std::string::npos)
+        << e.what();
+  }
 }
