@@ -43,12 +43,16 @@ trainer: {steps: $(steps 4000), batch: 256, learning_rate: 1.0e-3, ema_start: 50
 YAML
 }
 
+# Windows come from the collector's continuous streams (trajectories: joined): cut at every arrival,
+# the standard legs (mean 221 steps on Large) hold few of the 384-406-step windows the top levels
+# and flat Diffuser need; legs that do not continue one another (D0, PTE rounds) stay apart.
 diffusion_recipe() {  # diffusion_recipe OUT DATASETS NUM_LEVELS LEVELS_YAML STEPS [EXTRA_YAML]
   cat <<YAML
 kind: diffusion
 out: $1
 datasets: $2
 normalizer: limits
+trajectories: joined
 network:
   unet: {base_dim: 32, dim_mults: [1, 2, 4], kernel_size: 5, num_levels: $3}
   diffusion: {n_steps: 256, predict_epsilon: false, clip_denoised: true}

@@ -22,6 +22,7 @@ network:
     action_dim: 0
     action_weight: 1
   condition: start_goal
+  level_batches: single
   levels:
     - level: 1
       window:
@@ -47,7 +48,7 @@ network:
       conditions:
         - [0, 26]
 trainer:
-  steps: 200000
+  steps: 128000
   batch: 64
   learning_rate: 0.00050000000000000001
   ema_decay: 0.995
@@ -61,8 +62,8 @@ trainer:
 provenance:
   datasets:
     - data/maze2d-large-standard.bag
-  steps: 54000
+  steps: 128000
   seed: 0
-  git_commit: cf212b4
-  train_seconds: 7749.9906033810066
-  written: 2026-12-15T04:17:23Z
+  git_commit: 7040f48
+  train_seconds: 13338.74350244802
+  written: 2026-12-15T09:45:27Z
