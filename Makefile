@@ -14,7 +14,10 @@ STRATEGY ?= linear
 ROUNDS ?= 5
 BASE ?= $(ROOT)/data/$(SCENE)-base.bag
 PTE_MODELS ?= $(ROOT)/src/hmd_pte/models/$(SCENE)-pte
-PTE_OUT = $(if $(filter command line,$(origin OUT)),$(OUT),$(ROOT)/data/$(SCENE)-pte-$(STRATEGY))
+# OUT's default names collect's bag; the other targets use OUT only when it is given, so that
+# `make eval` or `make rviz-snapshot` never writes over a dataset.
+OUT_GIVEN = $(filter command line,$(origin OUT))
+PTE_OUT = $(if $(OUT_GIVEN),$(OUT),$(ROOT)/data/$(SCENE)-pte-$(STRATEGY))
 
 .PHONY: deps build test demo train eval bench collect stats reference-scores docs clean pte reproduce \
 	rviz-snapshot
@@ -45,12 +48,12 @@ ifdef CONFIG
 	@$(ENV) && $(DEVEL)/hmd_planner/hmd_train --config $(CONFIG) $(if $(RESUME),--resume)
 else
 	@bash $(ROOT)/scripts/train-planner $(SCENE) $(or $(PLANNER),$(error PLANNER=diffuser|hd|hmd or CONFIG=<recipe> is required)) \
-	  $(or $(DATA),$(ROOT)/data/$(SCENE)-standard.bag) $(if $(filter command line,$(origin OUT)),$(OUT),$(ROOT)/models/$(SCENE)-$(PLANNER))
+	  $(or $(DATA),$(ROOT)/data/$(SCENE)-standard.bag) $(if $(OUT_GIVEN),$(OUT),$(ROOT)/models/$(SCENE)-$(PLANNER))
 endif
 
 # Score a planner without ROS: make eval MODEL=<planner dir> SEEDS=200 TASK=single|multi OUT=<file.json>
 eval: build
-	@$(ENV) && $(DEVEL)/hmd_planner/hmd_eval --planner $(MODEL) --seeds $(SEEDS) --task $(TASK) $(if $(OUT),--out $(OUT))
+	@$(ENV) && $(DEVEL)/hmd_planner/hmd_eval --planner $(MODEL) --seeds $(SEEDS) --task $(TASK) $(if $(OUT_GIVEN),--out $(OUT))
 
 bench: build
 	@$(ENV) && bash $(ROOT)/scripts/bench
@@ -58,7 +61,7 @@ bench: build
 # The demo with rviz under Xvfb: make rviz-snapshot [SEED=7] [OUT=png]; saves rviz's window
 # (default docs/rviz-maze2d-large-levels.png).
 rviz-snapshot: build
-	@$(ENV) && SEED=$(or $(SEED),0) bash $(ROOT)/scripts/rviz-snapshot $(OUT)
+	@$(ENV) && SEED=$(or $(SEED),0) bash $(ROOT)/scripts/rviz-snapshot $(if $(OUT_GIVEN),$(OUT))
 
 collect: build
 	@mkdir -p $(dir $(OUT))
