@@ -137,11 +137,7 @@ void ControllerNode::execute(const hmd_msgs::GoToGoalGoalConstPtr& goal) {
       return abort("plan.scene '" + first_plan.scene + "': " + e.what());
     }
     PlanResult dense_route;
-    dense_route.dense.resize(first_plan.dense_length, first_plan.state_dim);
-    for (uint32_t t = 0; t < first_plan.dense_length; ++t) {
-      for (uint32_t d = 0; d < first_plan.state_dim; ++d)
-        dense_route.dense(t, d) = first_plan.dense_states[t * first_plan.state_dim + d];
-    }
+    dense_route.dense = follower.dense();
     route.emplace(dense_route, target, replan_lookahead_);
   }
   int since_plan = 0;

@@ -52,6 +52,22 @@ class TrainerTest : public ::testing::Test {
 
   Provenance provenance() const { return {"maze2d-umaze", 4, 2, {"memory"}, "test"}; }
 
+  //! Trains `config(steps)` in `name` from scratch, or `first_steps` then, in a new trainer as a
+  //! new process would, resumes with `resumed`; returns the log of the last trainer.
+  std::vector<TrainLogRow> train(const TrajectoryDataset& dataset, const std::string& name,
+                                 int64_t first_steps, const TrainerConfig& resumed) const {
+    auto first_objective = objective(dataset);
+    Trainer first(*first_objective, dataset.normalizer(), config(first_steps), provenance(),
+                  (dir_ / name).string());
+    first.run(false);
+    if (first_steps >= resumed.steps) return first.log();
+    auto second_objective = objective(dataset);
+    Trainer second(*second_objective, dataset.normalizer(), resumed, provenance(),
+                   (dir_ / name).string());
+    second.run(true);
+    return second.log();
+  }
+
   fs::path dir_;
   std::vector<hmd_sim::TrajectoryRecord> records_;
 };
@@ -60,24 +76,12 @@ class TrainerTest : public ::testing::Test {
 
 TEST_F(TrainerTest, ResumeContinuesTheSameLossCurve) {
   const TrajectoryDataset dataset(records_, Normalizer::Kind::kLimits);
-  auto straight_objective = objective(dataset);
-  Trainer straight(*straight_objective, dataset.normalizer(), config(20), provenance(),
-                   (dir_ / "straight").string());
-  straight.run(false);
-
-  auto first_objective = objective(dataset);
-  Trainer first(*first_objective, dataset.normalizer(), config(10), provenance(),
-                (dir_ / "split").string());
-  first.run(false);
-  auto second_objective = objective(dataset);  // a new process would start from scratch
-  Trainer second(*second_objective, dataset.normalizer(), config(20), provenance(),
-                 (dir_ / "split").string());
-  second.run(true);
-
-  ASSERT_EQ(second.log().size(), straight.log().size());
-  for (size_t i = 0; i < straight.log().size(); ++i) {
-    EXPECT_EQ(second.log()[i].step, straight.log()[i].step);
-    EXPECT_DOUBLE_EQ(second.log()[i].loss, straight.log()[i].loss) << "step " << i + 1;
+  const auto straight = train(dataset, "straight", 20, config(20));
+  const auto split = train(dataset, "split", 10, config(20));
+  ASSERT_EQ(split.size(), straight.size());
+  for (size_t i = 0; i < straight.size(); ++i) {
+    EXPECT_EQ(split[i].step, straight[i].step);
+    EXPECT_DOUBLE_EQ(split[i].loss, straight[i].loss) << "step " << i + 1;
   }
   EXPECT_TRUE(fs::exists(dir_ / "split" / "train_log.csv"));
   EXPECT_FALSE(fs::exists(dir_ / "split" / "checkpoint.tmp"));
@@ -87,27 +91,15 @@ TEST_F(TrainerTest, ResumeContinuesTheSameLossCurve) {
 // LibTorch saves must not bring the old rate back.
 TEST_F(TrainerTest, ResumeTakesTheRecipesLearningRateNotTheCheckpoints) {
   const TrajectoryDataset dataset(records_, Normalizer::Kind::kLimits);
-  auto straight_objective = objective(dataset);
-  Trainer straight(*straight_objective, dataset.normalizer(), config(20), provenance(),
-                   (dir_ / "straight").string());
-  straight.run(false);
-
-  auto first_objective = objective(dataset);
-  Trainer first(*first_objective, dataset.normalizer(), config(10), provenance(),
-                (dir_ / "fine_tune").string());
-  first.run(false);
+  const auto straight = train(dataset, "straight", 20, config(20));
   TrainerConfig lower = config(20);
   lower.learning_rate = 1e-5;
-  auto second_objective = objective(dataset);
-  Trainer second(*second_objective, dataset.normalizer(), lower, provenance(),
-                 (dir_ / "fine_tune").string());
-  second.run(true);
-
-  ASSERT_EQ(second.log().size(), straight.log().size());
-  for (size_t i = 0; i < 10; ++i) EXPECT_DOUBLE_EQ(second.log()[i].loss, straight.log()[i].loss);
+  const auto fine_tune = train(dataset, "fine_tune", 10, lower);
+  ASSERT_EQ(fine_tune.size(), straight.size());
+  for (size_t i = 0; i < 10; ++i) EXPECT_DOUBLE_EQ(fine_tune[i].loss, straight[i].loss);
   // Step 11 samples the same batch from the same weights; from step 12 on the weights differ.
   int differing = 0;
-  for (size_t i = 11; i < 20; ++i) differing += second.log()[i].loss != straight.log()[i].loss;
+  for (size_t i = 11; i < 20; ++i) differing += fine_tune[i].loss != straight[i].loss;
   EXPECT_EQ(differing, 9);
 }
 
