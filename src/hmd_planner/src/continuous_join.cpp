@@ -50,8 +50,9 @@ std::vector<hmd_sim::TrajectoryRecord> joinContinuous(
   return joined;
 }
 
-double maze2dStepReach() {
-  return std::sqrt(2.0) * hmd_sim::Maze2dPhysics::kMaxSpeed * hmd_sim::Maze2dPhysics::kTimestep;
+double maze2dContinuationGap() {
+  return 1.5 * std::sqrt(2.0) * hmd_sim::Maze2dPhysics::kMaxSpeed *
+         hmd_sim::Maze2dPhysics::kTimestep;
 }
 
 }  // namespace hmd_planner

@@ -115,9 +115,11 @@ void ControllerNode::execute(const hmd_msgs::GoToGoalGoalConstPtr& goal) {
   auto state = [](const hmd_msgs::Observation& o) {
     return Eigen::Vector4d(o.state[0], o.state[1], o.state[2], o.state[3]);
   };
+  auto fullState = [](const hmd_msgs::Observation& o) {
+    return std::vector<float>(o.state.begin(), o.state.begin() + 4);
+  };
   hmd_msgs::GetPlan::Request request;
-  request.start = {observation->state[0], observation->state[1], observation->state[2],
-                   observation->state[3]};
+  request.start = fullState(*observation);
   request.goal = goal->goal;
   request.level = goal->level;
   request.seed = goal->seed;
@@ -151,8 +153,7 @@ void ControllerNode::execute(const hmd_msgs::GoToGoalGoalConstPtr& goal) {
     }
     if (replan_every_ > 0 && step > 0 && step % static_cast<uint32_t>(replan_every_) == 0) {
       hmd_msgs::GetPlan::Request replan = request;
-      replan.start = {observation->state[0], observation->state[1], observation->state[2],
-                      observation->state[3]};
+      replan.start = fullState(*observation);
       replan.seed = goal->seed * 1000003ULL + step;
       replan.steps = static_cast<uint32_t>(replan_steps_);
       replan.sampler = replan_steps_ > 0 ? "ddim" : "";

@@ -105,7 +105,7 @@ TEST(ContinuousJoin, AppendsLegsThatStartWhereThePreviousEnded) {
   // Leg 1 starts one step after leg 0's last state; leg 2 starts elsewhere (a reset).
   std::vector<hmd_sim::TrajectoryRecord> legs{leg(1.0F, 1.0F, 4, 0), leg(1.2F, 1.0F, 3, 1),
                                               leg(3.0F, 3.0F, 5, 2)};
-  const auto joined = hmd_planner::joinContinuous(legs, 1.5 * hmd_planner::maze2dStepReach());
+  const auto joined = hmd_planner::joinContinuous(legs, hmd_planner::maze2dContinuationGap());
   ASSERT_EQ(joined.size(), 2U);
   EXPECT_EQ(joined[0].length(), 7);
   EXPECT_EQ(joined[0].id, 0U);
@@ -121,7 +121,7 @@ TEST(ContinuousJoin, RejoinsTheStandardCollectorsStreams) {
   // The collector runs 8 streams without resets and cuts each at every arrival.
   const auto legs = smallData();
   ASSERT_GT(legs.size(), 8U);
-  const auto joined = hmd_planner::joinContinuous(legs, 1.5 * hmd_planner::maze2dStepReach());
+  const auto joined = hmd_planner::joinContinuous(legs, hmd_planner::maze2dContinuationGap());
   EXPECT_EQ(joined.size(), 8U);
   int64_t before = 0;
   int64_t after = 0;

@@ -48,8 +48,7 @@ int main(int argc, char** argv) {
     std::cout << "loading " << recipe.datasets.size() << " dataset bag(s)\n";
     auto records = TrajectoryDataset::readBags(recipe.datasets);
     if (recipe.join_trajectories) {
-      // Half a step of slack over the reach: contacts may nudge the state after the last action.
-      records = joinContinuous(std::move(records), 1.5 * maze2dStepReach());
+      records = joinContinuous(std::move(records), maze2dContinuationGap());
     }
     const TrajectoryDataset dataset(records, recipe.normalizer);
     std::cout << dataset.trajectories() << " trajectories, " << dataset.transitions()

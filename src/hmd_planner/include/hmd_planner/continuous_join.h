@@ -14,11 +14,13 @@ namespace hmd_planner {
 //! its first position lies within `max_position_gap` of the previous last one (one physics
 //! step's reach: the collector records the state after the previous leg's last action there).
 //! Positions are the first two observation columns (Maze2D's x, y). The joined trajectory keeps
-//! the first one's id and metadata; rewards and goals stay per step as recorded.
+//! the first one's id, goal and other metadata; its rewards are every leg's, step by step.
 std::vector<hmd_sim::TrajectoryRecord> joinContinuous(
     std::vector<hmd_sim::TrajectoryRecord> records, double max_position_gap);
 
-//! One Maze2D physics step's largest displacement: kMaxSpeed * dt along each axis.
-double maze2dStepReach();
+//! The gap up to which a Maze2D leg continues the one before: one physics step's largest
+//! displacement (kMaxSpeed * dt along each axis) with half a step of slack, since contacts may
+//! nudge the state after the last action.
+double maze2dContinuationGap();
 
 }  // namespace hmd_planner
