@@ -108,18 +108,22 @@ write_planner_recipes() {
 }
 
 # write_planner_yaml PLANNER OUT: the planner.yaml that loads what write_planner_recipes trained.
+# eta 1.0: every DDIM step draws DDPM's posterior noise, as the ancestral sampling of Diffuser and
+# HD does; deterministic DDIM (eta 0) scored 20 points lower single-task on Large (README).
 write_planner_yaml() {
   case "$1" in
     diffuser) planner_yaml "$2" diffuser "diffusion: diffusion
 sampler: ddim
-steps: 10" ;;
+steps: 10
+eta: 1.0" ;;
     hd) planner_yaml "$2" hd "high: high
 low: low
 inverse_dynamics: inverse_dynamics
 jump: 15
 top_intervals: $top
 sampler: ddim
-steps: 10" ;;
+steps: 10
+eta: 1.0" ;;
     hmd) planner_yaml "$2" hmd "diffusion: diffusion
 depth: depth
 inverse_dynamics: inverse_dynamics
@@ -127,6 +131,7 @@ strides: [1, 5, 15]
 top_intervals: $top
 window: $window
 sampler: ddim
-steps: 10" ;;
+steps: 10
+eta: 1.0" ;;
   esac
 }

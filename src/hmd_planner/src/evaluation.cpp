@@ -49,6 +49,7 @@ EpisodeResult runEpisode(Planner& planner, const EvalConfig& config, uint64_t se
   request.seed = seed;
   request.sampler = config.sampler;
   request.steps = config.steps;
+  request.eta = config.eta;
   request.candidates = config.candidates;
   const PlanResult plan = planner.plan(request);
   EpisodeResult result;

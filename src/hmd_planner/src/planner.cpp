@@ -78,6 +78,10 @@ ValidatedRequest Planner::validate(const PlanRequest& request) const {
   }
   if (request.steps < 0) throw std::invalid_argument("steps: must be >= 0");
   if (request.steps > 0) settings.steps = request.steps;
+  if (std::isnan(request.eta) || request.eta > 1.0) {
+    throw std::invalid_argument("eta: expected a negative value (the planner's default) or 0..1");
+  }
+  if (request.eta >= 0.0) settings.eta = request.eta;
   if (request.budget_steps < 0) throw std::invalid_argument("budget_steps: must be >= 0");
   if (request.budget_steps > 0 && !sizesPlan()) {
     throw std::invalid_argument("budget_steps: the " + kind() +

@@ -45,6 +45,9 @@ std::unique_ptr<Planner> loadPlanner(const std::string& dir) {
   if (defaults.sampler != "ddim" && defaults.sampler != "ddpm") {
     throw ModelError(file + ": field 'sampler' must be ddim or ddpm");
   }
+  if (!(defaults.eta >= 0.0 && defaults.eta <= 1.0)) {
+    throw ModelError(file + ": field 'eta' must be in [0, 1]");
+  }
   const int candidates = optionalField<int>(root, "candidates", 1, file);
   if (candidates < 1 || candidates > 256) {
     throw ModelError(file + ": field 'candidates' must be in [1, 256]");

@@ -27,9 +27,14 @@ bool PlannerNode::init() {
   pnh_.param<std::string>("frame_id", frame_id_, "world");
   pnh_.param<std::string>("sampler", sampler_, "");
   pnh_.param("steps", steps_, 0);
+  pnh_.param("eta", eta_, -1.0);
   pnh_.param("candidates", candidates_, 0);
   if (threads < 1 || steps_ < 0 || candidates_ < 0) {
     ROS_FATAL("planner_node: ~threads must be >= 1, ~steps and ~candidates >= 0");
+    return false;
+  }
+  if (!(eta_ <= 1.0)) {
+    ROS_FATAL("planner_node: ~eta must be negative (the model's planner.yaml) or in [0, 1]");
     return false;
   }
   torch::set_num_threads(threads);
@@ -60,6 +65,7 @@ bool PlannerNode::onGetPlan(hmd_msgs::GetPlan::Request& req, hmd_msgs::GetPlan::
   request.seed = req.seed;
   request.sampler = req.sampler.empty() ? sampler_ : req.sampler;
   request.steps = req.steps > 0 ? static_cast<int>(req.steps) : steps_;
+  request.eta = eta_;
   request.candidates = candidates_;
   // uint32 on the wire: a budget beyond int range means the same as the full top window.
   request.budget_steps =

@@ -286,6 +286,11 @@ TEST_F(PlannerTest, BadRequestsNameTheProblem) {
   r = request(start, {1.0, 1.0});
   r.budget_steps = -1;
   expectError(r, "budget_steps: must be >= 0");
+  r = request(start, {1.0, 1.0});
+  r.eta = 1.5;
+  expectError(r, "eta: expected a negative value");
+  r.eta = NAN;
+  expectError(r, "eta: expected a negative value");
   EXPECT_NO_THROW(planner->plan(request(start, {1.0, 1.0})));  // still serves
 }
 
@@ -352,6 +357,23 @@ TEST_F(PlannerTest, ClosedLoopEvaluationReplansOnScheduleWithItsOwnStepCount) {
   EXPECT_THROW(evaluate(*planner, config), std::invalid_argument);
 }
 
+// eta = 1 draws fresh noise at every DDIM step, so with the same seed the plan changes; the
+// conditioned start and goal stay exact either way.
+TEST_F(PlannerTest, EtaOverridesTheDefaultSamplerNoise) {
+  auto planner = loadPlanner((root_ / "hmd").string());
+  auto r = request({3.0, 1.0, 0.0, 0.0}, {1.0, 1.0});
+  r.level = 2;
+  r.eta = 0.0;
+  const PlanResult deterministic = planner->plan(r);
+  EXPECT_EQ(planner->plan(r).dense, deterministic.dense);
+  r.eta = 1.0;
+  const PlanResult noisy = planner->plan(r);
+  ASSERT_EQ(noisy.dense.rows(), deterministic.dense.rows());
+  EXPECT_GT((noisy.dense - deterministic.dense).norm(), 1e-3);
+  EXPECT_LT((noisy.dense.row(0).transpose() - r.start).norm(), kExact);
+  EXPECT_LT((noisy.dense.bottomRows(1).leftCols(2).transpose() - r.goal).norm(), kExact);
+}
+
 TEST_F(PlannerTest, BrokenPlannerFilesNameTheFileAndField) {
   const fs::path dir = root_ / "broken";
   fs::create_directories(dir);
@@ -365,6 +387,14 @@ TEST_F(PlannerTest, BrokenPlannerFilesNameTheFileAndField) {
   }
   write(dir / "planner.yaml", "format: hmd_planner/1\nkind: hmd\nscene: maze2d-nowhere\n");
   EXPECT_THROW(loadPlanner(dir.string()), ModelError);
+  write(dir / "planner.yaml", "format: hmd_planner/1\nkind: hmd\nscene: maze2d-umaze\neta: 2\n");
+  try {
+    loadPlanner(dir.string());
+    FAIL();
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("field 'eta' must be in [0, 1]"), std::string::npos)
+        << e.what();
+  }
   fs::copy(root_ / "hmd", dir / "hmd", fs::copy_options::recursive);
   write(dir / "hmd" / "planner.yaml",
         "format: hmd_planner/1\nkind: hmd\nscene: maze2d-large\ndiffusion: diffusion\n"

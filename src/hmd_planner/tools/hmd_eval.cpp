@@ -1,5 +1,5 @@
 // Scores a planner on Maze2D without ROS: `hmd_eval --planner DIR [--seeds 200] [--task single]
-// [--out FILE.json] [--threads 2] [--candidates 1] [--sampler ddim] [--steps 20]
+// [--out FILE.json] [--threads 2] [--candidates 1] [--sampler ddim] [--steps 20] [--eta E]
 // [--replan-every N --replan-steps K [--replan-lookahead S]]` (closed loop: a new first-window
 // plan every N steps; HM-Diffuser keeps its first route and replans to its state S steps ahead).
 #include <cstdio>
@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
     const hmd_sim::CliArgs args(
         argc, argv,
         {"planner", "seeds", "task", "out", "threads", "first-seed", "candidates", "sampler",
-         "steps", "free-radius", "png", "replan-every", "replan-steps", "replan-lookahead"});
+         "steps", "eta", "free-radius", "png", "replan-every", "replan-steps", "replan-lookahead"});
     auto planner = loadPlanner(args.requiredText("planner"));
     EvalConfig config;
     config.task = args.text("task", config.task);
@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
     config.candidates = static_cast<int>(args.integer("candidates", 0, 0, 256));
     config.sampler = args.text("sampler", "");
     config.steps = static_cast<int>(args.integer("steps", 0, 0, 10000));
+    config.eta = args.real("eta", config.eta, -1.0, 1.0);
     config.free_radius = args.real("free-radius", config.free_radius, 0.0, 100.0);
     config.replan_every = static_cast<int>(args.integer("replan-every", 0, 0, 100000));
     config.replan_steps = static_cast<int>(args.integer("replan-steps", 0, 0, 10000));

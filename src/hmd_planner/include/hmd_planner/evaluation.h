@@ -23,6 +23,7 @@ struct EvalConfig {
   int candidates = 0;  //!< 0: the planner's default (1 = the paper's protocol)
   std::string sampler;
   int steps = 0;
+  double eta = -1.0;  //!< < 0: the planner's default
   //! Closed loop: every `replan_every` steps (0: never, the paper's protocol) a new plan from the
   //! current state in replanning mode (first window of each level), denoised with `replan_steps`
   //! DDIM steps (0: `steps`). Must not exceed the dense first window, or the agent would idle.

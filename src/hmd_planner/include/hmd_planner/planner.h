@@ -31,6 +31,8 @@ struct PlanRequest {
   uint64_t seed = 0;
   std::string sampler;              //!< empty: the planner's default
   int steps = 0;                    //!< 0: the planner's default
+  //! DDIM noise: < 0 the planner's default; 0 deterministic, 1 DDPM's posterior variance.
+  double eta = -1.0;
   int candidates = 0;               //!< 0: the planner's default; > 1 keeps the most feasible
   bool first_segment_only = false;  //!< replanning: refine only the first window of each level
   //! > 0: reach the goal in about this many steps (planners that size their plan, see

@@ -35,6 +35,7 @@ class PlannerNode {
   std::string frame_id_;
   std::string sampler_;
   int steps_ = 0;
+  double eta_ = -1.0;
   int candidates_ = 0;
   ros::ServiceServer service_;
   ros::Publisher plan_pub_;

@@ -9,3 +9,4 @@ top_intervals: 26
 window: 28
 sampler: ddim
 steps: 10
+eta: 1.0
