@@ -29,8 +29,8 @@ struct PlanRequest {
   Eigen::VectorXd goal;   //!< goal position (x, y) or a full observation
   int level = -1;         //!< start level; -1: Adaptive Plan Pondering (or the top level)
   uint64_t seed = 0;
-  std::string sampler;              //!< empty: the planner's default
-  int steps = 0;                    //!< 0: the planner's default
+  std::string sampler;  //!< empty: the planner's default
+  int steps = 0;        //!< 0: the planner's default
   //! DDIM noise: < 0 the planner's default; 0 deterministic, 1 DDPM's posterior variance.
   double eta = -1.0;
   int candidates = 0;               //!< 0: the planner's default; > 1 keeps the most feasible
