@@ -4,7 +4,7 @@
 // at the full step count and at `--replan-steps` DDIM steps per level (the closed-loop setting;
 // its scores come from `hmd_eval --replan-every N --replan-steps K`, README Measurements).
 // Networks are untrained with the shipped shapes: speed does not depend on the weights.
-// `hmd_planner_bench [--repeats N] [--steps 10] [--replan-steps 2] [--threads 1]`; prints
+// `hmd_planner_bench [--repeats N] [--steps 10] [--eta 1] [--replan-steps 2] [--threads 1]`; prints
 // `speedup_vs_diffuser: <x>` and `replan_hz: <y>`.
 #include <chrono>
 #include <cstdio>
@@ -48,14 +48,15 @@ double secondsPerPlan(Planner& planner, PlanRequest request, int repeats) {
 
 int main(int argc, char** argv) {
   try {
-    const hmd_sim::CliArgs args(argc, argv, {"repeats", "steps", "replan-steps", "threads"});
+    const hmd_sim::CliArgs args(argc, argv, {"repeats", "steps", "eta", "replan-steps", "threads"});
     const int repeats = static_cast<int>(args.integer("repeats", 5, 1, 1000));
     const int steps = static_cast<int>(args.integer("steps", 10, 1, 256));
     const int replan_steps = static_cast<int>(args.integer("replan-steps", 2, 1, 256));
     // One thread: at these batch sizes a second OpenMP thread costs more than it gives here.
     torch::set_num_threads(static_cast<int>(args.integer("threads", 1, 1, 64)));
     const hmd_sim::SceneSpec scene = hmd_sim::loadSceneSpec("maze2d-large");
-    const SamplerSettings ddim{"ddim", steps, 0.0};
+    // eta 1 is the shipped planners' setting (README "Shipped model").
+    const SamplerSettings ddim{"ddim", steps, args.real("eta", 1.0, 0.0, 1.0)};
     PlanRequest request;
     request.start = Eigen::Vector4d(1.0, 1.0, 0.0, 0.0);
     request.goal = Eigen::Vector2d(7.0, 9.0);
