@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "hmd_sim/dataset_bag.h"
+#include "hmd_sim/dataset_stats.h"
 #include "hmd_sim/maze2d_env.h"
 #include "hmd_sim/scene_spec.h"
 
@@ -153,6 +154,10 @@ std::vector<RoundStats> runPte(const PteRunSpec& spec, const PteRunEvents& event
     all.push_back({0, hmd_sim::computeDatasetStats(base, scene.layout), {}});
     saveRoundStats(all.back(), base_stats);
   }
+  all.back().union_coverage = all.back().dataset.coverage;
+  // Recomputed from the bags on a resume too, so a run's union never depends on which rounds
+  // were written by an earlier invocation.
+  hmd_sim::CoverageUnion rounds_union(scene.layout);
   const TargetIndex base_index(base, config.stitch.max_prefix, config.stitch.delta);
   std::vector<hmd_sim::TrajectoryRecord> previous = base;
   for (int r = 1; r <= config.rounds; ++r) {
@@ -161,6 +166,7 @@ std::vector<RoundStats> runPte(const PteRunSpec& spec, const PteRunEvents& event
       if (events.round_started) events.round_started(r, true);
       previous = hmd_sim::readDatasetBag(bag);
       all.push_back(loadRoundStats(roundStatsPath(spec.out_dir, r)));
+      all.back().union_coverage = rounds_union.add(previous);
       if (events.round_finished) events.round_finished(all.back());
       continue;
     }
@@ -175,6 +181,7 @@ std::vector<RoundStats> runPte(const PteRunSpec& spec, const PteRunEvents& event
     hmd_sim::writeDatasetBag(bag, result.trajectories);
     all.push_back(
         {r, hmd_sim::computeDatasetStats(result.trajectories, scene.layout), result.counts});
+    all.back().union_coverage = rounds_union.add(result.trajectories);
     saveRoundStats(all.back(), roundStatsPath(spec.out_dir, r));
     if (events.round_finished) events.round_finished(all.back());
     previous = std::move(result.trajectories);

@@ -27,6 +27,7 @@ void saveRoundStats(const RoundStats& stats, const std::string& path) {
   out << YAML::Key << "coverage" << YAML::Value << d.coverage;
   out << YAML::Key << "covered_pairs" << YAML::Value << d.covered_pairs;
   out << YAML::Key << "total_pairs" << YAML::Value << d.total_pairs;
+  out << YAML::Key << "union_coverage" << YAML::Value << stats.union_coverage;
   out << YAML::Key << "histogram" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "bin_width" << YAML::Value << d.histogram.bin_width;
   out << YAML::Key << "first_bin" << YAML::Value << d.histogram.first_bin;
@@ -66,6 +67,9 @@ RoundStats loadRoundStats(const std::string& path) {
   d.coverage = requireField<double>(node, "coverage", path);
   d.covered_pairs = requireField<int64_t>(node, "covered_pairs", path);
   d.total_pairs = requireField<int64_t>(node, "total_pairs", path);
+  if (node["union_coverage"]) {
+    stats.union_coverage = requireField<double>(node, "union_coverage", path);
+  }
   const YAML::Node hist = node["histogram"];
   if (!hist) throw std::runtime_error(path + ": missing field 'histogram'");
   d.histogram.bin_width = requireField<int>(hist, "bin_width", path);
@@ -88,7 +92,7 @@ RoundStats loadRoundStats(const std::string& path) {
 std::string formatRoundStats(const RoundStats& stats) {
   const auto& d = stats.dataset;
   const auto& c = stats.counts;
-  char line[320];
+  char line[384];
   if (stats.round == 0) {
     std::snprintf(line, sizeof(line),
                   "round 0 (base): %lld trajectories, %lld transitions, mean length %.1f, max %d, "
@@ -97,15 +101,21 @@ std::string formatRoundStats(const RoundStats& stats) {
                   d.mean_length, d.max_length, 100.0 * d.coverage);
   } else {
     const double rate = c.seconds > 0.0 ? static_cast<double>(c.accepted) / c.seconds : 0.0;
+    char union_part[48] = "";
+    if (stats.union_coverage >= 0.0) {
+      std::snprintf(union_part, sizeof(union_part), " (rounds 1..%d: %.2f%%)", stats.round,
+                    100.0 * stats.union_coverage);
+    }
     std::snprintf(line, sizeof(line),
                   "round %d: %lld trajectories, %lld transitions, mean length %.1f, max %d, "
-                  "coverage %.2f%%, mean gap %.3f, kept %lld of %lld (no target %lld, wall %lld, "
+                  "coverage %.2f%%%s, mean gap %.3f, kept %lld of %lld (no target %lld, wall %lld, "
                   "step %lld), %.1f stitches/s, denoising %.0f%% of %.1f s",
                   stats.round, static_cast<long long>(d.trajectories),
                   static_cast<long long>(d.transitions), d.mean_length, d.max_length,
-                  100.0 * d.coverage, stats.mean_gap(), static_cast<long long>(c.accepted),
-                  static_cast<long long>(c.attempted), static_cast<long long>(c.no_target),
-                  static_cast<long long>(c.wall), static_cast<long long>(c.step), rate,
+                  100.0 * d.coverage, union_part, stats.mean_gap(),
+                  static_cast<long long>(c.accepted), static_cast<long long>(c.attempted),
+                  static_cast<long long>(c.no_target), static_cast<long long>(c.wall),
+                  static_cast<long long>(c.step), rate,
                   c.seconds > 0.0 ? 100.0 * c.denoise_seconds / c.seconds : 0.0, c.seconds);
   }
   return line;

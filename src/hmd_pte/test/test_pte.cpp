@@ -113,8 +113,14 @@ TEST_F(PteTest, LinearRoundsGrowAndEveryStitchIsFeasible) {
   std::set<uint64_t> base_ids;
   for (const auto& b : base_) base_ids.insert(b.id);
   std::vector<TrajectoryRecord> previous = base_;
+  EXPECT_DOUBLE_EQ(rounds[0].union_coverage, rounds[0].dataset.coverage);
+  EXPECT_DOUBLE_EQ(rounds[1].union_coverage, rounds[1].dataset.coverage);
   for (int r = 1; r <= 3; ++r) {
     EXPECT_GT(rounds[r].dataset.mean_length, rounds[r - 1].dataset.mean_length) << "round " << r;
+    EXPECT_GE(rounds[r].union_coverage, rounds[r].dataset.coverage) << "round " << r;
+    if (r > 1) EXPECT_GE(rounds[r].union_coverage, rounds[r - 1].union_coverage) << "round " << r;
+    EXPECT_DOUBLE_EQ(loadRoundStats(roundStatsPath(s.out_dir, r)).union_coverage,
+                     rounds[r].union_coverage);
     const auto trajectories = hmd_sim::readDatasetBag(roundBagPath(s.out_dir, r));
     ASSERT_EQ(trajectories.size(), 24U);
     std::set<uint64_t> previous_ids;
@@ -163,7 +169,7 @@ TEST_F(PteTest, ExponentialDrawsTargetsFromThePreviousRound) {
 
 TEST_F(PteTest, ResumedRunAfterAKillWritesTheSameBagsAndLeavesFinishedRoundsUntouched) {
   const PteRunSpec straight = spec("straight", Strategy::kLinear, 3);
-  runPte(straight);
+  const auto straight_rounds = runPte(straight);
 
   const PteRunSpec killed = spec("killed", Strategy::kLinear, 3);
   PteRunEvents kill;
@@ -179,13 +185,14 @@ TEST_F(PteTest, ResumedRunAfterAKillWritesTheSameBagsAndLeavesFinishedRoundsUnto
   std::vector<std::pair<int, bool>> started;
   PteRunEvents watch;
   watch.round_started = [&](int r, bool resumed) { started.emplace_back(r, resumed); };
-  runPte(killed, watch);
+  const auto resumed_rounds = runPte(killed, watch);
   EXPECT_EQ(started, (std::vector<std::pair<int, bool>>{{1, true}, {2, true}, {3, false}}));
   EXPECT_EQ(fs::last_write_time(roundBagPath(killed.out_dir, 1)), round1_time);
   for (int r = 1; r <= 3; ++r) {
     EXPECT_EQ(readBytes(roundBagPath(killed.out_dir, r)),
               readBytes(roundBagPath(straight.out_dir, r)))
         << "round " << r;
+    EXPECT_DOUBLE_EQ(resumed_rounds[r].union_coverage, straight_rounds[r].union_coverage);
   }
 }
 

@@ -33,6 +33,22 @@ std::vector<bool> coveredCellPairs(const std::vector<TrajectoryRecord>& records,
   return covered;
 }
 
+CoverageUnion::CoverageUnion(const MazeLayout& layout)
+    : layout_(layout), covered_(layout.freeCells().size() * layout.freeCells().size(), false) {}
+
+double CoverageUnion::add(const std::vector<TrajectoryRecord>& records) {
+  const std::vector<bool> covered = coveredCellPairs(records, layout_);
+  for (size_t i = 0; i < covered.size(); ++i) {
+    if (covered[i] && !covered_[i]) {
+      covered_[i] = true;
+      ++covered_count_;
+    }
+  }
+  const size_t cells = layout_.freeCells().size();
+  const auto total = static_cast<int64_t>(cells * (cells - 1));
+  return total > 0 ? static_cast<double>(covered_count_) / static_cast<double>(total) : 0.0;
+}
+
 DatasetStats computeDatasetStats(const std::vector<TrajectoryRecord>& records,
                                  const MazeLayout& layout, int bin_width) {
   DatasetStats stats;

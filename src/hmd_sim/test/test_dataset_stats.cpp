@@ -38,3 +38,13 @@ TEST(DatasetStats, CountsLengthsAndOrderedCoverage) {
   EXPECT_EQ(stats.histogram.counts[1], 1);
   EXPECT_NE(hmd_sim::formatDatasetStats(stats).find("33.33%"), std::string::npos);
 }
+
+TEST(DatasetStats, CoverageUnionCountsEachPairOnce) {
+  const auto layout = hmd_sim::MazeLayout::fromRows({"######", "#GOOO#", "######"});
+  hmd_sim::CoverageUnion covered(layout);
+  const auto forward = pathThrough({{1, 1}, {1, 2}, {1, 3}});  // 3 pairs
+  const auto overlap = pathThrough({{1, 2}, {1, 3}, {1, 4}});  // (1,2)->(1,3) again, 2 new
+  EXPECT_DOUBLE_EQ(covered.add({forward}), 3.0 / 12.0);
+  EXPECT_DOUBLE_EQ(covered.add({overlap}), 5.0 / 12.0);
+  EXPECT_DOUBLE_EQ(covered.add({}), 5.0 / 12.0);
+}

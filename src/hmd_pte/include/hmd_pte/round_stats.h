@@ -13,6 +13,10 @@ struct RoundStats {
   int round = 0;
   hmd_sim::DatasetStats dataset;
   StitchCounts counts;
+  //! Share of ordered free-cell pairs that some trajectory of rounds 1..r connects (round 0: D0's
+  //! own coverage): what a planner trained on the union of the first r rounds, as the X planners
+  //! are, sees connected. Negative when unknown (statistics written before it was recorded).
+  double union_coverage = -1.0;
   //! Mean distance between the first bridge and the chosen target state k: the gap the refined
   //! bridge closes.
   double mean_gap() const {

@@ -34,6 +34,20 @@ struct DatasetStats {
 std::vector<bool> coveredCellPairs(const std::vector<TrajectoryRecord>& records,
                                    const MazeLayout& layout);
 
+//! The ordered free-cell pairs that several sets of trajectories connect together, e.g. the union
+//! of PTE rounds a planner trains on. Keeps a reference to `layout`.
+class CoverageUnion {
+ public:
+  explicit CoverageUnion(const MazeLayout& layout);
+  //! Adds the pairs `records` connect; returns the share of all ordered pairs connected so far.
+  double add(const std::vector<TrajectoryRecord>& records);
+
+ private:
+  const MazeLayout& layout_;
+  std::vector<bool> covered_;
+  int64_t covered_count_ = 0;
+};
+
 //! bin_width <= 0 picks a multiple of 10 that keeps the histogram within 20 bins.
 DatasetStats computeDatasetStats(const std::vector<TrajectoryRecord>& records,
                                  const MazeLayout& layout, int bin_width = 0);
