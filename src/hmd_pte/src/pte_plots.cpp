@@ -72,16 +72,25 @@ void plotPteCurves(const std::vector<std::pair<std::string, std::vector<RoundSta
   LineChart lengths(title + ": mean length", "round", "mean length (steps)");
   LineChart coverage(title + ": start-goal coverage", "round", "coverage (%)");
   int colour = 0;
+  std::vector<LineChart::Series> unions;
   for (const auto& [label, rounds] : runs) {
     LineChart::Series l{label, {}, hmd_sim::MazePlot::palette(colour), false};
     LineChart::Series c{label, {}, hmd_sim::MazePlot::palette(colour), false};
+    LineChart::Series u{label + ", rounds 1..r", {}, {}, false};
     ++colour;
     for (const auto& r : rounds) {
       l.points.emplace_back(r.round, r.dataset.mean_length);
       c.points.emplace_back(r.round, 100.0 * r.dataset.coverage);
+      if (r.union_coverage >= 0.0) u.points.emplace_back(r.round, 100.0 * r.union_coverage);
     }
     lengths.add(std::move(l));
     coverage.add(std::move(c));
+    // Runs written before the union was recorded have no such line.
+    if (u.points.size() == rounds.size()) unions.push_back(std::move(u));
+  }
+  for (auto& u : unions) {
+    u.colour = hmd_sim::MazePlot::palette(colour++);
+    coverage.add(std::move(u));
   }
   for (const auto& p : paper) {
     const cv::Scalar colour_ref = hmd_sim::MazePlot::palette(colour++);

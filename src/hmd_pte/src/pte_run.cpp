@@ -150,11 +150,12 @@ std::vector<RoundStats> runPte(const PteRunSpec& spec, const PteRunEvents& event
   const std::string base_stats = roundStatsPath(spec.out_dir, 0);
   if (fs::exists(base_stats)) {
     all.push_back(loadRoundStats(base_stats));
+    all.back().union_coverage = all.back().dataset.coverage;
   } else {
     all.push_back({0, hmd_sim::computeDatasetStats(base, scene.layout), {}});
+    all.back().union_coverage = all.back().dataset.coverage;
     saveRoundStats(all.back(), base_stats);
   }
-  all.back().union_coverage = all.back().dataset.coverage;
   // Recomputed from the bags on a resume too, so a run's union never depends on which rounds
   // were written by an earlier invocation.
   hmd_sim::CoverageUnion rounds_union(scene.layout);

@@ -113,14 +113,17 @@ TEST_F(PteTest, LinearRoundsGrowAndEveryStitchIsFeasible) {
   std::set<uint64_t> base_ids;
   for (const auto& b : base_) base_ids.insert(b.id);
   std::vector<TrajectoryRecord> previous = base_;
+  for (int r = 0; r <= 3; ++r) {
+    EXPECT_DOUBLE_EQ(loadRoundStats(roundStatsPath(s.out_dir, r)).union_coverage,
+                     rounds[r].union_coverage)
+        << "round " << r;
+  }
   EXPECT_DOUBLE_EQ(rounds[0].union_coverage, rounds[0].dataset.coverage);
   EXPECT_DOUBLE_EQ(rounds[1].union_coverage, rounds[1].dataset.coverage);
   for (int r = 1; r <= 3; ++r) {
     EXPECT_GT(rounds[r].dataset.mean_length, rounds[r - 1].dataset.mean_length) << "round " << r;
     EXPECT_GE(rounds[r].union_coverage, rounds[r].dataset.coverage) << "round " << r;
     if (r > 1) EXPECT_GE(rounds[r].union_coverage, rounds[r - 1].union_coverage) << "round " << r;
-    EXPECT_DOUBLE_EQ(loadRoundStats(roundStatsPath(s.out_dir, r)).union_coverage,
-                     rounds[r].union_coverage);
     const auto trajectories = hmd_sim::readDatasetBag(roundBagPath(s.out_dir, r));
     ASSERT_EQ(trajectories.size(), 24U);
     std::set<uint64_t> previous_ids;
