@@ -22,6 +22,7 @@ network:
     action_dim: 0
     action_weight: 1
   condition: start_goal
+  level_batches: single
   levels:
     - level: 0
       window:
@@ -49,8 +50,8 @@ trainer:
 provenance:
   datasets:
     - data/maze2d-xxlarge-base.bag
-  steps: 26000
+  steps: 60000
   seed: 0
-  git_commit: 9520e67
-  train_seconds: 4667.4986573090009
-  written: 2026-12-15T03:40:14Z
+  git_commit: 40b939b
+  train_seconds: 8806.5292507270005
+  written: 2026-12-15T14:43:49Z
