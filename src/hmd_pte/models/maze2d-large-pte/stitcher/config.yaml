@@ -22,6 +22,7 @@ network:
     action_dim: 0
     action_weight: 1
   condition: start_goal
+  level_batches: single
   levels:
     - level: 0
       window:
@@ -49,8 +50,8 @@ trainer:
 provenance:
   datasets:
     - data/maze2d-large-base.bag
-  steps: 19000
+  steps: 60000
   seed: 0
-  git_commit: 156085e
-  train_seconds: 5721.9638165489969
-  written: 2026-12-15T00:53:25Z
+  git_commit: b11542e
+  train_seconds: 10591.437548188002
+  written: 2026-12-15T17:30:53Z
