@@ -41,7 +41,10 @@ struct StitchConfig {
   //! pinned ends. Velocities are then rewritten as position differences over dt, so every bridge
   //! state is consistent with the integrator (x_t = x_(t-1) + dt v_t). 0 keeps raw samples.
   //! 300 passes smooth over about a dozen steps: with the 19k-step Large stitcher they raise the
-  //! share of bridges within the step limit from 16% (10 passes) to 63% (hmd_pte_bench).
+  //! share of bridges within the step limit from 16% (10 passes) to 63% (hmd_pte_bench). With the
+  //! 60k-step XXLarge stitcher 100 passes keep 16% of the stitches tried, 300 keep 34%, 1000 keep
+  //! 60% but pull bridges toward the straight chord between their pinned ends (the passes' fixed
+  //! point), and the round covers fewer start-goal pairs (README, PTE).
   int smooth_iterations = 300;
   std::string sampler = "ddim";  //!< ddim or ddpm
   int steps = 10;                //!< DDIM steps
