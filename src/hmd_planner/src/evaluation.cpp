@@ -39,6 +39,18 @@ EpisodeSetup episodeSetup(const hmd_sim::SceneSpec& scene, const std::string& ta
 
 namespace {
 
+EvalConfig resolveProtocol(const Planner& planner, const EvalConfig& config) {
+  EvalConfig resolved = config;
+  const SamplerSettings& defaults = planner.defaultSettings();
+  if (resolved.sampler.empty()) resolved.sampler = defaults.sampler;
+  if (resolved.steps == 0) resolved.steps = defaults.steps;
+  if (resolved.eta < 0.0) resolved.eta = defaults.eta;
+  if (resolved.candidates == 0) resolved.candidates = planner.defaultCandidates();
+  if (resolved.replan_every > 0 && resolved.replan_steps == 0)
+    resolved.replan_steps = resolved.steps;
+  return resolved;
+}
+
 EpisodeResult runEpisode(Planner& planner, const EvalConfig& config, uint64_t seed) {
   const EpisodeSetup setup = episodeSetup(planner.scene(), config.task, seed);
   hmd_sim::Maze2dEnv env(planner.scene());
@@ -111,6 +123,7 @@ EvalSummary evaluate(Planner& planner, const EvalConfig& config,
   summary.scene = planner.scene().name;
   summary.planner = planner.kind();
   summary.task = config.task;
+  summary.protocol = resolveProtocol(planner, config);
   summary.episodes.resize(static_cast<size_t>(config.seeds));
   // Episodes run in parallel; each keeps LibTorch to one thread so they do not oversubscribe.
   const int previous_threads = torch::get_num_threads();
@@ -170,7 +183,13 @@ std::string toJson(const EvalSummary& s) {
       << ",\n  \"mean\": " << s.mean << ",\n  \"stderr\": " << s.stderr_
       << ",\n  \"success_rate\": " << s.success_rate
       << ",\n  \"mean_plan_seconds\": " << s.mean_plan_seconds
-      << ",\n  \"mean_replan_seconds\": " << s.mean_replan_seconds << ",\n  \"scores\": [";
+      << ",\n  \"mean_replan_seconds\": " << s.mean_replan_seconds;
+  const EvalConfig& p = s.protocol;
+  out << ",\n  \"protocol\": {\"first_seed\": " << p.first_seed << ", \"sampler\": \"" << p.sampler
+      << "\", \"steps\": " << p.steps << ", \"eta\": " << p.eta
+      << ", \"candidates\": " << p.candidates << ", \"free_radius\": " << p.free_radius
+      << ", \"replan_every\": " << p.replan_every << ", \"replan_steps\": " << p.replan_steps
+      << ", \"replan_lookahead\": " << p.replan_lookahead << "},\n  \"scores\": [";
   for (size_t i = 0; i < s.episodes.size(); ++i) out << (i ? ", " : "") << s.episodes[i].score;
   out << "],\n  \"episodes\": [\n";
   for (size_t i = 0; i < s.episodes.size(); ++i) {

@@ -327,9 +327,16 @@ TEST_F(PlannerTest, EvaluationReportsEverySeed) {
   const EvalSummary summary = evaluate(*planner, config);
   ASSERT_EQ(summary.episodes.size(), 3U);
   const std::string json = toJson(summary);
-  for (const char* key : {"\"mean\"", "\"stderr\"", "\"seeds\": 3", "\"scores\""}) {
+  for (const char* key : {"\"mean\"", "\"stderr\"", "\"seeds\": 3", "\"scores\"", "\"protocol\""}) {
     EXPECT_NE(json.find(key), std::string::npos) << key;
   }
+  EXPECT_EQ(summary.protocol.sampler, planner->defaultSettings().sampler);
+  EXPECT_EQ(summary.protocol.steps, planner->defaultSettings().steps);
+  EXPECT_EQ(summary.protocol.eta, planner->defaultSettings().eta);
+  EXPECT_EQ(summary.protocol.candidates, planner->defaultCandidates());
+  EXPECT_EQ(summary.protocol.replan_every, 0);
+  const std::string steps = "\"steps\": " + std::to_string(planner->defaultSettings().steps);
+  EXPECT_NE(json.find(steps), std::string::npos) << json.substr(0, 600);
   config.task = "double";
   EXPECT_THROW(evaluate(*planner, config), std::invalid_argument);
 }
@@ -350,6 +357,9 @@ TEST_F(PlannerTest, ClosedLoopEvaluationReplansOnScheduleWithItsOwnStepCount) {
   }
   EXPECT_GT(summary.mean_replan_seconds, 0.0);
   EXPECT_NE(toJson(summary).find("\"mean_replan_seconds\""), std::string::npos);
+  EXPECT_EQ(summary.protocol.replan_every, 5);
+  EXPECT_EQ(summary.protocol.replan_steps, 2);
+  EXPECT_NE(toJson(summary).find("\"replan_every\": 5, \"replan_steps\": 2"), std::string::npos);
   config.replan_lookahead = 0;
   EXPECT_THROW(evaluate(*planner, config), std::invalid_argument);
   config.replan_lookahead = 30;

@@ -59,6 +59,9 @@ struct EvalSummary {
   double mean_plan_seconds = 0.0;
   double mean_replan_seconds = 0.0;  //!< over every replanning decision of every episode
   double success_rate = 0.0;         //!< share of episodes that reached the goal
+  //! The config the episodes ran under, with the planner's defaults filled in (sampler, steps,
+  //! eta, candidates, and replan_steps when replanning), so a results file names its protocol.
+  EvalConfig protocol;
   std::vector<EpisodeResult> episodes;
 };
 

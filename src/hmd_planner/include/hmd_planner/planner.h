@@ -78,6 +78,9 @@ class Planner {
   //! unknown sampler, a budget for a planner that cannot size its plan).
   PlanResult plan(const PlanRequest& request);
   const hmd_sim::SceneSpec& scene() const { return scene_; }
+  //! What a request's empty sampler, steps 0, eta < 0 and candidates 0 resolve to.
+  const SamplerSettings& defaultSettings() const { return defaults_; }
+  int defaultCandidates() const { return candidates_; }
   int obsDim() const { return obs_dim_; }
   int actionDim() const { return action_dim_; }
 
