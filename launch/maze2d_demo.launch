@@ -1,7 +1,11 @@
 <!-- Maze2D planning demo: sim + planner + controller, one episode from a seeded start to the goal.
      roslaunch launch/maze2d_demo.launch [model:=DIR] [seed:=0] [task:=single|multi]
        [rviz:=true] [record:=true] [bag:=episode.bag] [png:=plan.png] [hold:=seconds]
-     hold: keep everything up that long after the episode (rviz screenshots). -->
+       [replan_every:=steps] [replan_lookahead:=steps] [candidates:=n]
+     hold: keep everything up that long after the episode (rviz screenshots).
+     candidates: plans sampled per request, the most wall-free kept (0: the model's planner.yaml;
+       off in the paper protocol); replan_every:=26 candidates:=8 is the closed loop that matches
+       the open-loop plan on Large (README, Measurements). -->
 <launch>
   <arg name="model" default="$(dirname)/../src/hmd_planner/models/maze2d-large-hmd"/>
   <arg name="scene" default="maze2d-large"/>
@@ -14,6 +18,7 @@
   <arg name="replan_every" default="0"/>
   <arg name="replan_lookahead" default="26"/>
   <arg name="hold" default="0"/>
+  <arg name="candidates" default="0"/>
   <param name="/use_sim_time" value="true"/>
   <node pkg="hmd_sim" type="sim_node" name="sim_node" output="log">
     <param name="scene" value="$(arg scene)"/>
@@ -21,6 +26,7 @@
   </node>
   <node pkg="hmd_planner" type="planner_node" name="planner_node" output="screen">
     <param name="model_dir" value="$(arg model)"/>
+    <param name="candidates" value="$(arg candidates)"/>
   </node>
   <node pkg="hmd_planner" type="controller_node" name="controller_node" output="log">
     <param name="replan_every" value="$(arg replan_every)"/>
