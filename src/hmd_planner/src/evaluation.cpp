@@ -40,12 +40,17 @@ EpisodeSetup episodeSetup(const hmd_sim::SceneSpec& scene, const std::string& ta
 namespace {
 
 EvalConfig resolveProtocol(const Planner& planner, const EvalConfig& config) {
+  PlanRequest request;
+  request.sampler = config.sampler;
+  request.steps = config.steps;
+  request.eta = config.eta;
+  request.candidates = config.candidates;
+  const SamplerSettings settings = planner.resolveSettings(request);
   EvalConfig resolved = config;
-  const SamplerSettings& defaults = planner.defaultSettings();
-  if (resolved.sampler.empty()) resolved.sampler = defaults.sampler;
-  if (resolved.steps == 0) resolved.steps = defaults.steps;
-  if (resolved.eta < 0.0) resolved.eta = defaults.eta;
-  if (resolved.candidates == 0) resolved.candidates = planner.defaultCandidates();
+  resolved.sampler = settings.sampler;
+  resolved.steps = settings.steps;
+  resolved.eta = settings.eta;
+  resolved.candidates = planner.resolveCandidates(request);
   if (resolved.replan_every > 0 && resolved.replan_steps == 0)
     resolved.replan_steps = resolved.steps;
   return resolved;

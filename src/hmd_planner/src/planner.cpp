@@ -69,8 +69,19 @@ ValidatedRequest Planner::validate(const PlanRequest& request) const {
                                 " is out of range, expected -1 (automatic) or 1.." +
                                 std::to_string(levels()));
   }
-  ValidatedRequest validated{request, Eigen::VectorXd::Zero(obs_dim_), defaults_, candidates_};
-  SamplerSettings& settings = validated.settings;
+  ValidatedRequest validated{request, Eigen::VectorXd::Zero(obs_dim_), resolveSettings(request),
+                             resolveCandidates(request)};
+  if (request.budget_steps < 0) throw std::invalid_argument("budget_steps: must be >= 0");
+  if (request.budget_steps > 0 && !sizesPlan()) {
+    throw std::invalid_argument("budget_steps: the " + kind() +
+                                " planner plans a fixed horizon, expected 0");
+  }
+  validated.goal.head(request.goal.size()) = request.goal;
+  return validated;
+}
+
+SamplerSettings Planner::resolveSettings(const PlanRequest& request) const {
+  SamplerSettings settings = defaults_;
   if (!request.sampler.empty()) settings.sampler = request.sampler;
   if (settings.sampler != "ddim" && settings.sampler != "ddpm") {
     throw std::invalid_argument("sampler: '" + settings.sampler +
@@ -82,17 +93,14 @@ ValidatedRequest Planner::validate(const PlanRequest& request) const {
     throw std::invalid_argument("eta: expected a negative value (the planner's default) or 0..1");
   }
   if (request.eta >= 0.0) settings.eta = request.eta;
-  if (request.budget_steps < 0) throw std::invalid_argument("budget_steps: must be >= 0");
-  if (request.budget_steps > 0 && !sizesPlan()) {
-    throw std::invalid_argument("budget_steps: the " + kind() +
-                                " planner plans a fixed horizon, expected 0");
-  }
+  return settings;
+}
+
+int Planner::resolveCandidates(const PlanRequest& request) const {
   if (request.candidates < 0 || request.candidates > 256) {
     throw std::invalid_argument("candidates: expected 0 (default) to 256");
   }
-  if (request.candidates > 0) validated.candidates = request.candidates;
-  validated.goal.head(request.goal.size()) = request.goal;
-  return validated;
+  return request.candidates > 0 ? request.candidates : candidates_;
 }
 
 double Planner::feasibility(const Eigen::MatrixXd& dense) const {

@@ -81,6 +81,10 @@ class Planner {
   //! What a request's empty sampler, steps 0, eta < 0 and candidates 0 resolve to.
   const SamplerSettings& defaultSettings() const { return defaults_; }
   int defaultCandidates() const { return candidates_; }
+  //! The sampler settings and candidate count a request runs with, its unset fields taking the
+  //! defaults above. Throws std::invalid_argument naming a bad sampler, steps, eta or candidates.
+  SamplerSettings resolveSettings(const PlanRequest& request) const;
+  int resolveCandidates(const PlanRequest& request) const;
   int obsDim() const { return obs_dim_; }
   int actionDim() const { return action_dim_; }
 
