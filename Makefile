@@ -32,13 +32,15 @@ test: build
 	@bash $(ROOT)/scripts/run-tests
 
 DEMO_SEED ?= 0
+DEMO_CANDIDATES ?= 8
 MODEL ?= $(ROOT)/src/hmd_planner/models/maze2d-large-hmd
 SEEDS ?= 200
 TASK ?= single
 
-# One Maze2D-Large episode through sim + planner + controller nodes, headless, shipped model.
+# One Maze2D-Large episode through sim + planner + controller nodes, headless, shipped model;
+# best of DEMO_CANDIDATES plans per request (1: the paper protocol).
 demo: build
-	@bash $(ROOT)/scripts/demo $(MODEL) $(DEMO_SEED)
+	@bash $(ROOT)/scripts/demo $(MODEL) $(DEMO_SEED) $(DEMO_CANDIDATES)
 
 # Train a whole planner: make train SCENE=maze2d-large PLANNER=diffuser|hd|hmd DATA=<bag,...> OUT=<dir>
 #   (recipes written to OUT/recipes/, resumable; THREADS=2 STEP_SCALE=1)

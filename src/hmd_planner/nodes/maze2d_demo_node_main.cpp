@@ -118,8 +118,10 @@ int main(int argc, char** argv) {
   });
   while (ros::ok() && !client.getState().isDone()) ros::WallDuration(0.01).sleep();
   const auto result = client.getResult();
-  std::printf("%s after %u steps (final distance %.2f, return %.0f)\n", result->message.c_str(),
-              result->steps, result->final_distance, result->total_reward);
+  // The episode always runs its full length; the return counts the steps spent at the goal.
+  std::printf("%s: %u steps, final distance %.2f, return %.0f (steps at the goal)\n",
+              result->message.c_str(), result->steps, result->final_distance,
+              result->total_reward);
   std::printf("normalized score: %.1f\n", scene.reference.normalize(result->total_reward));
   if (!png.empty()) {
     std::lock_guard<std::mutex> lock(mutex);
