@@ -20,7 +20,7 @@ OUT_GIVEN = $(filter command line,$(origin OUT))
 PTE_OUT = $(if $(OUT_GIVEN),$(OUT),$(ROOT)/data/$(SCENE)-pte-$(STRATEGY))
 
 .PHONY: deps build test demo train eval bench collect stats reference-scores docs clean pte reproduce \
-	rviz-snapshot
+	rviz-snapshot lint
 
 deps:
 	@bash $(ROOT)/scripts/install-deps
@@ -30,6 +30,10 @@ build: deps
 
 test: build
 	@bash $(ROOT)/scripts/run-tests
+
+# clang-format and clang-tidy over every package source (~40 min on two cores).
+lint: build
+	@bash $(ROOT)/scripts/lint
 
 DEMO_SEED ?= 0
 DEMO_CANDIDATES ?= 8
