@@ -26,13 +26,7 @@ Eigen::MatrixXd rows(const std::vector<float>& flat, uint32_t dim) {
   return m;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  ros::init(argc, argv, "maze2d_demo");
-  std::setvbuf(stdout, nullptr, _IOLBF, 0);
-  ros::NodeHandle nh;
-  ros::NodeHandle pnh("~");
+int runDemo(ros::NodeHandle& nh, const ros::NodeHandle& pnh) {
   int seed = 0;
   std::string task;
   std::string png;
@@ -68,13 +62,7 @@ int main(int argc, char** argv) {
   }
   hmd_msgs::GetInfo info;
   ros::service::call("get_info", info);
-  hmd_sim::SceneSpec scene;
-  try {
-    scene = hmd_sim::loadSceneSpec(info.response.scene);
-  } catch (const std::exception& e) {
-    ROS_FATAL_STREAM("maze2d_demo: " << e.what());
-    return 1;
-  }
+  const hmd_sim::SceneSpec scene = hmd_sim::loadSceneSpec(info.response.scene);
   const hmd_planner::EpisodeSetup setup =
       hmd_planner::episodeSetup(scene, task, static_cast<uint64_t>(seed));
   actionlib::SimpleActionClient<hmd_msgs::GoToGoalAction> client(nh, "go_to_goal", true);
@@ -120,8 +108,7 @@ int main(int argc, char** argv) {
   const auto result = client.getResult();
   // The episode always runs its full length; the return counts the steps spent at the goal.
   std::printf("%s: %u steps, final distance %.2f, return %.0f (steps at the goal)\n",
-              result->message.c_str(), result->steps, result->final_distance,
-              result->total_reward);
+              result->message.c_str(), result->steps, result->final_distance, result->total_reward);
   std::printf("normalized score: %.1f\n", scene.reference.normalize(result->total_reward));
   if (!png.empty()) {
     std::lock_guard<std::mutex> lock(mutex);
@@ -148,4 +135,21 @@ int main(int argc, char** argv) {
   }
   ros::shutdown();
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "maze2d_demo");
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
+  ros::NodeHandle nh;
+  ros::NodeHandle pnh("~");
+  // An unknown scene or task, or a PNG path that cannot be written, ends the demo with its
+  // message instead of std::terminate.
+  try {
+    return runDemo(nh, pnh);
+  } catch (const std::exception& e) {
+    ROS_FATAL_STREAM("maze2d_demo: " << e.what());
+    return 1;
+  }
 }

@@ -10,8 +10,8 @@
 
 namespace hmd_planner {
 
-ControllerNode::ControllerNode(ros::NodeHandle nh, ros::NodeHandle pnh)
-    : nh_(std::move(nh)), pnh_(std::move(pnh)) {}
+ControllerNode::ControllerNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
+    : nh_(nh), pnh_(pnh) {}
 
 bool ControllerNode::init() {
   pnh_.param("free_radius", free_radius_, 0.5);
@@ -76,8 +76,9 @@ bool ControllerNode::plan(hmd_msgs::GetPlan::Request request, const Eigen::Vecto
       p.action_dim > 0 ? static_cast<uint32_t>(p.actions.size()) / p.action_dim : 0;
   plan_actions_.resize(rows, p.action_dim);
   for (uint32_t t = 0; t < rows; ++t) {
-    for (uint32_t d = 0; d < p.action_dim; ++d)
-      plan_actions_(t, d) = p.actions[t * p.action_dim + d];
+    for (uint32_t d = 0; d < p.action_dim; ++d) {
+      plan_actions_(t, d) = p.actions[static_cast<size_t>(t) * p.action_dim + d];
+    }
   }
   *out = PlanFollower(dense, episode_goal, free_radius_);
   *plan = p;

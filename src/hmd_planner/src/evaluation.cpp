@@ -51,8 +51,9 @@ EvalConfig resolveProtocol(const Planner& planner, const EvalConfig& config) {
   resolved.steps = settings.steps;
   resolved.eta = settings.eta;
   resolved.candidates = planner.resolveCandidates(request);
-  if (resolved.replan_every > 0 && resolved.replan_steps == 0)
+  if (resolved.replan_every > 0 && resolved.replan_steps == 0) {
     resolved.replan_steps = resolved.steps;
+  }
   return resolved;
 }
 
@@ -139,6 +140,7 @@ EvalSummary evaluate(Planner& planner, const EvalConfig& config,
   std::mutex mutex;
   std::exception_ptr failure;
   std::vector<std::thread> threads;
+  threads.reserve(static_cast<size_t>(workers));
   for (int w = 0; w < workers; ++w) {
     threads.emplace_back([&] {
       try {
@@ -173,8 +175,9 @@ EvalSummary evaluate(Planner& planner, const EvalConfig& config,
   summary.success_rate = successes / n;
   if (summary.episodes.size() > 1) {
     double var = 0.0;
-    for (const auto& e : summary.episodes)
+    for (const auto& e : summary.episodes) {
       var += (e.score - summary.mean) * (e.score - summary.mean);
+    }
     summary.stderr_ = std::sqrt(var / (n - 1) / n);
   }
   return summary;

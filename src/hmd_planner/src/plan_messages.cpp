@@ -60,8 +60,9 @@ nav_msgs::Path toPath(const hmd_msgs::Plan& plan) {
   for (uint32_t t = 0; t < plan.dense_length; ++t) {
     geometry_msgs::PoseStamped pose;
     pose.header = plan.header;
-    pose.pose.position.x = plan.dense_states[t * plan.state_dim];
-    pose.pose.position.y = plan.dense_states[t * plan.state_dim + 1];
+    const size_t row = static_cast<size_t>(t) * plan.state_dim;
+    pose.pose.position.x = plan.dense_states[row];
+    pose.pose.position.y = plan.dense_states[row + 1];
     pose.pose.orientation.w = 1.0;
     path.poses.push_back(pose);
   }
@@ -93,8 +94,9 @@ visualization_msgs::MarkerArray toLevelMarkers(const hmd_msgs::Plan& plan) {
       m.color = levelColour(level.level);
       for (uint32_t i = 0; i < level.length; ++i) {
         geometry_msgs::Point p;
-        p.x = level.states[i * level.state_dim];
-        p.y = level.states[i * level.state_dim + 1];
+        const size_t row = static_cast<size_t>(i) * level.state_dim;
+        p.x = level.states[row];
+        p.y = level.states[row + 1];
         p.z = z;
         m.points.push_back(p);
       }

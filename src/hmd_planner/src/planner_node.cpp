@@ -11,8 +11,8 @@
 
 namespace hmd_planner {
 
-PlannerNode::PlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh)
-    : nh_(std::move(nh)), pnh_(std::move(pnh)) {}
+PlannerNode::PlannerNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
+    : nh_(nh), pnh_(pnh) {}
 
 bool PlannerNode::init() {
   std::string model_dir;

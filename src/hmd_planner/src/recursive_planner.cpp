@@ -158,8 +158,10 @@ PlanResult RecursivePlanner::sample(const ValidatedRequest& validated, at::Gener
     per_level.push_back(states);
   }
   std::vector<Eigen::MatrixXd> dense;
-  for (int64_t c = 0; c < candidates; ++c)
+  dense.reserve(static_cast<size_t>(candidates));
+  for (int64_t c = 0; c < candidates; ++c) {
     dense.push_back(toEigen(unnormalizeObs(model_, states[c])));
+  }
   const int best = pickCandidate(dense);
   PlanResult result;
   result.start_level = top;
@@ -224,12 +226,15 @@ PlanResult HierarchicalPlanner::sample(const ValidatedRequest& validated,
   const torch::Tensor low = sampleWith(*low_.diffusion, low_condition, {}, settings, generator)
                                 .view({candidates, segments, low_window, obs_dim_});
   std::vector<torch::Tensor> pieces{low.index({Slice(), 0, Slice(0, 1)})};
-  for (int64_t k = 0; k < segments; ++k)
+  for (int64_t k = 0; k < segments; ++k) {
     pieces.push_back(low.index({Slice(), k, Slice(1, jump_ + 1)}));
+  }
   const torch::Tensor dense_n = torch::cat(pieces, 1);
   std::vector<Eigen::MatrixXd> dense;
-  for (int64_t c = 0; c < candidates; ++c)
+  dense.reserve(static_cast<size_t>(candidates));
+  for (int64_t c = 0; c < candidates; ++c) {
     dense.push_back(toEigen(unnormalizeObs(low_, dense_n[c])));
+  }
   const int best = pickCandidate(dense);
   PlanResult result;
   result.start_level = 2;

@@ -84,7 +84,7 @@ void emitConfig(YAML::Emitter& out, const TrainerConfig& c) {
 }
 
 Trainer::Trainer(TrainingObjective& objective, const Normalizer& normalizer, TrainerConfig config,
-                 Provenance provenance, std::string model_dir, DataParallelConfig parallel)
+                 Provenance provenance, std::string model_dir, const DataParallelConfig& parallel)
     : objective_(objective),
       normalizer_(normalizer),
       config_(config),

@@ -79,7 +79,7 @@ void requireConditionIndices(const LevelWindow& level) {
   }
 }
 
-DiffusionObjective::DiffusionObjective(const TrajectoryDataset& dataset, UNetConfig unet,
+DiffusionObjective::DiffusionObjective(const TrajectoryDataset& dataset, const UNetConfig& unet,
                                        DiffusionConfig diffusion, std::vector<LevelWindow> levels,
                                        ConditionMode condition, uint64_t seed, bool mixed_levels)
     : unet_(unet),

@@ -38,8 +38,9 @@ TEST(DataParallel, TwoProcessesAverageGradientsOverGloo) {
         for (auto& p : layer->parameters()) p.mutable_grad() = torch::full_like(p, rank + 1.0);
         averager.average(*layer);
         bool ok = true;
-        for (auto& p : layer->parameters())
+        for (auto& p : layer->parameters()) {
           ok = ok && torch::allclose(p.grad(), torch::full_like(p, 1.5));
+        }
         code = ok ? 0 : 2;
       } catch (...) {
         code = 3;

@@ -74,7 +74,7 @@ TEST(GaussianDiffusion, ConditionedEntriesComeOutExactly) {
   for (const auto& sample :
        {d.sampleDdpm(condition, {}, gen), d.sampleDdim(condition, {}, 5, 0.0, gen),
         d.sampleDdim(condition, {}, 20, 1.0, gen)}) {
-    const auto mask = condition.mask();
+    const auto& mask = condition.mask();
     EXPECT_TRUE(torch::equal(sample.masked_select(mask), condition.values().masked_select(mask)));
     EXPECT_EQ(sample.sizes(), (std::vector<int64_t>{3, 16, 6}));
   }

@@ -81,7 +81,7 @@ TEST_F(PlannerNodeTest, BudgetSizesThePlanAndReplanningModeRefinesTheFirstWindow
   EXPECT_EQ(srv.response.plan.levels.front().level, 2U);
   EXPECT_EQ(srv.response.plan.dense_length, 11U);
   const auto& dense = srv.response.plan.dense_states;
-  const size_t last = 10 * srv.response.plan.state_dim;
+  const size_t last = size_t{10} * srv.response.plan.state_dim;
   EXPECT_NEAR(dense[last], 1.0, 1e-4);
   EXPECT_NEAR(dense[last + 1], 1.0, 1e-4);
 
@@ -124,9 +124,11 @@ TEST_F(PlannerNodeTest, EveryBadRequestIsRefusedWithItsReason) {
 }
 
 TEST_F(PlannerNodeTest, ConcurrentClientsAreAllAnswered) {
+  constexpr int kClients = 6;
   std::atomic<int> answered{0};
   std::vector<std::thread> clients;
-  for (int i = 0; i < 6; ++i) {
+  clients.reserve(kClients);
+  for (int i = 0; i < kClients; ++i) {
     clients.emplace_back([&, i] {
       ros::ServiceClient client = nh_.serviceClient<hmd_msgs::GetPlan>("get_plan");
       auto srv = request({3.0F, 1.0F, 0.0F, 0.0F}, {1.0F, 1.0F});
@@ -135,7 +137,7 @@ TEST_F(PlannerNodeTest, ConcurrentClientsAreAllAnswered) {
     });
   }
   for (auto& c : clients) c.join();
-  EXPECT_EQ(answered.load(), 6);
+  EXPECT_EQ(answered.load(), kClients);
 }
 
 TEST(PlannerNodeStartup, MissingModelExitsNamingTheFile) {

@@ -255,7 +255,7 @@ TEST_F(PlannerTest, SameSeedSamePlanAndCandidatesAreBatched) {
 
 TEST_F(PlannerTest, BadRequestsNameTheProblem) {
   auto planner = loadPlanner((root_ / "hmd").string());
-  auto expectError = [&](PlanRequest r, const std::string& text) {
+  auto expectError = [&](const PlanRequest& r, const std::string& text) {
     try {
       planner->plan(r);
       ADD_FAILURE() << "accepted a request that should fail with: " << text;

@@ -250,7 +250,7 @@ TEST_F(TrainerTest, MixedLevelBatchesDrawEveryLevelInEveryBatch) {
 TEST_F(TrainerTest, RecipeFieldsForTrajectoriesAndLevelBatchesAreCheckedByName) {
   fs::create_directories(dir_);
   auto write = [&](const std::string& extra_top, const std::string& extra_network) {
-    const std::string path = (dir_ / "recipe.yaml").string();
+    std::string path = (dir_ / "recipe.yaml").string();
     std::ofstream(path) << "kind: diffusion\nout: " << (dir_ / "out").string()
                         << "\ndatasets: [data.bag]\n"
                         << extra_top << "network:\n"

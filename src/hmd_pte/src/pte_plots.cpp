@@ -29,6 +29,7 @@ void plotCoverageMap(const hmd_sim::MazeLayout& layout,
     plot.fillCell(cells[a], colour);
   }
   std::vector<const hmd_sim::TrajectoryRecord*> longest;
+  longest.reserve(records.size());
   for (const auto& r : records) longest.push_back(&r);
   const size_t shown = std::min<size_t>(3, longest.size());
   std::partial_sort(longest.begin(), longest.begin() + static_cast<std::ptrdiff_t>(shown),

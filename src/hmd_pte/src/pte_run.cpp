@@ -43,7 +43,7 @@ std::string firstDifference(const YAML::Node& expected, const YAML::Node& found,
     const YAML::Node other = found[key];
     if (!other) return prefix + key;
     if (entry.second.IsMap()) {
-      const std::string inner = firstDifference(entry.second, other, prefix + key + ".");
+      std::string inner = firstDifference(entry.second, other, prefix + key + ".");
       if (!inner.empty()) return inner;
     } else if (!other.IsScalar() || other.as<std::string>() != entry.second.as<std::string>()) {
       return prefix + key;

@@ -19,10 +19,12 @@ StitchRoundResult runStitchRound(Stitcher& stitcher,
                                  const std::vector<hmd_sim::TrajectoryRecord>& targets,
                                  const TargetIndex& index, int round, const PteConfig& config,
                                  const RoundProgressFn& progress) {
-  if (sources.empty())
+  if (sources.empty()) {
     throw std::invalid_argument("round " + std::to_string(round) + ": S is empty");
-  if (targets.empty())
+  }
+  if (targets.empty()) {
     throw std::invalid_argument("round " + std::to_string(round) + ": T is empty");
+  }
   const auto start = std::chrono::steady_clock::now();
   const uint64_t seed = roundSeed(config.seed, round);
   std::mt19937_64 rng(seed);

@@ -131,7 +131,7 @@ torch::Tensor Stitcher::sampleBridges(const hmd_planner::Inpainting& condition,
   torch::NoGradGuard no_grad;
   const torch::Tensor x =
       hmd_planner::sampleWith(*models_.stitcher.diffusion, condition, {}, sampler_, generator);
-  const torch::Tensor bridges =
+  torch::Tensor bridges =
       models_.stitcher.header.normalizer.unnormalizeColumns(x, action_dim_).contiguous();
   counts.denoise_seconds += secondsSince(start);
   return bridges;
@@ -226,11 +226,12 @@ std::vector<StitchedTrajectory> Stitcher::stitchBatch(
     const int first = context[static_cast<size_t>(c.source)];
     const int interior = horizon - 1 - c.hit.k - first;
     std::vector<float> path;
-    path.reserve(static_cast<size_t>((interior + 2) * obs_dim_));
+    path.reserve(static_cast<size_t>(interior + 2) * static_cast<size_t>(obs_dim_));
     const float* last = s->observationAt(s->length() - 1);
     path.insert(path.end(), last, last + obs_dim_);
     const float* r = refined[i].data_ptr<float>();
-    path.insert(path.end(), r + first * obs_dim_, r + (first + interior) * obs_dim_);
+    path.insert(path.end(), r + std::ptrdiff_t{first} * obs_dim_,
+                r + std::ptrdiff_t{first + interior} * obs_dim_);
     path.insert(path.end(), t.observationAt(0), t.observationAt(0) + obs_dim_);
     if (config_.smooth_iterations > 0) smoothPath(path);
     const BridgeVerdict verdict = check_.check(path.data(), obs_dim_, 0, interior + 2);
@@ -254,19 +255,20 @@ std::vector<StitchedTrajectory> Stitcher::stitchBatch(
   for (const auto& path : paths) {
     const int rows = static_cast<int>(path.size()) / obs_dim_;
     for (int q = 0; q + 1 < rows; ++q) {
-      pairs.insert(pairs.end(), path.begin() + q * obs_dim_, path.begin() + (q + 2) * obs_dim_);
+      pairs.insert(pairs.end(), path.begin() + std::ptrdiff_t{q} * obs_dim_,
+                   path.begin() + std::ptrdiff_t{q + 2} * obs_dim_);
     }
   }
   auto& id = models_.inverse_dynamics;
   torch::Tensor actions;
   {
     torch::NoGradGuard no_grad;
-    const auto count = static_cast<int64_t>(pairs.size()) / (2 * obs_dim_);
+    const auto count = static_cast<int64_t>(pairs.size()) / (int64_t{2} * obs_dim_);
     const torch::Tensor states =
         id.header.normalizer
             .normalizeColumns(
                 torch::from_blob(pairs.data(), {count * 2, obs_dim_}, torch::kFloat32), action_dim_)
-            .view({count, 2 * obs_dim_});
+            .view({count, int64_t{2} * obs_dim_});
     actions = id.header.normalizer.unnormalizeColumns(id.mlp->forward(states), 0).contiguous();
   }
 
@@ -286,8 +288,9 @@ std::vector<StitchedTrajectory> Stitcher::stitchBatch(
     out.observations.insert(out.observations.end(), path.begin() + obs_dim_, path.end() - obs_dim_);
     out.observations.insert(out.observations.end(), t.observations.begin(), t.observations.end());
     out.actions.assign(s->actions.begin(), s->actions.end() - action_dim_);
-    out.actions.insert(out.actions.end(), action, action + bridge_actions * action_dim_);
-    action += bridge_actions * action_dim_;
+    const std::ptrdiff_t bridge_values = std::ptrdiff_t{bridge_actions} * action_dim_;
+    out.actions.insert(out.actions.end(), action, action + bridge_values);
+    action += bridge_values;
     out.actions.insert(out.actions.end(), t.actions.begin(), t.actions.end());
     hmd_sim::setSparseGoalRewards(out, Eigen::Vector2d(t.goal.at(0), t.goal.at(1)));
     stitched.push_back({std::move(out), kept[i].hit.distance});

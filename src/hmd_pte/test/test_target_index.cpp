@@ -90,8 +90,8 @@ TEST(BridgeCheck, RefusesWallsAndStepsLongerThanTheDynamicsAllow) {
   jump[4 * 10 + 1] += 0.2F;
   EXPECT_EQ(check.check(jump.data(), 4, 0, 21), BridgeVerdict::kStep);
   std::vector<float> wall = ok;
-  wall[4 * 20] = 0.0F;  // cell (0, 2) is the outer wall
-  wall[4 * 19] = 0.05F;
+  wall[size_t{4} * 20] = 0.0F;  // cell (0, 2) is the outer wall
+  wall[size_t{4} * 19] = 0.05F;
   EXPECT_EQ(check.check(wall.data(), 4, 19, 21), BridgeVerdict::kWall);
   EXPECT_THROW(BridgeCheck(scene.layout, 0.0), std::invalid_argument);
 }

@@ -22,8 +22,8 @@ CliArgs::CliArgs(int argc, char** argv, const std::set<std::string>& known_flags
     }
     if (known_flags.count(flag) == 0) {
       std::string known;
-      for (const auto& k : known_flags) known += " --" + k + " VALUE";
-      for (const auto& k : known_switches) known += " --" + k;
+      for (const auto& k : known_flags) known.append(" --").append(k).append(" VALUE");
+      for (const auto& k : known_switches) known.append(" --").append(k);
       throw std::invalid_argument("unknown flag " + arg + "; expected one of:" + known);
     }
     if (i + 1 >= argc) throw std::invalid_argument("flag " + arg + " needs a value");

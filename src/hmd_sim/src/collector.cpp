@@ -37,6 +37,7 @@ void runWorkers(int threads, const std::function<void(int)>& body) {
   std::exception_ptr failure;
   std::mutex mutex;
   std::vector<std::thread> workers;
+  workers.reserve(static_cast<size_t>(threads));
   for (int w = 0; w < threads; ++w) {
     workers.emplace_back([&, w] {
       try {
@@ -134,6 +135,7 @@ std::vector<TrajectoryRecord> collectBase(const CollectConfig& config,
   constexpr uint64_t kBatch = 2048;
   const int threads = std::max(1, config.threads);
   std::vector<std::unique_ptr<Maze2dEnv>> envs;
+  envs.reserve(static_cast<size_t>(threads));
   for (int i = 0; i < threads; ++i) envs.push_back(std::make_unique<Maze2dEnv>(config.scene));
   std::vector<TrajectoryRecord> out;
   int64_t collected = 0;

@@ -71,7 +71,7 @@ DatasetStats computeDatasetStats(const std::vector<TrajectoryRecord>& records,
   }
   hist.bin_width = bin_width;
   hist.first_bin = stats.min_length / bin_width * bin_width;
-  hist.counts.assign(static_cast<size_t>((stats.max_length - hist.first_bin) / bin_width + 1), 0);
+  hist.counts.assign(static_cast<size_t>((stats.max_length - hist.first_bin) / bin_width) + 1, 0);
   for (const auto& record : records) {
     ++hist.counts[static_cast<size_t>((record.length() - hist.first_bin) / bin_width)];
   }

@@ -27,7 +27,8 @@ MazeLayout MazeLayout::fromRows(const std::vector<std::string>& rows) {
   layout.rows_ = static_cast<int>(rows.size());
   layout.cols_ = static_cast<int>(rows.front().size());
   layout.text_ = rows;
-  layout.free_index_.assign(static_cast<size_t>(layout.rows_ * layout.cols_), -1);
+  layout.free_index_.assign(static_cast<size_t>(layout.rows_) * static_cast<size_t>(layout.cols_),
+                            -1);
   int goals = 0;
   for (int r = 0; r < layout.rows_; ++r) {
     const std::string& row = rows[static_cast<size_t>(r)];
@@ -48,8 +49,8 @@ MazeLayout MazeLayout::fromRows(const std::vector<std::string>& rows) {
                                     " must be a wall '#'");
       }
       if (ch == '#') continue;
-      layout.free_index_[static_cast<size_t>(r * layout.cols_ + c)] =
-          static_cast<int>(layout.free_cells_.size());
+      layout.free_index_[static_cast<size_t>(r) * static_cast<size_t>(layout.cols_) +
+                         static_cast<size_t>(c)] = static_cast<int>(layout.free_cells_.size());
       layout.free_cells_.push_back({r, c});
       if (ch == 'G') {
         layout.goal_ = {r, c};
@@ -72,7 +73,8 @@ bool MazeLayout::isWall(const Cell& cell) const { return freeIndex(cell) < 0; }
 
 int MazeLayout::freeIndex(const Cell& cell) const {
   if (!contains(cell)) return -1;
-  return free_index_[static_cast<size_t>(cell.row * cols_ + cell.col)];
+  return free_index_[static_cast<size_t>(cell.row) * static_cast<size_t>(cols_) +
+                     static_cast<size_t>(cell.col)];
 }
 
 std::vector<int> MazeLayout::distancesFrom(const Cell& from) const {

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <exception>
 #include <stdexcept>
-#include <utility>
 #include <vector>
 
 #include "hmd_sim/maze_markers.h"
@@ -36,8 +35,7 @@ SimMode parseSimMode(const std::string& text) {
   throw std::invalid_argument("~mode must be 'lockstep' or 'realtime', got '" + text + "'");
 }
 
-SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh)
-    : nh_(std::move(nh)), pnh_(std::move(pnh)) {}
+SimNode::SimNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) : nh_(nh), pnh_(pnh) {}
 
 bool SimNode::init() {
   const std::string scene = pnh_.param<std::string>("scene", "maze2d-large");

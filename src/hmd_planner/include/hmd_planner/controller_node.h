@@ -28,7 +28,7 @@ namespace hmd_planner {
 //! started from, replans. A new goal preempts the running one.
 class ControllerNode {
  public:
-  ControllerNode(ros::NodeHandle nh, ros::NodeHandle pnh);
+  ControllerNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh);
   bool init();
 
  private:

@@ -20,7 +20,7 @@ namespace hmd_planner {
 //! nothing; requests from concurrent clients are answered one after another.
 class PlannerNode {
  public:
-  PlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh);
+  PlannerNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh);
   //! Loads the model directory; false (after a ROS_FATAL naming the file) when it is missing or
   //! does not match.
   bool init();

@@ -68,7 +68,7 @@ using TrainingProbe = std::function<double(const std::shared_ptr<torch::nn::Modu
 class Trainer {
  public:
   Trainer(TrainingObjective& objective, const Normalizer& normalizer, TrainerConfig config,
-          Provenance provenance, std::string model_dir, DataParallelConfig parallel = {});
+          Provenance provenance, std::string model_dir, const DataParallelConfig& parallel = {});
 
   //! Trains up to config.steps. With resume, continues from checkpoint/ (fails if absent).
   //! `on_log` sees every logged row (for progress lines).

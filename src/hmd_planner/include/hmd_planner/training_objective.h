@@ -60,9 +60,9 @@ class DiffusionObjective : public TrainingObjective {
  public:
   //! `mixed_levels`: every batch holds every level in equal shares, each share with its own
   //! conditioning pattern, instead of one level (and one pattern) drawn per batch.
-  DiffusionObjective(const TrajectoryDataset& dataset, UNetConfig unet, DiffusionConfig diffusion,
-                     std::vector<LevelWindow> levels, ConditionMode condition, uint64_t seed,
-                     bool mixed_levels = false);
+  DiffusionObjective(const TrajectoryDataset& dataset, const UNetConfig& unet,
+                     DiffusionConfig diffusion, std::vector<LevelWindow> levels,
+                     ConditionMode condition, uint64_t seed, bool mixed_levels = false);
 
   std::string kind() const override { return "diffusion"; }
   std::shared_ptr<torch::nn::Module> module() override { return diffusion_.model().ptr(); }

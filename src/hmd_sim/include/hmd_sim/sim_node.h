@@ -46,7 +46,7 @@ class SimNode {
   static constexpr double kStartOffset = 1.0;
 
   //! Takes the node handle for topics and services and the private one for parameters.
-  SimNode(ros::NodeHandle nh, ros::NodeHandle pnh);
+  SimNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh);
 
   //! Reads parameters, builds the scene and advertises everything. Returns false (after a
   //! ROS_FATAL that says why) for an unknown scene or an invalid parameter.
