@@ -21,10 +21,10 @@ CliArgs::CliArgs(int argc, char** argv, const std::set<std::string>& known_flags
       continue;
     }
     if (known_flags.count(flag) == 0) {
-      std::string known;
-      for (const auto& k : known_flags) known.append(" --").append(k).append(" VALUE");
-      for (const auto& k : known_switches) known.append(" --").append(k);
-      throw std::invalid_argument("unknown flag " + arg + "; expected one of:" + known);
+      std::string message = "unknown flag " + arg + "; expected one of:";
+      for (const auto& k : known_flags) message.append(" --").append(k).append(" VALUE");
+      for (const auto& k : known_switches) message.append(" --").append(k);
+      throw std::invalid_argument(message);
     }
     if (i + 1 >= argc) throw std::invalid_argument("flag " + arg + " needs a value");
     values_[flag] = argv[++i];
