@@ -7,6 +7,14 @@
 #include <stdexcept>
 
 namespace hmd_sim {
+namespace {
+
+// Row-major slot of a cell inside a map `cols` wide.
+size_t slot(const Cell& cell, int cols) {
+  return static_cast<size_t>(cell.row) * static_cast<size_t>(cols) + static_cast<size_t>(cell.col);
+}
+
+}  // namespace
 
 std::string toString(const Cell& cell) {
   return "(" + std::to_string(cell.row) + ", " + std::to_string(cell.col) + ")";
@@ -27,8 +35,8 @@ MazeLayout MazeLayout::fromRows(const std::vector<std::string>& rows) {
   layout.rows_ = static_cast<int>(rows.size());
   layout.cols_ = static_cast<int>(rows.front().size());
   layout.text_ = rows;
-  layout.free_index_.assign(static_cast<size_t>(layout.rows_) * static_cast<size_t>(layout.cols_),
-                            -1);
+  // The slot just past the last row is the number of cells.
+  layout.free_index_.assign(slot({layout.rows_, 0}, layout.cols_), -1);
   int goals = 0;
   for (int r = 0; r < layout.rows_; ++r) {
     const std::string& row = rows[static_cast<size_t>(r)];
@@ -49,8 +57,7 @@ MazeLayout MazeLayout::fromRows(const std::vector<std::string>& rows) {
                                     " must be a wall '#'");
       }
       if (ch == '#') continue;
-      layout.free_index_[static_cast<size_t>(r) * static_cast<size_t>(layout.cols_) +
-                         static_cast<size_t>(c)] = static_cast<int>(layout.free_cells_.size());
+      layout.free_index_[slot({r, c}, layout.cols_)] = static_cast<int>(layout.free_cells_.size());
       layout.free_cells_.push_back({r, c});
       if (ch == 'G') {
         layout.goal_ = {r, c};
@@ -73,8 +80,7 @@ bool MazeLayout::isWall(const Cell& cell) const { return freeIndex(cell) < 0; }
 
 int MazeLayout::freeIndex(const Cell& cell) const {
   if (!contains(cell)) return -1;
-  return free_index_[static_cast<size_t>(cell.row) * static_cast<size_t>(cols_) +
-                     static_cast<size_t>(cell.col)];
+  return free_index_[slot(cell, cols_)];
 }
 
 std::vector<int> MazeLayout::distancesFrom(const Cell& from) const {
