@@ -42,16 +42,21 @@ void ControllerNode::onObservation(const hmd_msgs::Observation::ConstPtr& msg) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     latest_ = *msg;
-    ++sequence_;
   }
   observed_.notify_all();
 }
 
-std::optional<hmd_msgs::Observation> ControllerNode::waitForObservation(uint64_t after_sequence) {
+std::optional<hmd_msgs::Observation> ControllerNode::waitForObservation(uint64_t episode,
+                                                                        uint64_t step, bool or_at) {
+  auto fresh = [&] {
+    if (!latest_) return false;
+    if (latest_->episode != episode) return latest_->episode > episode;
+    return or_at ? latest_->step >= step : latest_->step > step;
+  };
   std::unique_lock<std::mutex> lock(mutex_);
-  const bool fresh = observed_.wait_for(lock, std::chrono::duration<double>(observation_timeout_),
-                                        [&] { return sequence_ > after_sequence || !ros::ok(); });
-  if (!fresh || !ros::ok()) return std::nullopt;
+  const bool seen = observed_.wait_for(lock, std::chrono::duration<double>(observation_timeout_),
+                                       [&] { return fresh() || !ros::ok(); });
+  if (!seen || !ros::ok()) return std::nullopt;
   return latest_;
 }
 
@@ -95,19 +100,18 @@ void ControllerNode::execute(const hmd_msgs::GoToGoalGoalConstPtr& goal) {
   if (goal->goal.size() != 2 || !std::isfinite(goal->goal[0]) || !std::isfinite(goal->goal[1])) {
     return abort("goal: expected 2 finite values (x, y)");
   }
-  uint32_t max_steps = goal->max_steps;
-  if (max_steps == 0) {
-    hmd_msgs::GetInfo info;
-    if (!info_client_.call(info)) return abort("get_info is not available to size the episode");
-    max_steps = info.response.episode_steps;
-  }
-  uint64_t seen = 0;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    seen = sequence_ > 0 ? sequence_ - 1 : 0;  // the latest observation, if any, is usable
-  }
-  auto observation = waitForObservation(seen);
+  // A goal sent right after a reset can arrive before the observation that reset published (a
+  // service and a topic are separate connections), so the latest observation here may be the
+  // previous episode's: the episode starts from the one get_info says is current.
+  hmd_msgs::GetInfo info;
+  if (!info_client_.call(info)) return abort("get_info is not available");
+  const uint32_t max_steps = goal->max_steps > 0 ? goal->max_steps : info.response.episode_steps;
+  const uint64_t episode = info.response.episode;
+  auto observation = waitForObservation(episode, info.response.step, true);
   if (!observation) return abort("no observation from the simulator");
+  if (observation->episode != episode) {
+    return abort("the simulator was reset before the goal began");
+  }
   const Eigen::Vector2d target(goal->goal[0], goal->goal[1]);
   PlanFollower follower;
   int level = 0;
@@ -178,14 +182,14 @@ void ControllerNode::execute(const hmd_msgs::GoToGoalGoalConstPtr& goal) {
     hmd_msgs::Action action;
     action.header.stamp = ros::Time::now();
     action.data = {static_cast<float>(command.x()), static_cast<float>(command.y())};
-    uint64_t before = 0;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      before = sequence_;
-    }
+    const uint64_t acted_at = observation->step;
     action_pub_.publish(action);
-    observation = waitForObservation(before);
+    observation = waitForObservation(episode, acted_at, false);
     if (!observation) return abort("the simulator stopped answering actions");
+    if (observation->episode != episode) {
+      return abort("the simulator was reset during the goal (episode " +
+                   std::to_string(observation->episode) + ")");
+    }
     ++since_plan;
     result.total_reward += observation->reward;
     const double distance = (state(*observation).head<2>() - target).norm();

@@ -9,6 +9,7 @@
 #include <ros/ros.h>
 
 #include <atomic>
+#include <functional>
 
 #include "hmd_planner/evaluation.h"
 
@@ -49,6 +50,14 @@ class GoToGoalTest : public ::testing::Test {
     return goal;
   }
 
+  //! Feedback and result travel on separate topics, so the last feedback may arrive after the
+  //! result: wait (wall time) until `reached` holds or `seconds` pass.
+  static bool waitUntil(const std::function<bool()>& reached, double seconds) {
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(seconds);
+    while (!reached() && ros::WallTime::now() < deadline) ros::WallDuration(0.01).sleep();
+    return reached();
+  }
+
   bool waitDone(double seconds) {
     const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(seconds);
     while (!client_.getState().isDone() && ros::WallTime::now() < deadline) {
@@ -76,16 +85,17 @@ TEST_F(GoToGoalTest, ReachesTheGoalFromSeededStartsWithFeedbackEveryStep) {
       level = f->plan_level;
     });
     ASSERT_TRUE(waitDone(120.0)) << "seed " << seed;
-    ASSERT_EQ(client_.getState(), actionlib::SimpleClientGoalState::SUCCEEDED) << "seed " << seed;
+    ASSERT_EQ(client_.getState(), actionlib::SimpleClientGoalState::SUCCEEDED)
+        << "seed " << seed << ": " << client_.getState().getText();
     const auto result = client_.getResult();
     EXPECT_TRUE(result->success) << "seed " << seed << ": " << result->message;
     EXPECT_EQ(result->steps, episode_steps_);
     EXPECT_LE(result->final_distance, 0.5F) << "seed " << seed;
     EXPECT_GT(result->total_reward, 0.0F) << "seed " << seed;
-    // Feedback is published every step; the client may coalesce none of the last ones away.
-    ros::WallDuration(0.2).sleep();
+    // Feedback is published every step, the last one for the episode's last step.
+    EXPECT_TRUE(waitUntil([&] { return last_step.load() == episode_steps_; }, 10.0))
+        << "seed " << seed << ": last feedback step " << last_step.load();
     EXPECT_GE(feedbacks.load(), episode_steps_ / 2) << "seed " << seed;
-    EXPECT_EQ(last_step.load(), episode_steps_) << "seed " << seed;
     EXPECT_GE(level.load(), 1) << "seed " << seed;
   }
 }
@@ -99,12 +109,14 @@ TEST_F(GoToGoalTest, CancelPreemptsTheRunningGoalAndTheNextGoalIsServed) {
   ASSERT_GE(step.load(), 20U);
   client_.cancelGoal();
   ASSERT_TRUE(waitDone(30.0));
-  EXPECT_EQ(client_.getState(), actionlib::SimpleClientGoalState::PREEMPTED);
+  EXPECT_EQ(client_.getState(), actionlib::SimpleClientGoalState::PREEMPTED)
+      << client_.getState().getText();
   EXPECT_LT(client_.getResult()->steps, episode_steps_);
 
   client_.sendGoal(resetTo(0));
   ASSERT_TRUE(waitDone(120.0));
-  EXPECT_EQ(client_.getState(), actionlib::SimpleClientGoalState::SUCCEEDED);
+  EXPECT_EQ(client_.getState(), actionlib::SimpleClientGoalState::SUCCEEDED)
+      << client_.getState().getText();
   EXPECT_TRUE(client_.getResult()->success) << client_.getResult()->message;
 }
 
@@ -121,7 +133,8 @@ TEST_F(GoToGoalTest, MalformedGoalIsAbortedNamingTheFieldAndTheServerKeepsServin
   short_run.max_steps = 25;
   client_.sendGoal(short_run);
   ASSERT_TRUE(waitDone(60.0));
-  EXPECT_EQ(client_.getState(), actionlib::SimpleClientGoalState::SUCCEEDED);
+  EXPECT_EQ(client_.getState(), actionlib::SimpleClientGoalState::SUCCEEDED)
+      << client_.getState().getText();
   EXPECT_EQ(client_.getResult()->steps, 25U);
   EXPECT_FALSE(client_.getResult()->success);
 }
@@ -136,11 +149,14 @@ TEST_F(GoToGoalTest, ReplanningKeepsTheRouteAndReachesGoalsTheFirstPlanMisses) {
     client_.sendGoal(resetTo(seed), {}, {},
                      [&](const hmd_msgs::GoToGoalFeedbackConstPtr& f) { replans = f->replans; });
     ASSERT_TRUE(waitDone(120.0)) << "seed " << seed;
-    ASSERT_EQ(client_.getState(), actionlib::SimpleClientGoalState::SUCCEEDED) << "seed " << seed;
+    ASSERT_EQ(client_.getState(), actionlib::SimpleClientGoalState::SUCCEEDED)
+        << "seed " << seed << ": " << client_.getState().getText();
     EXPECT_TRUE(client_.getResult()->success)
         << "seed " << seed << ": " << client_.getResult()->message;
-    ros::WallDuration(0.2).sleep();
-    EXPECT_EQ(replans.load(), (episode_steps_ - 1) / 5) << "seed " << seed;
+    const uint32_t expected_replans = (episode_steps_ - 1) / 5;
+    EXPECT_TRUE(waitUntil([&] { return replans.load() >= expected_replans; }, 10.0))
+        << "seed " << seed;
+    EXPECT_EQ(replans.load(), expected_replans) << "seed " << seed;
   }
 }
 

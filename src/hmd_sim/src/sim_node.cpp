@@ -186,6 +186,7 @@ bool SimNode::onGetInfo(hmd_msgs::GetInfo::Request& /*req*/, hmd_msgs::GetInfo::
   res.ref_min_score = scores.min;
   res.ref_max_score = scores.max;
   res.layout = env_->layout().text();
+  res.episode = episode_;
   res.step = static_cast<uint64_t>(env_->stepIndex());
   res.total_steps = total_steps_;
   res.rejected_actions = rejected_actions_;

@@ -227,7 +227,10 @@ TEST_F(SimNodeTest, ResetWithStartSetsState) {
   ASSERT_TRUE(second.success) << second.message;
   expectState(second.observation.state, {2.0f, 1.0f, 0.5f, -0.5f});
   EXPECT_EQ(second.observation.episode, first.observation.episode + 1);
-  expectState(link.info().goal, {3.0f, 3.0f});
+  const hmd_msgs::GetInfo::Response info = link.info();
+  expectState(info.goal, {3.0f, 3.0f});
+  EXPECT_EQ(info.episode, second.observation.episode);
+  EXPECT_EQ(info.step, 0u);
 
   // An empty goal brings back the scene's 'G' cell (7, 9) of maze2d-large.
   ASSERT_TRUE(link.reset({1.0f, 1.0f}).success);
@@ -270,9 +273,10 @@ TEST_F(SimNodeTest, GetInfoDescribesTheScene) {
   const float rows = static_cast<float>(scene.layout.size());
   const float cols = static_cast<float>(scene.layout[0].size());
 
-  link.resetAndSettle({1.0f, 1.0f});
+  const hmd_msgs::Observation start = link.resetAndSettle({1.0f, 1.0f});
   const hmd_msgs::GetInfo::Response info = link.info();
   EXPECT_EQ(info.scene, "maze2d-large");
+  EXPECT_EQ(info.episode, start.episode);
   EXPECT_EQ(info.obs_dim, 4u);
   EXPECT_EQ(info.action_dim, 2u);
   EXPECT_DOUBLE_EQ(info.dt, 0.01);

@@ -34,8 +34,10 @@ class ControllerNode {
  private:
   void onObservation(const hmd_msgs::Observation::ConstPtr& msg);
   void execute(const hmd_msgs::GoToGoalGoalConstPtr& goal);
-  //! Waits (wall time) for an observation newer than `after`; empty on timeout.
-  std::optional<hmd_msgs::Observation> waitForObservation(uint64_t after_sequence);
+  //! Waits (wall time) for an observation the simulator published after `episode`'s `step`
+  //! (or at it, when `or_at`); empty on timeout.
+  std::optional<hmd_msgs::Observation> waitForObservation(uint64_t episode, uint64_t step,
+                                                          bool or_at);
   //! Calls get_plan; on success `out` follows the plan towards `episode_goal`.
   bool plan(hmd_msgs::GetPlan::Request request, const Eigen::Vector2d& episode_goal,
             PlanFollower* out, hmd_msgs::Plan* plan, std::string* error);
@@ -58,8 +60,7 @@ class ControllerNode {
 
   std::mutex mutex_;
   std::condition_variable observed_;
-  hmd_msgs::Observation latest_;
-  uint64_t sequence_ = 0;
+  std::optional<hmd_msgs::Observation> latest_;
 };
 
 }  // namespace hmd_planner
