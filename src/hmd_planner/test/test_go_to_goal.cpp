@@ -102,7 +102,11 @@ TEST_F(GoToGoalTest, ReachesTheGoalFromSeededStartsWithFeedbackEveryStep) {
 
 TEST_F(GoToGoalTest, CancelPreemptsTheRunningGoalAndTheNextGoalIsServed) {
   std::atomic<uint32_t> step{0};
-  client_.sendGoal(resetTo(8), {}, {},
+  // Lockstep runs an episode in about half a second; a goal of a hundred episodes' steps keeps
+  // running long enough for the cancel to land even on a loaded machine.
+  hmd_msgs::GoToGoalGoal long_goal = resetTo(8);
+  long_goal.max_steps = 100 * episode_steps_;
+  client_.sendGoal(long_goal, {}, {},
                    [&](const hmd_msgs::GoToGoalFeedbackConstPtr& f) { step = f->step; });
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(60.0);
   while (step.load() < 20 && ros::WallTime::now() < deadline) ros::WallDuration(0.005).sleep();
@@ -111,7 +115,7 @@ TEST_F(GoToGoalTest, CancelPreemptsTheRunningGoalAndTheNextGoalIsServed) {
   ASSERT_TRUE(waitDone(30.0));
   EXPECT_EQ(client_.getState(), actionlib::SimpleClientGoalState::PREEMPTED)
       << client_.getState().getText();
-  EXPECT_LT(client_.getResult()->steps, episode_steps_);
+  EXPECT_LT(client_.getResult()->steps, long_goal.max_steps);
 
   client_.sendGoal(resetTo(0));
   ASSERT_TRUE(waitDone(120.0));
