@@ -329,9 +329,17 @@ TEST_F(SimNodeTest, BadActionsAreRefusedAndChangeNothing) {
   for (size_t i = 0; i < bad_actions.size(); ++i) {
     SCOPED_TRACE("bad action " + std::to_string(i));
     link.publishAction(bad_actions[i]);
+    // Wait until the node has handled the action (the count moves), however slow the machine.
+    hmd_msgs::GetInfo::Response now = link.info();
+    const auto deadline = std::chrono::steady_clock::now() + 10s;
+    while (now.rejected_actions < before.rejected_actions + i + 1 &&
+           std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(10ms);
+      now = link.info();
+    }
     std::this_thread::sleep_for(kSilence);
     EXPECT_TRUE(link.observations().empty()) << "a refused action produced an observation";
-    const hmd_msgs::GetInfo::Response now = link.info();
+    now = link.info();
     EXPECT_EQ(now.step, before.step);
     EXPECT_EQ(now.total_steps, before.total_steps);
     EXPECT_EQ(now.rejected_actions, before.rejected_actions + i + 1);
