@@ -143,6 +143,28 @@ TEST_F(GoToGoalTest, MalformedGoalIsAbortedNamingTheFieldAndTheServerKeepsServin
   EXPECT_FALSE(client_.getResult()->success);
 }
 
+TEST_F(GoToGoalTest, ResetDuringAGoalAbortsItNamingTheReset) {
+  std::atomic<uint32_t> step{0};
+  hmd_msgs::GoToGoalGoal long_goal = resetTo(8);
+  long_goal.max_steps = 100 * episode_steps_;
+  client_.sendGoal(long_goal, {}, {},
+                   [&](const hmd_msgs::GoToGoalFeedbackConstPtr& f) { step = f->step; });
+  ASSERT_TRUE(waitUntil([&] { return step.load() >= 20; }, 60.0));
+  const hmd_msgs::GoToGoalGoal next = resetTo(0);
+  ASSERT_TRUE(waitDone(30.0));
+  EXPECT_EQ(client_.getState(), actionlib::SimpleClientGoalState::ABORTED)
+      << client_.getState().getText();
+  EXPECT_NE(client_.getResult()->message.find("the simulator was reset during the goal"),
+            std::string::npos)
+      << client_.getResult()->message;
+
+  client_.sendGoal(next);
+  ASSERT_TRUE(waitDone(120.0));
+  EXPECT_EQ(client_.getState(), actionlib::SimpleClientGoalState::SUCCEEDED)
+      << client_.getState().getText();
+  EXPECT_TRUE(client_.getResult()->success) << client_.getResult()->message;
+}
+
 // Run by go_to_goal_replanning.test (controller ~replan_every 5, ~replan_lookahead 12): seeds 4
 // and 5 are starts the tiny model's first plan misses open loop (`hmd_eval --planner
 // test/models/tiny-umaze-hmd --seeds 20`) but reaches when replans keep its route
