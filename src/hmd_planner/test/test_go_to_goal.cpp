@@ -66,8 +66,31 @@ class GoToGoalTest : public ::testing::Test {
     return client_.getState().isDone();
   }
 
+  //! Resets to `seed` and starts a goal of a hundred episodes' steps: lockstep runs an episode in
+  //! about half a second, so the goal is still running when the test acts on it, even on a loaded
+  //! machine. Returns the goal's step budget once it has stepped 20 times, 0 if it never did.
+  uint32_t startLongGoal(uint64_t seed) {
+    hmd_msgs::GoToGoalGoal goal = resetTo(seed);
+    goal.max_steps = 100 * episode_steps_;
+    long_goal_step_ = 0;
+    client_.sendGoal(goal, {}, {}, [this](const hmd_msgs::GoToGoalFeedbackConstPtr& f) {
+      long_goal_step_ = f->step;
+    });
+    return waitUntil([this] { return long_goal_step_.load() >= 20; }, 60.0) ? goal.max_steps : 0;
+  }
+
+  //! Sends `goal` and expects the agent to reach it.
+  void expectReaches(const hmd_msgs::GoToGoalGoal& goal) {
+    client_.sendGoal(goal);
+    ASSERT_TRUE(waitDone(120.0));
+    EXPECT_EQ(client_.getState(), actionlib::SimpleClientGoalState::SUCCEEDED)
+        << client_.getState().getText();
+    EXPECT_TRUE(client_.getResult()->success) << client_.getResult()->message;
+  }
+
   ros::NodeHandle nh_;
   Client client_{nh_, "go_to_goal", true};
+  std::atomic<uint32_t> long_goal_step_{0};
   hmd_sim::SceneSpec scene_;
   uint32_t episode_steps_ = 0;
 };
@@ -101,27 +124,15 @@ TEST_F(GoToGoalTest, ReachesTheGoalFromSeededStartsWithFeedbackEveryStep) {
 }
 
 TEST_F(GoToGoalTest, CancelPreemptsTheRunningGoalAndTheNextGoalIsServed) {
-  std::atomic<uint32_t> step{0};
-  // Lockstep runs an episode in about half a second; a goal of a hundred episodes' steps keeps
-  // running long enough for the cancel to land even on a loaded machine.
-  hmd_msgs::GoToGoalGoal long_goal = resetTo(8);
-  long_goal.max_steps = 100 * episode_steps_;
-  client_.sendGoal(long_goal, {}, {},
-                   [&](const hmd_msgs::GoToGoalFeedbackConstPtr& f) { step = f->step; });
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(60.0);
-  while (step.load() < 20 && ros::WallTime::now() < deadline) ros::WallDuration(0.005).sleep();
-  ASSERT_GE(step.load(), 20U);
+  const uint32_t budget = startLongGoal(8);
+  ASSERT_GT(budget, 0U) << "the goal never reached step 20";
   client_.cancelGoal();
   ASSERT_TRUE(waitDone(30.0));
   EXPECT_EQ(client_.getState(), actionlib::SimpleClientGoalState::PREEMPTED)
       << client_.getState().getText();
-  EXPECT_LT(client_.getResult()->steps, long_goal.max_steps);
+  EXPECT_LT(client_.getResult()->steps, budget);
 
-  client_.sendGoal(resetTo(0));
-  ASSERT_TRUE(waitDone(120.0));
-  EXPECT_EQ(client_.getState(), actionlib::SimpleClientGoalState::SUCCEEDED)
-      << client_.getState().getText();
-  EXPECT_TRUE(client_.getResult()->success) << client_.getResult()->message;
+  expectReaches(resetTo(0));
 }
 
 TEST_F(GoToGoalTest, MalformedGoalIsAbortedNamingTheFieldAndTheServerKeepsServing) {
@@ -144,12 +155,7 @@ TEST_F(GoToGoalTest, MalformedGoalIsAbortedNamingTheFieldAndTheServerKeepsServin
 }
 
 TEST_F(GoToGoalTest, ResetDuringAGoalAbortsItNamingTheReset) {
-  std::atomic<uint32_t> step{0};
-  hmd_msgs::GoToGoalGoal long_goal = resetTo(8);
-  long_goal.max_steps = 100 * episode_steps_;
-  client_.sendGoal(long_goal, {}, {},
-                   [&](const hmd_msgs::GoToGoalFeedbackConstPtr& f) { step = f->step; });
-  ASSERT_TRUE(waitUntil([&] { return step.load() >= 20; }, 60.0));
+  ASSERT_GT(startLongGoal(8), 0U) << "the goal never reached step 20";
   const hmd_msgs::GoToGoalGoal next = resetTo(0);
   ASSERT_TRUE(waitDone(30.0));
   EXPECT_EQ(client_.getState(), actionlib::SimpleClientGoalState::ABORTED)
@@ -158,11 +164,7 @@ TEST_F(GoToGoalTest, ResetDuringAGoalAbortsItNamingTheReset) {
             std::string::npos)
       << client_.getResult()->message;
 
-  client_.sendGoal(next);
-  ASSERT_TRUE(waitDone(120.0));
-  EXPECT_EQ(client_.getState(), actionlib::SimpleClientGoalState::SUCCEEDED)
-      << client_.getState().getText();
-  EXPECT_TRUE(client_.getResult()->success) << client_.getResult()->message;
+  expectReaches(next);
 }
 
 // Run by go_to_goal_replanning.test (controller ~replan_every 5, ~replan_lookahead 12): seeds 4
