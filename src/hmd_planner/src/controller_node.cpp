@@ -46,16 +46,11 @@ void ControllerNode::onObservation(const hmd_msgs::Observation::ConstPtr& msg) {
   observed_.notify_all();
 }
 
-std::optional<hmd_msgs::Observation> ControllerNode::waitForObservation(uint64_t episode,
-                                                                        uint64_t step, bool or_at) {
-  auto fresh = [&] {
-    if (!latest_) return false;
-    if (latest_->episode != episode) return latest_->episode > episode;
-    return or_at ? latest_->step >= step : latest_->step > step;
-  };
+std::optional<hmd_msgs::Observation> ControllerNode::waitForObservation(
+    const std::function<bool(const hmd_msgs::Observation&)>& usable) {
   std::unique_lock<std::mutex> lock(mutex_);
   const bool seen = observed_.wait_for(lock, std::chrono::duration<double>(observation_timeout_),
-                                       [&] { return fresh() || !ros::ok(); });
+                                       [&] { return (latest_ && usable(*latest_)) || !ros::ok(); });
   if (!seen || !ros::ok()) return std::nullopt;
   return latest_;
 }
@@ -107,11 +102,10 @@ void ControllerNode::execute(const hmd_msgs::GoToGoalGoalConstPtr& goal) {
   if (!info_client_.call(info)) return abort("get_info is not available");
   const uint32_t max_steps = goal->max_steps > 0 ? goal->max_steps : info.response.episode_steps;
   const uint64_t episode = info.response.episode;
-  auto observation = waitForObservation(episode, info.response.step, true);
-  if (!observation) return abort("no observation from the simulator");
-  if (observation->episode != episode) {
-    return abort("the simulator was reset before the goal began");
-  }
+  auto observation = waitForObservation([&](const hmd_msgs::Observation& o) {
+    return o.episode == episode && o.step >= info.response.step;
+  });
+  if (!observation) return abort("no observation of the simulator's current episode");
   const Eigen::Vector2d target(goal->goal[0], goal->goal[1]);
   PlanFollower follower;
   int level = 0;
@@ -184,7 +178,8 @@ void ControllerNode::execute(const hmd_msgs::GoToGoalGoalConstPtr& goal) {
     action.data = {static_cast<float>(command.x()), static_cast<float>(command.y())};
     const uint64_t acted_at = observation->step;
     action_pub_.publish(action);
-    observation = waitForObservation(episode, acted_at, false);
+    observation = waitForObservation(
+        [&](const hmd_msgs::Observation& o) { return o.episode != episode || o.step > acted_at; });
     if (!observation) return abort("the simulator stopped answering actions");
     if (observation->episode != episode) {
       return abort("the simulator was reset during the goal (episode " +

@@ -8,6 +8,7 @@
 #include <ros/ros.h>
 
 #include <condition_variable>
+#include <functional>
 #include <mutex>
 #include <optional>
 
@@ -34,10 +35,9 @@ class ControllerNode {
  private:
   void onObservation(const hmd_msgs::Observation::ConstPtr& msg);
   void execute(const hmd_msgs::GoToGoalGoalConstPtr& goal);
-  //! Waits (wall time) for an observation the simulator published after `episode`'s `step`
-  //! (or at it, when `or_at`); empty on timeout.
-  std::optional<hmd_msgs::Observation> waitForObservation(uint64_t episode, uint64_t step,
-                                                          bool or_at);
+  //! Waits (wall time) until the latest observation is `usable`; empty on timeout.
+  std::optional<hmd_msgs::Observation> waitForObservation(
+      const std::function<bool(const hmd_msgs::Observation&)>& usable);
   //! Calls get_plan; on success `out` follows the plan towards `episode_goal`.
   bool plan(hmd_msgs::GetPlan::Request request, const Eigen::Vector2d& episode_goal,
             PlanFollower* out, hmd_msgs::Plan* plan, std::string* error);
