@@ -26,12 +26,7 @@ class GoToGoalTest : public ::testing::Test {
     ASSERT_TRUE(ros::service::call("get_info", info));
     episode_steps_ = info.response.episode_steps;
     scene_ = hmd_sim::loadSceneSpec(info.response.scene);
-    // Lockstep: simulated time stands still until someone acts, so wait in wall time.
-    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(60.0);
-    while (!client_.isServerConnected() && ros::WallTime::now() < deadline) {
-      ros::WallDuration(0.05).sleep();
-    }
-    ASSERT_TRUE(client_.isServerConnected());
+    ASSERT_TRUE(waitUntil([this] { return client_.isServerConnected(); }, 60.0));
   }
 
   //! Resets the simulator to the seed's evaluation start; returns the goal for the action.
@@ -50,8 +45,8 @@ class GoToGoalTest : public ::testing::Test {
     return goal;
   }
 
-  //! Feedback and result travel on separate topics, so the last feedback may arrive after the
-  //! result: wait (wall time) until `reached` holds or `seconds` pass.
+  //! Waits until `reached` holds or `seconds` pass, in wall time: in lockstep, simulated time
+  //! stands still until someone acts.
   static bool waitUntil(const std::function<bool()>& reached, double seconds) {
     const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(seconds);
     while (!reached() && ros::WallTime::now() < deadline) ros::WallDuration(0.01).sleep();
@@ -59,11 +54,7 @@ class GoToGoalTest : public ::testing::Test {
   }
 
   bool waitDone(double seconds) {
-    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(seconds);
-    while (!client_.getState().isDone() && ros::WallTime::now() < deadline) {
-      ros::WallDuration(0.01).sleep();
-    }
-    return client_.getState().isDone();
+    return waitUntil([this] { return client_.getState().isDone(); }, seconds);
   }
 
   //! Resets to `seed` and starts a goal of a hundred episodes' steps: lockstep runs an episode in
@@ -115,7 +106,8 @@ TEST_F(GoToGoalTest, ReachesTheGoalFromSeededStartsWithFeedbackEveryStep) {
     EXPECT_EQ(result->steps, episode_steps_);
     EXPECT_LE(result->final_distance, 0.5F) << "seed " << seed;
     EXPECT_GT(result->total_reward, 0.0F) << "seed " << seed;
-    // Feedback is published every step, the last one for the episode's last step.
+    // Feedback is published every step, the last one for the episode's last step; it travels on
+    // its own topic and may arrive after the result.
     EXPECT_TRUE(waitUntil([&] { return last_step.load() == episode_steps_; }, 10.0))
         << "seed " << seed << ": last feedback step " << last_step.load();
     EXPECT_GE(feedbacks.load(), episode_steps_ / 2) << "seed " << seed;
