@@ -64,10 +64,11 @@ eval: build
 bench: build
 	@$(ENV) && bash $(ROOT)/scripts/bench
 
-# The demo with rviz under Xvfb: make rviz-snapshot [SEED=7] [OUT=png]; saves rviz's window
-# (default docs/rviz-maze2d-large-levels.png).
+# rviz under Xvfb: make rviz-snapshot [SCENE=maze2d-large|hopper|walker2d] [SEED=7] [OUT=png];
+# saves rviz's window (the Maze2D demo's plan levels, or a walker under random actions) into
+# docs/ (rviz-maze2d-large-levels.png, rviz-<scene>.png).
 rviz-snapshot: build
-	@$(ENV) && SEED=$(or $(SEED),0) bash $(ROOT)/scripts/rviz-snapshot $(if $(OUT_GIVEN),$(OUT))
+	@$(ENV) && SCENE=$(SCENE) SEED=$(or $(SEED),0) bash $(ROOT)/scripts/rviz-snapshot $(if $(OUT_GIVEN),$(OUT))
 
 collect: build
 	@mkdir -p $(dir $(OUT))

@@ -39,6 +39,6 @@
     <param name="hold" value="$(arg hold)"/>
   </node>
   <node if="$(arg record)" pkg="rosbag" type="record" name="record"
-        args="--lz4 -O $(arg bag) /observation /action /plan /plan_levels /maze"/>
+        args="--lz4 -O $(arg bag) /observation /action /plan /plan_levels /scene_markers /tf"/>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/../rviz/hmd.rviz"/>
 </launch>

@@ -1,4 +1,4 @@
-<!-- Replays a bag into rviz: a recorded episode (maze2d_demo.launch record:=true: /maze,
+<!-- Replays a bag into rviz: a recorded episode (maze2d_demo.launch record:=true: /scene_markers,
      /plan_levels, /plan, /observation) or any dataset bag (/dataset/trajectory, drawn by
      replay_node, coloured by PTE round).
      roslaunch launch/replay.launch bag:=<file.bag> [rate:=1.0] [keep:=20] [rviz:=true]

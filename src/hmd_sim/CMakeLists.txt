@@ -9,7 +9,7 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS
-  hmd_msgs roscpp rosbag rosgraph_msgs std_msgs geometry_msgs visualization_msgs tf2_ros)
+  hmd_msgs roscpp rosbag rosgraph_msgs std_msgs geometry_msgs sensor_msgs visualization_msgs tf2_ros)
 find_package(Eigen3 REQUIRED)
 find_package(mujoco REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -30,8 +30,12 @@ add_library(hmd_sim
   src/maze_layout.cpp
   src/scene_spec.cpp
   src/mujoco_model.cpp
+  src/yaml_fields.cpp
   src/env.cpp
+  src/mujoco_env.cpp
   src/maze2d_env.cpp
+  src/scenes/locomotion/locomotion_env.cpp
+  src/scene_registry.cpp
   src/waypoint_controller.cpp
   src/trajectory_record.cpp
   src/collector.cpp
@@ -42,7 +46,8 @@ add_library(hmd_sim
   src/cli_args.cpp)
 target_include_directories(hmd_sim PUBLIC include ${EIGEN3_INCLUDE_DIR})
 target_compile_definitions(hmd_sim PRIVATE
-  HMD_SIM_SCENE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models/maze2d")
+  HMD_SIM_SCENE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models/maze2d"
+  HMD_SIM_LOCOMOTION_SCENE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models/locomotion")
 target_link_libraries(hmd_sim PUBLIC mujoco::mujoco yaml-cpp ${OpenCV_LIBS} Threads::Threads)
 
 # Datasets as rosbags of hmd_msgs/Trajectory (needs rosbag, not a running ROS master).
@@ -62,11 +67,14 @@ add_executable(hmd_screenshot tools/hmd_screenshot.cpp)
 target_include_directories(hmd_screenshot PRIVATE ${X11_INCLUDE_DIR})
 target_link_libraries(hmd_screenshot hmd_sim ${X11_LIBRARIES})
 
-add_library(hmd_sim_ros src/sim_node.cpp src/maze_markers.cpp src/replay_node.cpp)
+add_library(hmd_sim_ros src/sim_node.cpp src/shape_markers.cpp src/maze_markers.cpp src/replay_node.cpp)
 target_link_libraries(hmd_sim_ros PUBLIC hmd_sim_dataset ${catkin_LIBRARIES})
 add_dependencies(hmd_sim_ros ${catkin_EXPORTED_TARGETS})
 add_executable(sim_node nodes/sim_node_main.cpp)
 target_link_libraries(sim_node hmd_sim_ros)
+add_executable(action_driver nodes/action_driver_main.cpp)
+target_link_libraries(action_driver ${catkin_LIBRARIES})
+add_dependencies(action_driver ${catkin_EXPORTED_TARGETS})
 add_executable(replay_node nodes/replay_node_main.cpp)
 target_link_libraries(replay_node hmd_sim_ros)
 add_executable(sim_loop_bench nodes/sim_loop_bench.cpp)
@@ -83,14 +91,23 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_hmd_sim
     test/test_maze_layout.cpp
     test/test_maze2d_env.cpp
+    test/test_locomotion_env.cpp
     test/test_collector.cpp
     test/test_dataset_stats.cpp)
   target_link_libraries(test_hmd_sim hmd_sim GTest::gtest_main)
   catkin_add_gtest(test_hmd_sim_dataset test/test_dataset_bag.cpp)
   target_link_libraries(test_hmd_sim_dataset hmd_sim_dataset GTest::gtest_main)
+  target_compile_definitions(test_hmd_sim_dataset PRIVATE
+    HMD_SIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
 
   find_package(rostest REQUIRED)
   add_rostest_gtest(test_sim_node test/sim_node.test test/test_sim_node.cpp)
   target_link_libraries(test_sim_node ${catkin_LIBRARIES})
   add_dependencies(test_sim_node sim_node ${catkin_EXPORTED_TARGETS})
+  # One test binary, run once per locomotion scene by its own launch file.
+  add_rostest_gtest(test_sim_node_locomotion test/sim_node_hopper.test
+    test/test_sim_node_locomotion.cpp)
+  target_link_libraries(test_sim_node_locomotion ${catkin_LIBRARIES})
+  add_dependencies(test_sim_node_locomotion sim_node ${catkin_EXPORTED_TARGETS})
+  add_rostest(test/sim_node_walker2d.test DEPENDENCIES test_sim_node_locomotion)
   endif()

@@ -143,6 +143,7 @@ void ControllerNode::execute(const hmd_msgs::GoToGoalGoalConstPtr& goal) {
   }
   int since_plan = 0;
   bool reached = false;
+  uint32_t steps_run = max_steps;
   for (uint32_t step = 0; step < max_steps; ++step) {
     if (server_->isPreemptRequested() || !ros::ok()) {
       result.message = "preempted";
@@ -194,10 +195,20 @@ void ControllerNode::execute(const hmd_msgs::GoToGoalGoalConstPtr& goal) {
     feedback.plan_level = level;
     server_->publishFeedback(feedback);
     result.final_distance = static_cast<float>(distance);
+    // The simulator refuses actions once its episode has ended (its time limit): stop here.
+    if (observation->done && step + 1 < max_steps) {
+      steps_run = step + 1;
+      break;
+    }
   }
-  result.steps = max_steps;
+  result.steps = steps_run;
   result.success = reached;
   result.message = reached ? "reached the goal" : "did not reach the goal";
+  if (steps_run < max_steps) {
+    result.message += " (the simulator's episode ended at step " +
+                      std::to_string(observation->step) + ", before max_steps " +
+                      std::to_string(max_steps) + ")";
+  }
   server_->setSucceeded(result, result.message);
 }
 

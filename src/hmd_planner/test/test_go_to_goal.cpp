@@ -30,12 +30,14 @@ class GoToGoalTest : public ::testing::Test {
   }
 
   //! Resets the simulator to the seed's evaluation start; returns the goal for the action.
-  hmd_msgs::GoToGoalGoal resetTo(uint64_t seed) {
+  //! `no_time_limit`: the episode runs past episode_steps (for goals longer than an episode).
+  hmd_msgs::GoToGoalGoal resetTo(uint64_t seed, bool no_time_limit = false) {
     const hmd_planner::EpisodeSetup setup = hmd_planner::episodeSetup(scene_, "single", seed);
     hmd_msgs::Reset reset;
     reset.request.seed = seed;
     reset.request.start.assign(setup.start.data(), setup.start.data() + 4);
     reset.request.goal = {static_cast<float>(setup.goal.x()), static_cast<float>(setup.goal.y())};
+    reset.request.no_time_limit = no_time_limit;
     EXPECT_TRUE(ros::service::call("reset", reset));
     EXPECT_TRUE(reset.response.success) << reset.response.message;
     hmd_msgs::GoToGoalGoal goal;
@@ -61,7 +63,7 @@ class GoToGoalTest : public ::testing::Test {
   //! about half a second, so the goal is still running when the test acts on it, even on a loaded
   //! machine. Returns the goal's step budget once it has stepped 20 times, 0 if it never did.
   uint32_t startLongGoal(uint64_t seed) {
-    hmd_msgs::GoToGoalGoal goal = resetTo(seed);
+    hmd_msgs::GoToGoalGoal goal = resetTo(seed, /*no_time_limit=*/true);
     goal.max_steps = 100 * episode_steps_;
     long_goal_step_ = 0;
     client_.sendGoal(goal, {}, {}, [this](const hmd_msgs::GoToGoalFeedbackConstPtr& f) {

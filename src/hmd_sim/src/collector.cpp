@@ -106,7 +106,7 @@ TrajectoryRecord emptyRecord(const CollectConfig& config, TrajectorySource sourc
 std::optional<TrajectoryRecord> baseAttempt(Maze2dEnv& env, const CollectConfig& config,
                                             uint64_t attempt) {
   std::mt19937_64 rng(mixSeed(config.seed, attempt));
-  env.reset(ResetRequest{rng(), std::nullopt, std::nullopt});
+  env.reset(ResetRequest{rng(), std::nullopt, std::nullopt, /*time_limit=*/false});
   const MazeLayout& layout = env.layout();
   const Eigen::Vector4d start = env.observation();
   const std::vector<int> dist = layout.distancesFrom(cellAt(start.x(), start.y()));
@@ -172,7 +172,7 @@ std::vector<TrajectoryRecord> standardStream(const CollectConfig& config, int st
                                              const std::function<void(int64_t)>& report) {
   Maze2dEnv env(config.scene);
   std::mt19937_64 rng(mixSeed(config.seed, 0x5354444EULL + static_cast<uint64_t>(stream)));
-  env.reset(ResetRequest{rng(), std::nullopt, std::nullopt});
+  env.reset(ResetRequest{rng(), std::nullopt, std::nullopt, /*time_limit=*/false});
   const auto& cells = env.layout().freeCells();
   std::uniform_int_distribution<size_t> pick(0, cells.size() - 1);
   ExpertRollout rollout(env, config, rng);

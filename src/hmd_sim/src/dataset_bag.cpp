@@ -1,5 +1,6 @@
 #include "hmd_sim/dataset_bag.h"
 
+#include <hmd_msgs/TrajectoryV1.h>
 #include <ros/init.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
@@ -33,6 +34,12 @@ hmd_msgs::Trajectory toMessage(const TrajectoryRecord& record) {
   msg.round = record.round;
   msg.parent_ids = record.parent_ids;
   msg.seed = record.seed;
+  msg.terminated = record.terminated;
+  msg.truncated = record.truncated;
+  msg.state_dim = static_cast<uint32_t>(record.state_dim);
+  msg.states = record.states;
+  msg.episode_id = record.episode_id;
+  msg.episode_offset = record.episode_offset;
   return msg;
 }
 
@@ -50,7 +57,33 @@ TrajectoryRecord fromMessage(const hmd_msgs::Trajectory& msg) {
   record.round = msg.round;
   record.parent_ids = msg.parent_ids;
   record.seed = msg.seed;
+  record.terminated = msg.terminated;
+  record.truncated = msg.truncated;
+  record.state_dim = static_cast<int>(msg.state_dim);
+  record.states = msg.states;
+  record.episode_id = msg.episode_id;
+  record.episode_offset = msg.episode_offset;
   return record;
+}
+
+TrajectoryRecord fromLegacyMessage(const hmd_msgs::TrajectoryV1& msg) {
+  hmd_msgs::Trajectory current;
+  current.scene = msg.scene;
+  current.id = msg.id;
+  current.length = msg.length;
+  current.obs_dim = msg.obs_dim;
+  current.action_dim = msg.action_dim;
+  current.observations = msg.observations;
+  current.actions = msg.actions;
+  current.rewards = msg.rewards;
+  current.goal = msg.goal;
+  current.source = msg.source;
+  current.round = msg.round;
+  current.parent_ids = msg.parent_ids;
+  current.seed = msg.seed;
+  // Every V1 bag holds Maze2D data: no terminations, the time limit never recorded, the
+  // observation is the full state, no segments.
+  return fromMessage(current);
 }
 
 void writeDatasetBag(const std::string& path, const std::vector<TrajectoryRecord>& records) {
@@ -93,16 +126,23 @@ std::vector<TrajectoryRecord> readDatasetBag(const std::string& path) {
                          std::string(kTrajectoryTopic));
     }
     for (const rosbag::MessageInstance& instance : view) {
-      const auto msg = instance.instantiate<hmd_msgs::Trajectory>();
-      if (!msg) {
+      TrajectoryRecord record;
+      uint32_t stated_length = 0;
+      if (const auto msg = instance.instantiate<hmd_msgs::Trajectory>()) {
+        record = fromMessage(*msg);
+        stated_length = msg->length;
+      } else if (const auto legacy = instance.instantiate<hmd_msgs::TrajectoryV1>()) {
+        record = fromLegacyMessage(*legacy);
+        stated_length = legacy->length;
+      } else {
         throw DatasetError(path + ": message " + std::to_string(index) + " on " + kTrajectoryTopic +
-                           " is a " + instance.getDataType() + ", expected hmd_msgs/Trajectory");
+                           " is a " + instance.getDataType() + " (md5 " + instance.getMD5Sum() +
+                           "), expected hmd_msgs/Trajectory");
       }
-      TrajectoryRecord record = fromMessage(*msg);
       validateRecord(record, path + ": trajectory " + std::to_string(index));
-      if (msg->length != static_cast<uint32_t>(record.length())) {
+      if (stated_length != static_cast<uint32_t>(record.length())) {
         throw DatasetError(path + ": trajectory " + std::to_string(index) + " says length " +
-                           std::to_string(msg->length) + " but holds " +
+                           std::to_string(stated_length) + " but holds " +
                            std::to_string(record.length()) + " rewards");
       }
       records.push_back(std::move(record));

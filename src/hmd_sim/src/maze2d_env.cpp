@@ -99,8 +99,7 @@ std::string buildMaze2dMjcf(const SceneSpec& spec) {
 Maze2dEnv::Maze2dEnv(const std::string& scene) : Maze2dEnv(loadSceneSpec(scene)) {}
 
 Maze2dEnv::Maze2dEnv(SceneSpec spec)
-    : spec_(std::move(spec)), model_(loadModelFromXml(buildMaze2dMjcf(spec_))) {
-  data_ = MjDataPtr(mj_makeData(model_.get()));
+    : MujocoEnv(loadModelFromXml(buildMaze2dMjcf(spec)), /*frame_skip=*/1), spec_(std::move(spec)) {
   goal_ = cellCenter(spec_.layout.goalCell());
   reset(ResetRequest{});
 }
@@ -154,7 +153,7 @@ void requireFreePosition(const MazeLayout& layout, const Eigen::Vector2d& xy,
   }
 }
 
-Eigen::VectorXd Maze2dEnv::reset(const ResetRequest& request) {
+void Maze2dEnv::resetScene(const ResetRequest& request) {
   std::mt19937_64 rng(request.seed);
   Eigen::Vector4d start = Eigen::Vector4d::Zero();
   if (request.start) {
@@ -180,44 +179,53 @@ Eigen::VectorXd Maze2dEnv::reset(const ResetRequest& request) {
     requireFreePosition(*request.goal, "goal");
     goal = *request.goal;
   }
-  mj_resetData(model_.get(), data_.get());
+  mj_resetData(model(), mutableData());
   goal_ = goal;
-  step_ = 0;
-  setState(start);
-  return observation();
+  writeState(start);
 }
 
-StepResult Maze2dEnv::step(const Eigen::VectorXd& action) {
-  requireFiniteVector(action, actionDim(), "action");
+double Maze2dEnv::advance(const Eigen::VectorXd& action) {
   using P = Maze2dPhysics;
+  mjData* data = mutableData();
   for (int i = 0; i < 2; ++i) {
-    data_->ctrl[i] = std::clamp(action[i], -1.0, 1.0);
-    data_->qvel[i] = std::clamp(data_->qvel[i], -P::kMaxSpeed, P::kMaxSpeed);
+    data->ctrl[i] = std::clamp(action[i], -1.0, 1.0);
+    data->qvel[i] = std::clamp(data->qvel[i], -P::kMaxSpeed, P::kMaxSpeed);
   }
-  mj_step(model_.get(), data_.get());
-  throwOnStepWarnings(data_.get());
-  ++step_;
-  return {observation(), reward(), done()};
+  simulate();
+  return goalReward();
 }
 
 Eigen::VectorXd Maze2dEnv::observation() const {
-  return Eigen::Vector4d(data_->qpos[0], data_->qpos[1], data_->qvel[0], data_->qvel[1]);
+  const mjData* d = data();
+  return Eigen::Vector4d(d->qpos[0], d->qpos[1], d->qvel[0], d->qvel[1]);
 }
 
-double Maze2dEnv::reward() const {
-  const Eigen::Vector2d xy(data_->qpos[0], data_->qpos[1]);
+std::vector<SceneShape> Maze2dEnv::goalShapes() const {
+  SceneShape disc;
+  disc.kind = SceneShape::Kind::kCylinder;
+  disc.name = "goal";
+  disc.position = Eigen::Vector3d(goal_.x(), goal_.y(), 0.0);
+  disc.extents =
+      Eigen::Vector3d(2.0 * Maze2dPhysics::kGoalRadius, 2.0 * Maze2dPhysics::kGoalRadius, 0.02);
+  disc.rgba = {0.1F, 0.8F, 0.2F, 0.6F};
+  return {disc};
+}
+
+double Maze2dEnv::goalReward() const {
+  const Eigen::Vector2d xy(data()->qpos[0], data()->qpos[1]);
   return (xy - goal_).norm() <= Maze2dPhysics::kGoalRadius ? 1.0 : 0.0;
 }
 
-void Maze2dEnv::setState(const Eigen::VectorXd& state) {
+void Maze2dEnv::writeState(const Eigen::VectorXd& state) {
   requireFiniteVector(state, stateDim(), "state");
   requireFreePosition(state.head<2>(), "state");
-  data_->qpos[0] = state[0];
-  data_->qpos[1] = state[1];
-  data_->qvel[0] = state[2];
-  data_->qvel[1] = state[3];
-  data_->ctrl[0] = data_->ctrl[1] = 0.0;
-  mj_forward(model_.get(), data_.get());
+  mjData* d = mutableData();
+  d->qpos[0] = state[0];
+  d->qpos[1] = state[1];
+  d->qvel[0] = state[2];
+  d->qvel[1] = state[3];
+  d->ctrl[0] = d->ctrl[1] = 0.0;
+  mj_forward(model(), d);
 }
 
 }  // namespace hmd_sim

@@ -33,6 +33,19 @@ MjModelPtr loadModelFromXml(const std::string& xml) {
   return MjModelPtr(model);
 }
 
+MjModelPtr loadModelFromFile(const std::string& path) {
+  installMujocoErrorHandlers();
+  std::vector<char> error(1024, '\0');
+  mjModel* model;
+  try {
+    model = mj_loadXML(path.c_str(), nullptr, error.data(), static_cast<int>(error.size()));
+  } catch (const MujocoError& e) {
+    throw MujocoError(path + ": " + e.what());
+  }
+  if (model == nullptr) throw MujocoError(path + ": MuJoCo rejected the model: " + error.data());
+  return MjModelPtr(model);
+}
+
 void throwOnStepWarnings(const mjData* data) {
   for (int kind : {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC, mjWARN_BADCTRL}) {
     if (data->warning[kind].number > 0) {

@@ -8,7 +8,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "hmd_sim/maze_markers.h"
+#include "hmd_sim/scene_registry.h"
+#include "hmd_sim/shape_markers.h"
 
 namespace hmd_sim {
 namespace {
@@ -43,6 +44,10 @@ bool SimNode::init() {
   const double real_time_factor = pnh_.param("real_time_factor", 1.0);
   const int seed = pnh_.param("seed", 0);
   frame_id_ = pnh_.param<std::string>("frame_id", "world");
+  time_limit_ = pnh_.param("time_limit", true);
+  std::vector<std::string> skip_bodies;
+  pnh_.param("tf_skip_bodies", skip_bodies, {});
+  tf_skip_bodies_ = std::set<std::string>(skip_bodies.begin(), skip_bodies.end());
 
   try {
     mode_ = parseSimMode(mode);
@@ -63,25 +68,28 @@ bool SimNode::init() {
     return false;
   }
   try {
-    env_ = std::make_unique<Maze2dEnv>(scene);
-    env_->reset(ResetRequest{static_cast<uint64_t>(seed), std::nullopt, std::nullopt});
+    env_ = makeEnv(scene);
+    env_->reset(ResetRequest{static_cast<uint64_t>(seed), std::nullopt, std::nullopt, time_limit_});
   } catch (const std::exception& e) {
     ROS_FATAL("sim_node: cannot load ~scene '%s': %s", scene.c_str(), e.what());
     return false;
   }
   held_action_ = Eigen::VectorXd::Zero(env_->actionDim());
+  joint_names_ = env_->jointNames();
   ros::param::param("/use_sim_time", publish_clock_, false);
 
   observation_pub_ = nh_.advertise<hmd_msgs::Observation>("observation", 100);
   // Latched: in lockstep the clock only moves on actions, and a node that starts between two
   // actions (an action client waits for valid time) must still learn the current time.
   if (publish_clock_) clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 1, true);
-  maze_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("maze", 1, /*latch=*/true);
+  joint_state_pub_ = nh_.advertise<sensor_msgs::JointState>("joint_states", 100);
+  scene_markers_pub_ =
+      nh_.advertise<visualization_msgs::MarkerArray>("scene_markers", 1, /*latch=*/true);
   tf_broadcaster_ = std::make_unique<tf2_ros::TransformBroadcaster>();
 
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    publishMazeLocked();
+    publishSceneMarkersLocked();
     publishLocked(observationLocked(0.0));
   }
 
@@ -99,8 +107,10 @@ bool SimNode::init() {
   const std::string pacing = mode_ == SimMode::kRealtime
                                  ? "realtime x" + std::to_string(real_time_factor)
                                  : std::string("lockstep");
-  ROS_INFO("sim_node: scene %s, %s, dt %g s, seed %d, frame %s%s", scene.c_str(), pacing.c_str(),
-           env_->dt(), seed, frame_id_.c_str(), publish_clock_ ? ", publishing /clock" : "");
+  ROS_INFO("sim_node: scene %s (obs %d, action %d), %s, dt %g s, seed %d, frame %s%s%s",
+           scene.c_str(), env_->obsDim(), env_->actionDim(), pacing.c_str(), env_->dt(), seed,
+           frame_id_.c_str(), time_limit_ ? "" : ", no time limit",
+           publish_clock_ ? ", publishing /clock" : "");
   return true;
 }
 
@@ -110,26 +120,38 @@ void SimNode::onAction(const hmd_msgs::Action::ConstPtr& msg) {
   try {
     requireFiniteVector(action, env_->actionDim(), "action");
   } catch (const std::invalid_argument& e) {
-    ++rejected_actions_;
-    ROS_WARN_THROTTLE(1.0, "sim_node: refused an action (%s); %llu refused so far", e.what(),
-                      static_cast<unsigned long long>(rejected_actions_));
+    refuseActionLocked(e.what());
     return;
   }
-  if (mode_ == SimMode::kLockstep) {
-    stepLocked(action);
-  } else {
+  if (mode_ == SimMode::kRealtime) {
     held_action_ = action;
+    return;
   }
+  if (env_->done()) {
+    refuseActionLocked(std::string("the episode ") +
+                       (env_->terminated() ? "terminated" : "reached its time limit") +
+                       " at step " + std::to_string(env_->stepIndex()) + "; call reset");
+    return;
+  }
+  stepLocked(action);
+}
+
+void SimNode::refuseActionLocked(const std::string& reason) {
+  ++rejected_actions_;
+  ROS_WARN_THROTTLE(1.0, "sim_node: refused an action (%s); %llu refused so far", reason.c_str(),
+                    static_cast<unsigned long long>(rejected_actions_));
 }
 
 void SimNode::onTimer(const ros::WallTimerEvent& /*event*/) {
   std::lock_guard<std::mutex> lock(mutex_);
-  stepLocked(held_action_);
+  // An ended episode holds still until the next reset.
+  if (!env_->done()) stepLocked(held_action_);
 }
 
 bool SimNode::onReset(hmd_msgs::Reset::Request& req, hmd_msgs::Reset::Response& res) {
   ResetRequest request;
   request.seed = req.seed;
+  request.time_limit = time_limit_ && !req.no_time_limit;
   if (!req.start.empty()) request.start = toEigen(req.start);
   if (!req.goal.empty()) request.goal = toEigen(req.goal);
 
@@ -145,7 +167,7 @@ bool SimNode::onReset(hmd_msgs::Reset::Request& req, hmd_msgs::Reset::Response& 
   ++episode_;
   res.observation = observationLocked(0.0);
   publishLocked(res.observation);
-  if (env_->goal() != old_goal) publishMazeLocked();
+  if (env_->goal() != old_goal) publishSceneMarkersLocked();
   res.success = true;
   res.message = "episode " + std::to_string(episode_) + " started";
   return true;
@@ -173,21 +195,27 @@ bool SimNode::onGetInfo(hmd_msgs::GetInfo::Request& /*req*/, hmd_msgs::GetInfo::
   res.scene = env_->name();
   res.obs_dim = static_cast<uint32_t>(env_->obsDim());
   res.action_dim = static_cast<uint32_t>(env_->actionDim());
+  res.state_dim = static_cast<uint32_t>(env_->stateDim());
   res.dt = env_->dt();
   res.episode_steps = static_cast<uint32_t>(env_->episodeSteps());
+  res.time_limit = env_->timeLimited();
   const Bounds obs_bounds = env_->observationBounds();
   const Bounds action_bounds = env_->actionBounds();
   res.obs_low = toFloats(obs_bounds.low);
   res.obs_high = toFloats(obs_bounds.high);
   res.action_low = toFloats(action_bounds.low);
   res.action_high = toFloats(action_bounds.high);
+  res.has_goal = env_->hasGoal();
   res.goal = toFloats(env_->goal());
   const ReferenceScores scores = env_->referenceScores();
   res.ref_min_score = scores.min;
   res.ref_max_score = scores.max;
-  res.layout = env_->layout().text();
+  res.layout = env_->layoutRows();
+  res.joint_names = joint_names_;
   res.episode = episode_;
   res.step = static_cast<uint64_t>(env_->stepIndex());
+  res.terminated = env_->terminated();
+  res.truncated = env_->truncated();
   res.total_steps = total_steps_;
   res.rejected_actions = rejected_actions_;
   return true;
@@ -211,7 +239,13 @@ hmd_msgs::Observation SimNode::observationLocked(double reward) const {
   observation.header.frame_id = frame_id_;
   observation.state = toFloats(env_->observation());
   observation.reward = static_cast<float>(reward);
+  observation.terminated = env_->terminated();
+  observation.truncated = env_->truncated();
   observation.done = env_->done();
+  for (const auto& [key, value] : env_->info()) {
+    observation.info_keys.push_back(key);
+    observation.info_values.push_back(value);
+  }
   observation.step = static_cast<uint64_t>(env_->stepIndex());
   observation.episode = episode_;
   return observation;
@@ -227,49 +261,39 @@ void SimNode::publishLocked(const hmd_msgs::Observation& observation) {
   }
   observation_pub_.publish(observation);
 
-  geometry_msgs::TransformStamped transform;
-  transform.header = observation.header;
-  transform.child_frame_id = kAgentFrame;
-  transform.transform.translation.x = observation.state[0];
-  transform.transform.translation.y = observation.state[1];
-  transform.transform.rotation.w = 1.0;
-  tf_broadcaster_->sendTransform(transform);
+  sensor_msgs::JointState joints;
+  joints.header = observation.header;
+  joints.name = joint_names_;
+  env_->jointStates(joints.position, joints.velocity);
+  joint_state_pub_.publish(joints);
+
+  const mjModel* model = env_->model();
+  const mjData* data = env_->data();
+  std::vector<geometry_msgs::TransformStamped> transforms;
+  for (int body = 1; body < model->nbody; ++body) {
+    geometry_msgs::TransformStamped transform;
+    transform.header = observation.header;
+    transform.child_frame_id = env_->bodyName(body);
+    if (tf_skip_bodies_.count(transform.child_frame_id) > 0) continue;
+    const mjtNum* pos = data->xpos + 3 * body;
+    const mjtNum* quat = data->xquat + 4 * body;
+    transform.transform.translation.x = pos[0];
+    transform.transform.translation.y = pos[1];
+    transform.transform.translation.z = pos[2];
+    transform.transform.rotation.w = quat[0];
+    transform.transform.rotation.x = quat[1];
+    transform.transform.rotation.y = quat[2];
+    transform.transform.rotation.z = quat[3];
+    transforms.push_back(transform);
+  }
+  tf_broadcaster_->sendTransform(transforms);
 }
 
-void SimNode::publishMazeLocked() {
-  using P = Maze2dPhysics;
+void SimNode::publishSceneMarkersLocked() {
   visualization_msgs::MarkerArray markers;
-
-  markers.markers.push_back(wallMarker(env_->layout(), frame_id_));
-
-  visualization_msgs::Marker goal;
-  goal.header.frame_id = frame_id_;
-  goal.ns = "goal";
-  goal.type = visualization_msgs::Marker::CYLINDER;
-  goal.action = visualization_msgs::Marker::ADD;
-  goal.pose.position.x = env_->goal()[0];
-  goal.pose.position.y = env_->goal()[1];
-  goal.pose.orientation.w = 1.0;
-  goal.scale.x = 2.0 * P::kGoalRadius;
-  goal.scale.y = 2.0 * P::kGoalRadius;
-  goal.scale.z = 0.02;
-  goal.color = rgba(0.1f, 0.8f, 0.2f, 0.6f);
-  markers.markers.push_back(goal);
-
-  // Drawn in the agent frame and re-transformed every frame, so it follows tf without being
-  // republished per step.
-  visualization_msgs::Marker agent;
-  agent.header.frame_id = kAgentFrame;
-  agent.ns = "agent";
-  agent.type = visualization_msgs::Marker::SPHERE;
-  agent.action = visualization_msgs::Marker::ADD;
-  agent.pose.orientation.w = 1.0;
-  agent.scale.x = agent.scale.y = agent.scale.z = 2.0 * P::kRadius;
-  agent.color = rgba(0.2f, 0.6f, 1.0f, 1.0f);
-  agent.frame_locked = true;
-  markers.markers.push_back(agent);
-
-  maze_pub_.publish(markers);
+  appendShapeMarkers(env_->geomShapes(), frame_id_, "geoms", markers);
+  appendShapeMarkers(env_->goalShapes(), frame_id_, "goal", markers);
+  scene_markers_pub_.publish(markers);
 }
 
 ros::Time SimNode::simTimeLocked() const {

@@ -9,7 +9,9 @@ bool TrajectoryRecord::operator==(const TrajectoryRecord& other) const {
          action_dim == other.action_dim && observations == other.observations &&
          actions == other.actions && rewards == other.rewards && goal == other.goal &&
          source == other.source && round == other.round && parent_ids == other.parent_ids &&
-         seed == other.seed;
+         seed == other.seed && terminated == other.terminated && truncated == other.truncated &&
+         state_dim == other.state_dim && states == other.states && episode_id == other.episode_id &&
+         episode_offset == other.episode_offset;
 }
 
 void validateRecord(const TrajectoryRecord& record, const std::string& where) {
@@ -30,7 +32,17 @@ void validateRecord(const TrajectoryRecord& record, const std::string& where) {
          " values, expected length x action_dim = " +
          std::to_string(length * static_cast<size_t>(record.action_dim)));
   }
-  if (static_cast<uint8_t>(record.source) > 2) fail("source must be 0, 1 or 2");
+  if (record.state_dim < 0) fail("state_dim must not be negative");
+  if (record.states.size() != length * static_cast<size_t>(record.state_dim)) {
+    fail("states has " + std::to_string(record.states.size()) +
+         " values, expected length x state_dim = " +
+         std::to_string(length * static_cast<size_t>(record.state_dim)));
+  }
+  if (record.terminated && record.truncated) fail("terminated and truncated are exclusive");
+  if (static_cast<uint8_t>(record.source) > static_cast<uint8_t>(TrajectorySource::kSegment)) {
+    fail("source must be one of 0..4 (hmd_msgs/Trajectory SOURCE_*), got " +
+         std::to_string(static_cast<unsigned>(record.source)));
+  }
 }
 
 }  // namespace hmd_sim

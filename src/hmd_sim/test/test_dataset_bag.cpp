@@ -88,3 +88,60 @@ TEST_F(DatasetBagTest, InconsistentRecordIsNotWritten) {
   EXPECT_THROW(hmd_sim::writeDatasetBag(path.string(), records), hmd_sim::DatasetError);
   EXPECT_FALSE(fs::exists(path));
 }
+
+// test/data/maze2d-umaze-base-v1.bag was written before hmd_msgs/Trajectory gained terminal
+// flags and states (`hmd_collect --scene maze2d-umaze --kind base --n 400 --seed 5` at commit
+// 0943f42): the reader still accepts it, and it holds what today's collector makes.
+TEST_F(DatasetBagTest, BagsOfTheOldDefinitionStayReadable) {
+  const std::string old_bag = std::string(HMD_SIM_TEST_DATA_DIR) + "/maze2d-umaze-base-v1.bag";
+  const auto records = hmd_sim::readDatasetBag(old_bag);
+  ASSERT_EQ(records.size(), 3U);
+  hmd_sim::CollectConfig config;
+  config.scene = "maze2d-umaze";
+  config.kind = hmd_sim::CollectKind::kBase;
+  config.transitions = 400;
+  config.seed = 5;
+  const auto fresh = hmd_sim::collect(config);
+  ASSERT_EQ(fresh.size(), records.size());
+  for (size_t i = 0; i < records.size(); ++i) {
+    EXPECT_EQ(records[i].scene, "maze2d-umaze");
+    EXPECT_FALSE(records[i].terminated);
+    EXPECT_FALSE(records[i].truncated);
+    EXPECT_EQ(records[i].state_dim, 0);
+    EXPECT_TRUE(records[i] == fresh[i]) << "trajectory " << i;
+  }
+  // Rewritten, it becomes a bag of the current definition with the same content.
+  const fs::path path = dir_ / "migrated.bag";
+  hmd_sim::writeDatasetBag(path.string(), records);
+  EXPECT_TRUE(hmd_sim::readDatasetBag(path.string()) == records);
+}
+
+TEST_F(DatasetBagTest, EpisodeFieldsRoundTrip) {
+  hmd_sim::TrajectoryRecord record;
+  record.scene = "hopper";
+  record.id = 7;
+  record.obs_dim = 2;
+  record.action_dim = 1;
+  record.observations = {0.1F, 0.2F, 0.3F, 0.4F};
+  record.actions = {0.5F, -0.5F};
+  record.rewards = {1.0F, 2.0F};
+  record.source = hmd_sim::TrajectorySource::kSegment;
+  record.terminated = true;
+  record.state_dim = 3;
+  record.states = {1, 2, 3, 4, 5, 6};
+  record.episode_id = 3;
+  record.episode_offset = 20;
+  const fs::path path = dir_ / "episode.bag";
+  hmd_sim::writeDatasetBag(path.string(), {record});
+  const auto back = hmd_sim::readDatasetBag(path.string());
+  ASSERT_EQ(back.size(), 1U);
+  EXPECT_TRUE(back[0] == record);
+
+  record.truncated = true;  // exclusive with terminated
+  EXPECT_THROW(hmd_sim::writeDatasetBag((dir_ / "bad.bag").string(), {record}),
+               hmd_sim::DatasetError);
+  record.truncated = false;
+  record.states.pop_back();
+  EXPECT_THROW(hmd_sim::writeDatasetBag((dir_ / "bad.bag").string(), {record}),
+               hmd_sim::DatasetError);
+}

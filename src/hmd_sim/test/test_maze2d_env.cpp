@@ -71,7 +71,8 @@ TEST(Maze2dEnv, WallsAreNeverPenetrated) {
     Maze2dEnv env(scene);
     std::mt19937_64 rng(1);
     std::uniform_real_distribution<double> uniform(-1.0, 1.0);
-    env.reset(ResetRequest{1, std::nullopt, std::nullopt});
+    // One long random walk: no time limit.
+    env.reset(ResetRequest{1, std::nullopt, std::nullopt, /*time_limit=*/false});
     double min_clearance = 1.0;
     for (int t = 0; t < 100000; ++t) {
       const double ax = uniform(rng);
@@ -95,11 +96,38 @@ TEST(Maze2dEnv, RewardIsOneExactlyWithinHalfAUnit) {
   const Eigen::Vector2d goal(7.0, 9.0);
   env.reset(ResetRequest{0, vec({7.0, 9.5}), std::nullopt});
   EXPECT_EQ(env.goal(), goal);
-  EXPECT_DOUBLE_EQ(env.reward(), 1.0);
+  EXPECT_DOUBLE_EQ(env.goalReward(), 1.0);
   env.setState(vec({7.0, 9.5 + 1e-6, 0.0, 0.0}));
-  EXPECT_DOUBLE_EQ(env.reward(), 0.0);
+  EXPECT_DOUBLE_EQ(env.goalReward(), 0.0);
   env.setState(vec({7.0, 8.5, 0.0, 0.0}));
-  EXPECT_DOUBLE_EQ(env.reward(), 1.0);
+  EXPECT_DOUBLE_EQ(env.goalReward(), 1.0);
+  // A step's reward is the sparse reward of the state it reaches.
+  EXPECT_DOUBLE_EQ(env.step(vec({0.0, 0.0})).reward, env.goalReward());
+  EXPECT_DOUBLE_EQ(env.reward(), env.goalReward());
+}
+
+TEST(Maze2dEnv, NeverTerminatesAndTruncatesAtItsTimeLimit) {
+  Maze2dEnv env("maze2d-umaze");
+  env.reset(ResetRequest{3, std::nullopt, std::nullopt});
+  EXPECT_TRUE(env.hasGoal());
+  for (int t = 1; t < env.episodeSteps(); ++t) {
+    const auto result = env.step(vec({0.3, -0.2}));
+    ASSERT_FALSE(result.terminated) << t;
+    ASSERT_FALSE(result.truncated) << t;
+  }
+  const auto last = env.step(vec({0.3, -0.2}));
+  EXPECT_FALSE(last.terminated);
+  EXPECT_TRUE(last.truncated);
+  EXPECT_TRUE(last.done());
+  const Eigen::VectorXd after = env.state();
+  EXPECT_THROW(env.step(vec({0.0, 0.0})), hmd_sim::EpisodeEndedError);
+  EXPECT_EQ(env.state(), after);
+  EXPECT_EQ(env.stepIndex(), env.episodeSteps());
+
+  // Without a time limit (a collection stream) the same episode runs on.
+  env.reset(ResetRequest{3, std::nullopt, std::nullopt, /*time_limit=*/false});
+  for (int t = 0; t < env.episodeSteps() + 10; ++t) ASSERT_FALSE(env.step(vec({0.0, 0.0})).done());
+  EXPECT_EQ(env.stepIndex(), env.episodeSteps() + 10);
 }
 
 TEST(Maze2dEnv, BadInputIsRejectedAndChangesNothing) {

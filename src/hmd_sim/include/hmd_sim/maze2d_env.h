@@ -1,7 +1,7 @@
 #pragma once
 
-#include "hmd_sim/env.h"
-#include "hmd_sim/mujoco_model.h"
+#include "hmd_sim/mujoco_env.h"
+#include "hmd_sim/scene_spec.h"
 #include "hmd_sim/trajectory_record.h"
 
 namespace hmd_sim {
@@ -34,7 +34,7 @@ std::string buildMaze2dMjcf(const SceneSpec& spec);
 
 //! D4RL Maze2D: a point mass (x, y) driven by two motors, obs (x, y, vx, vy), sparse reward
 //! ||xy - goal|| <= 0.5. Coordinates follow cellAt()/cellCenter().
-class Maze2dEnv : public Env {
+class Maze2dEnv : public MujocoEnv {
  public:
   explicit Maze2dEnv(SceneSpec spec);
   //! Loads the shipped scene file of that name.
@@ -44,40 +44,41 @@ class Maze2dEnv : public Env {
   int obsDim() const override { return 4; }
   int actionDim() const override { return 2; }
   int stateDim() const override { return 4; }
-  double dt() const override { return model_->opt.timestep; }
   int episodeSteps() const override { return spec_.episode_steps; }
   Bounds observationBounds() const override;
   Bounds actionBounds() const override;
   ReferenceScores referenceScores() const override { return spec_.reference; }
 
-  //! Start: empty (random free cell + U(+-0.1), velocity N(0, 0.1^2)), (x, y) or (x, y, vx, vy).
-  //! Goal: empty (the layout's 'G' cell centre) or (x, y). Both must lie in free space.
-  Eigen::VectorXd reset(const ResetRequest& request) override;
-  StepResult step(const Eigen::VectorXd& action) override;
-
   Eigen::VectorXd observation() const override;
-  double reward() const override;
-  bool done() const override { return step_ >= spec_.episode_steps; }
-  int stepIndex() const override { return step_; }
+  bool hasGoal() const override { return true; }
   Eigen::VectorXd goal() const override { return goal_; }
+  std::vector<std::string> layoutRows() const override { return spec_.layout.text(); }
+  //! A green disc of the goal radius on the floor.
+  std::vector<SceneShape> goalShapes() const override;
+  //! The sparse reward of the current state: 1 within kGoalRadius of the goal. (reward() is the
+  //! last step's, which is the same number after a step.)
+  double goalReward() const;
 
   Eigen::VectorXd state() const override { return observation(); }
-  void setState(const Eigen::VectorXd& state) override;
 
   const SceneSpec& spec() const { return spec_; }
   const MazeLayout& layout() const { return spec_.layout; }
-  const mjModel* model() const { return model_.get(); }
 
   void requireFreePosition(const Eigen::Vector2d& xy, const std::string& field) const {
     hmd_sim::requireFreePosition(spec_.layout, xy, field);
   }
 
+ protected:
+  //! Start: empty (random free cell + U(+-0.1), velocity N(0, 0.1^2)), (x, y) or (x, y, vx, vy).
+  //! Goal: empty (the layout's 'G' cell centre) or (x, y). Both must lie in free space.
+  //! Maze2D never terminates: an episode ends at its time limit.
+  void resetScene(const ResetRequest& request) override;
+  double advance(const Eigen::VectorXd& action) override;
+  void writeState(const Eigen::VectorXd& state) override;
+
  private:
   SceneSpec spec_;
-  MjModelPtr model_;
-  MjDataPtr data_;
   Eigen::VectorXd goal_;
-  int step_ = 0;
 };
 
 }  // namespace hmd_sim

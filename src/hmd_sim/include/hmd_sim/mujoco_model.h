@@ -28,6 +28,9 @@ void installMujocoErrorHandlers();
 
 //! Compiles an MJCF document held in memory (through MuJoCo's virtual file system).
 MjModelPtr loadModelFromXml(const std::string& xml);
+//! Compiles an MJCF file; its <include> files and assets resolve relative to its directory.
+//! Throws MujocoError naming the file for a missing or rejected model.
+MjModelPtr loadModelFromFile(const std::string& path);
 
 //! Throws MujocoError if the last step raised a numerical warning (MuJoCo then silently resets
 //! the data, which would otherwise hide a diverged simulation).

@@ -4,17 +4,9 @@
 #include <vector>
 
 #include "hmd_sim/maze_layout.h"
+#include "hmd_sim/normalized_score.h"
 
 namespace hmd_sim {
-
-//! Normalised score x100 = 100 * (R - min) / (max - min), as D4RL defines it.
-struct ReferenceScores {
-  double min = 0.0;  //!< return of a uniformly random policy
-  double max = 0.0;  //!< return of the expert (waypoint) controller
-  double normalize(double episode_return) const {
-    return 100.0 * (episode_return - min) / (max - min);
-  }
-};
 
 //! Everything a scene file (models/maze2d/<name>.yaml) says about a Maze2D scene.
 struct SceneSpec {

@@ -6,6 +6,7 @@
 #include <hmd_msgs/Reset.h>
 #include <hmd_msgs/SetState.h>
 #include <ros/ros.h>
+#include <sensor_msgs/JointState.h>
 #include <tf2_ros/transform_broadcaster.h>
 #include <visualization_msgs/MarkerArray.h>
 
@@ -13,9 +14,11 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <string>
+#include <vector>
 
-#include "hmd_sim/maze2d_env.h"
+#include "hmd_sim/mujoco_env.h"
 
 namespace hmd_sim {
 
@@ -28,19 +31,21 @@ enum class SimMode {
 //! Parses "lockstep" / "realtime"; throws std::invalid_argument otherwise.
 SimMode parseSimMode(const std::string& text);
 
-//! ROS wrapper over Maze2dEnv.
+//! ROS wrapper over any scene of the registry (Maze2D, Hopper, Walker2d).
 //!
-//! Private parameters: ~scene (maze2d-large), ~mode (realtime | lockstep), ~real_time_factor (1.0),
-//! ~seed (0, seed of the first reset), ~frame_id (world).
-//! Subscribes `action`; publishes `observation`, `maze` (latched MarkerArray), tf frame_id ->
-//! "agent", and /clock when /use_sim_time is true; serves `reset`, `set_state`, `get_info`.
+//! Private parameters: ~scene (maze2d-large; any name of knownSceneNames()), ~mode
+//! (realtime | lockstep), ~real_time_factor (1.0), ~seed (0, seed of the first reset),
+//! ~frame_id (world), ~time_limit (true: episodes truncate after episode_steps),
+//! ~tf_skip_bodies ([]: bodies whose tf another publisher, e.g. robot_state_publisher, owns).
+//! Subscribes `action`; publishes `observation`, `joint_states`, `scene_markers` (latched
+//! MarkerArray of the scene's geoms in their body frames, and its goal), tf frame_id -> every
+//! body, and /clock when /use_sim_time is true; serves `reset`, `set_state`, `get_info`.
 //! Simulation time is kStartOffset + total_steps * dt and never goes back, not even on a reset.
-//! Bad actions are refused with a warning and counted; bad requests answer success=false with
-//! the library's message. Neither changes the simulation.
+//! Bad actions (and, in lockstep, actions after the episode ended) are refused with a warning
+//! and counted; bad requests answer success=false with the library's message. Neither changes
+//! the simulation. In realtime mode the timer stops stepping once the episode ended.
 class SimNode {
  public:
-  //! Child frame of the transform broadcast each step.
-  static constexpr const char* kAgentFrame = "agent";
   //! Simulation time of step 0: ros::Time(0) means "no time yet" under /use_sim_time, and rosbag
   //! refuses messages stamped 0.
   static constexpr double kStartOffset = 1.0;
@@ -62,9 +67,12 @@ class SimNode {
   // The helpers below expect mutex_ to be held.
   void stepLocked(const Eigen::VectorXd& action);
   hmd_msgs::Observation observationLocked(double reward) const;
-  //! Publishes the observation, the agent transform and (under /use_sim_time) the clock.
+  //! Publishes the observation, the joint states, every body's transform and (under
+  //! /use_sim_time) the clock.
   void publishLocked(const hmd_msgs::Observation& observation);
-  void publishMazeLocked();
+  void publishSceneMarkersLocked();
+  //! Refuses an action: counts it and warns (throttled) with the reason.
+  void refuseActionLocked(const std::string& reason);
   ros::Time simTimeLocked() const;
 
   ros::NodeHandle nh_;
@@ -76,7 +84,8 @@ class SimNode {
   ros::Subscriber action_sub_;
   ros::Publisher observation_pub_;
   ros::Publisher clock_pub_;
-  ros::Publisher maze_pub_;
+  ros::Publisher joint_state_pub_;
+  ros::Publisher scene_markers_pub_;
   ros::ServiceServer reset_srv_;
   ros::ServiceServer set_state_srv_;
   ros::ServiceServer get_info_srv_;
@@ -85,7 +94,10 @@ class SimNode {
 
   // Services, the action subscriber and the timer may run on different spinner threads.
   std::mutex mutex_;
-  std::unique_ptr<Maze2dEnv> env_;
+  std::unique_ptr<MujocoEnv> env_;
+  bool time_limit_ = true;
+  std::set<std::string> tf_skip_bodies_;
+  std::vector<std::string> joint_names_;
   Eigen::VectorXd held_action_;  //!< realtime mode: the action the timer applies
   uint64_t total_steps_ = 0;
   uint64_t episode_ = 0;
