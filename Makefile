@@ -20,7 +20,7 @@ OUT_GIVEN = $(filter command line,$(origin OUT))
 PTE_OUT = $(if $(OUT_GIVEN),$(OUT),$(ROOT)/data/$(SCENE)-pte-$(STRATEGY))
 
 .PHONY: deps build test demo train eval bench collect stats reference-scores docs clean pte reproduce \
-	rviz-snapshot lint
+	rviz-snapshot lint policy
 
 deps:
 	@bash $(ROOT)/scripts/install-deps
@@ -56,6 +56,15 @@ else
 	@bash $(ROOT)/scripts/train-planner $(SCENE) $(or $(PLANNER),$(error PLANNER=diffuser|hd|hmd or CONFIG=<recipe> is required)) \
 	  $(or $(DATA),$(ROOT)/data/$(SCENE)-standard.bag) $(if $(OUT_GIVEN),$(OUT),$(ROOT)/models/$(SCENE)-$(PLANNER))
 endif
+
+# SAC policy for a locomotion scene, resumable (rerun to continue; STAGE bounds one invocation):
+#   make policy SCENE=hopper|walker2d [STEPS=1000000] [STAGE=<steps>] [OUT=data/policies/<scene>-sac]
+#   [THREADS=1]. Progress with rate, ETA and the latest evaluation return; eval.csv, train.csv,
+#   actors/actor-<step>.pt and checkpoint/ in OUT.
+POLICY_OUT = $(if $(OUT_GIVEN),$(OUT),$(ROOT)/data/policies/$(SCENE)-sac)
+policy: build
+	@$(ENV) && $(DEVEL)/hmd_planner/hmd_policy --scene $(SCENE) --out $(POLICY_OUT) \
+	  --steps $(or $(STEPS),1000000) --threads $(or $(THREADS),1) $(if $(STAGE),--stage-steps $(STAGE))
 
 # Score a planner without ROS: make eval MODEL=<planner dir> SEEDS=200 TASK=single|multi OUT=<file.json>
 eval: build
