@@ -8,7 +8,8 @@
   <arg name="mode" default="realtime"/>
   <arg name="rviz" default="false"/>
   <arg name="drive" default=""/>
-  <arg name="locomotion" value="$(eval scene in ('hopper', 'walker2d'))"/>
+  <!-- Locomotion scenes get a side view following the torso, mazes the top-down view. -->
+  <arg name="rviz_config" value="$(eval 'locomotion' if scene in ('hopper', 'walker2d') else 'sim')"/>
   <!-- sim_node drives /clock, so every node of the launch runs on simulation time. -->
   <param name="/use_sim_time" value="true"/>
   <node pkg="hmd_sim" type="sim_node" name="sim_node" output="screen" required="true">
@@ -20,5 +21,5 @@
     <param name="kind" value="$(arg drive)"/>
   </node>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
-        args="-d $(dirname)/../rviz/$(eval 'locomotion' if locomotion else 'sim').rviz"/>
+        args="-d $(dirname)/../rviz/$(arg rviz_config).rviz"/>
 </launch>
