@@ -79,9 +79,17 @@ bench: build
 rviz-snapshot: build
 	@$(ENV) && SCENE=$(SCENE) SEED=$(or $(SEED),0) bash $(ROOT)/scripts/rviz-snapshot $(if $(OUT_GIVEN),$(OUT))
 
+# Datasets: make collect SCENE=<scene> KIND=<kind> [N=1000000] [SEED=0] [OUT=data/<scene>-<kind>.bag]
+#   Maze2D KIND=base|standard (waypoint expert); hopper|walker2d KIND=random|medium|medium-replay|
+#   expert|medium-expert, each optionally -segments (10-step pieces), from the committed SAC actors.
+LOCOMOTION_SCENES := hopper walker2d
 collect: build
 	@mkdir -p $(dir $(OUT))
+ifneq ($(filter $(SCENE),$(LOCOMOTION_SCENES)),)
+	@$(ENV) && $(DEVEL)/hmd_planner/hmd_collect_policy --scene $(SCENE) --kind $(KIND) --n $(N) --seed $(SEED) --out $(OUT)
+else
 	@$(ENV) && $(DEVEL)/hmd_sim/hmd_collect --scene $(SCENE) --kind $(KIND) --n $(N) --seed $(SEED) --out $(OUT)
+endif
 
 stats: build
 	@$(ENV) && $(DEVEL)/hmd_sim/hmd_dataset_stats $(BAG) $(if $(PNG),--png $(PNG))

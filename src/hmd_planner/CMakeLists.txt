@@ -43,7 +43,8 @@ add_library(hmd_diffusion
   src/plan_follower.cpp
   src/rl/replay_buffer.cpp
   src/rl/sac_agent.cpp
-  src/rl/sac_trainer.cpp)
+  src/rl/sac_trainer.cpp
+  src/rl/policy_collector.cpp)
 target_include_directories(hmd_diffusion PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(hmd_diffusion PUBLIC ${TORCH_LIBRARIES} yaml-cpp ${catkin_LIBRARIES})
 add_dependencies(hmd_diffusion ${catkin_EXPORTED_TARGETS})
@@ -53,6 +54,10 @@ target_compile_definitions(hmd_train PRIVATE HMD_SOURCE_DIR="${CMAKE_CURRENT_SOU
 target_link_libraries(hmd_train hmd_diffusion)
 add_executable(hmd_policy tools/hmd_policy.cpp)
 target_link_libraries(hmd_policy hmd_diffusion)
+add_executable(hmd_collect_policy tools/hmd_collect_policy.cpp)
+target_compile_definitions(hmd_collect_policy PRIVATE
+  HMD_POLICY_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models/policies")
+target_link_libraries(hmd_collect_policy hmd_diffusion)
 add_executable(hmd_eval tools/hmd_eval.cpp)
 target_link_libraries(hmd_eval hmd_diffusion)
 add_executable(hmd_planner_bench bench/planner_bench.cpp)
@@ -83,7 +88,8 @@ if(CATKIN_ENABLE_TESTING)
     test/test_model_files.cpp
     test/test_data_parallel.cpp
     test/test_planners.cpp
-    test/test_sac.cpp)
+    test/test_sac.cpp
+    test/test_policy_collector.cpp)
   target_link_libraries(test_hmd_diffusion hmd_diffusion GTest::gtest_main)
   # Runs scripts/train-planner, which trains with the hmd_train built beside it.
   catkin_add_gtest(test_train_planner test/test_train_planner.cpp)

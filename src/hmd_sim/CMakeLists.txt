@@ -40,6 +40,8 @@ add_library(hmd_sim
   src/trajectory_record.cpp
   src/collector.cpp
   src/dataset_stats.cpp
+  src/episode_segments.cpp
+  src/return_stats.cpp
   src/maze_plot.cpp
   src/reference_scores.cpp
   src/progress.cpp

@@ -1,6 +1,7 @@
 // Prints a dataset bag's statistics and draws a sample of its trajectories:
 // `hmd_dataset_stats BAG [--png out.png] [--sample 30] [--seed 0]`.
 #include <algorithm>
+#include <filesystem>
 #include <iostream>
 #include <numeric>
 #include <random>
@@ -9,6 +10,8 @@
 #include "hmd_sim/dataset_bag.h"
 #include "hmd_sim/dataset_stats.h"
 #include "hmd_sim/maze_plot.h"
+#include "hmd_sim/return_stats.h"
+#include "hmd_sim/scene_registry.h"
 #include "hmd_sim/scene_spec.h"
 
 int main(int argc, char** argv) {
@@ -20,6 +23,22 @@ int main(int argc, char** argv) {
     }
     const std::string bag = args.positional().front();
     const auto records = readDatasetBag(bag);
+    if (sceneFamily(records.front().scene) != "maze2d") {
+      const ReturnStats stats =
+          computeReturnStats(records, makeEnv(records.front().scene)->referenceScores());
+      std::cout << bag << "\n" << formatReturnStats(stats);
+      if (args.has("png")) {
+        const std::string title =
+            std::filesystem::path(bag).filename().string() + ": " +
+            std::to_string(stats.trajectories) + (stats.segments ? " segments" : " episodes") +
+            (stats.segments ? std::string()
+                            : ", mean normalized return " +
+                                  std::to_string(stats.mean_normalized).substr(0, 5));
+        plotReturnStats(stats, title, args.text("png", ""));
+        std::cout << "wrote " << args.text("png", "") << "\n";
+      }
+      return 0;
+    }
     const SceneSpec spec = loadSceneSpec(records.front().scene);
     const DatasetStats stats = computeDatasetStats(records, spec.layout);
     std::cout << bag << " (" << spec.name << ")\n" << formatDatasetStats(stats);
