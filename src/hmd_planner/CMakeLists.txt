@@ -41,6 +41,8 @@ add_library(hmd_diffusion
   src/continuous_join.cpp
   src/plan_validity.cpp
   src/plan_follower.cpp
+  src/controller.cpp
+  src/closed_loop.cpp
   src/rl/replay_buffer.cpp
   src/rl/sac_agent.cpp
   src/rl/sac_trainer.cpp

@@ -35,6 +35,8 @@ add_library(hmd_sim
   src/mujoco_env.cpp
   src/maze2d_env.cpp
   src/scenes/locomotion/locomotion_env.cpp
+  src/scenes/maze2d/maze2d_adapter.cpp
+  src/scenes/locomotion/locomotion_adapter.cpp
   src/scene_registry.cpp
   src/waypoint_controller.cpp
   src/trajectory_record.cpp
@@ -45,7 +47,8 @@ add_library(hmd_sim
   src/maze_plot.cpp
   src/reference_scores.cpp
   src/progress.cpp
-  src/cli_args.cpp)
+  src/cli_args.cpp
+  src/worker_pool.cpp)
 target_include_directories(hmd_sim PUBLIC include ${EIGEN3_INCLUDE_DIR})
 target_compile_definitions(hmd_sim PRIVATE
   HMD_SIM_SCENE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models/maze2d"
@@ -94,6 +97,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_maze_layout.cpp
     test/test_maze2d_env.cpp
     test/test_locomotion_env.cpp
+    test/test_scene_adapters.cpp
     test/test_collector.cpp
     test/test_dataset_stats.cpp)
   target_link_libraries(test_hmd_sim hmd_sim GTest::gtest_main)

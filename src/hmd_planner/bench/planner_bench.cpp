@@ -2,15 +2,16 @@
 // Diffuser with its original protocol (H 384, 256 DDPM steps), HD (jump 15, DDIM) and the
 // HM-Diffuser (DDIM), plus HM-Diffuser's replanning decision rate (first window of each level)
 // at the full step count and at `--replan-steps` DDIM steps per level (the closed-loop setting;
-// its scores come from `hmd_eval --replan-every N --replan-steps K`, README Measurements).
-// Networks are untrained with the shipped shapes: speed does not depend on the weights.
-// `hmd_planner_bench [--repeats N] [--steps 10] [--eta 1] [--replan-steps 2] [--threads 1]`; prints
-// `speedup_vs_diffuser: <x>` and `replan_hz: <y>`.
+// its scores come from `hmd_eval --replan-every N --replan-steps K`, docs/results-maze2d-large.md,
+// Measurements). Networks are untrained with the shipped shapes: speed does not depend on the
+// weights. `hmd_planner_bench [--repeats N] [--steps 10] [--eta 1] [--replan-steps 2] [--threads
+// 1]`; prints `speedup_vs_diffuser: <x>` and `replan_hz: <y>`.
 #include <chrono>
 #include <cstdio>
 
 #include "hmd_planner/recursive_planner.h"
 #include "hmd_sim/cli_args.h"
+#include "hmd_sim/scene_registry.h"
 
 namespace {
 
@@ -54,8 +55,8 @@ int main(int argc, char** argv) {
     const int replan_steps = static_cast<int>(args.integer("replan-steps", 2, 1, 256));
     // One thread: at these batch sizes a second OpenMP thread costs more than it gives here.
     torch::set_num_threads(static_cast<int>(args.integer("threads", 1, 1, 64)));
-    const hmd_sim::SceneSpec scene = hmd_sim::loadSceneSpec("maze2d-large");
-    // eta 1 is the shipped planners' setting (README "Shipped model").
+    const auto scene = hmd_sim::makeSceneAdapter("maze2d-large");
+    // eta 1 is the shipped planners' setting (docs/results-maze2d-large.md, "Shipped model").
     const SamplerSettings ddim{"ddim", steps, args.real("eta", 1.0, 0.0, 1.0)};
     PlanRequest request;
     request.start = Eigen::Vector4d(1.0, 1.0, 0.0, 0.0);

@@ -14,6 +14,7 @@
 #include <mutex>
 
 #include "hmd_planner/evaluation.h"
+#include "hmd_sim/scene_registry.h"
 
 namespace {
 
@@ -62,9 +63,9 @@ int runDemo(ros::NodeHandle& nh, const ros::NodeHandle& pnh) {
   }
   hmd_msgs::GetInfo info;
   ros::service::call("get_info", info);
-  const hmd_sim::SceneSpec scene = hmd_sim::loadSceneSpec(info.response.scene);
+  const auto scene = hmd_sim::makeSceneAdapter(info.response.scene);
   const hmd_planner::EpisodeSetup setup =
-      hmd_planner::episodeSetup(scene, task, static_cast<uint64_t>(seed));
+      scene->evaluationEpisode(task, static_cast<uint64_t>(seed));
   actionlib::SimpleActionClient<hmd_msgs::GoToGoalAction> client(nh, "go_to_goal", true);
   // In lockstep the simulation clock stands still until someone acts: wait in wall time.
   const ros::WallTime connect_deadline = ros::WallTime::now() + ros::WallDuration(60.0);
@@ -88,7 +89,7 @@ int runDemo(ros::NodeHandle& nh, const ros::NodeHandle& pnh) {
     return 1;
   }
   std::printf("%s, seed %d: start (%.2f, %.2f) -> goal (%.2f, %.2f), %u steps\n",
-              scene.name.c_str(), seed, setup.start[0], setup.start[1], setup.goal.x(),
+              info.response.scene.c_str(), seed, setup.start[0], setup.start[1], setup.goal.x(),
               setup.goal.y(), info.response.episode_steps);
   hmd_msgs::GoToGoalGoal goal;
   goal.goal = reset.request.goal;
@@ -109,7 +110,7 @@ int runDemo(ros::NodeHandle& nh, const ros::NodeHandle& pnh) {
   // The episode always runs its full length; the return counts the steps spent at the goal.
   std::printf("%s: %u steps, final distance %.2f, return %.0f (steps at the goal)\n",
               result->message.c_str(), result->steps, result->final_distance, result->total_reward);
-  std::printf("normalized score: %.1f\n", scene.reference.normalize(result->total_reward));
+  std::printf("normalized score: %.1f\n", scene->referenceScores().normalize(result->total_reward));
   if (!png.empty()) {
     std::lock_guard<std::mutex> lock(mutex);
     hmd_planner::EpisodeResult episode;
@@ -124,9 +125,9 @@ int runDemo(ros::NodeHandle& nh, const ros::NodeHandle& pnh) {
     }
     char title[160];
     std::snprintf(title, sizeof(title), "%s %s seed %d: score %.1f (grey = executed)",
-                  first_plan.planner.c_str(), scene.name.c_str(), seed,
-                  scene.reference.normalize(result->total_reward));
-    hmd_planner::plotEpisode(scene, episode, title, png);
+                  first_plan.planner.c_str(), scene->scene().c_str(), seed,
+                  scene->referenceScores().normalize(result->total_reward));
+    hmd_planner::plotEpisode(hmd_sim::loadSceneSpec(scene->scene()), episode, title, png);
     std::printf("plan levels drawn to %s\n", png.c_str());
   }
   if (hold > 0.0) {

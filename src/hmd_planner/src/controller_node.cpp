@@ -5,8 +5,8 @@
 
 #include <chrono>
 
-#include "hmd_planner/route_keeper.h"
-#include "hmd_sim/scene_spec.h"
+#include "hmd_planner/closed_loop.h"
+#include "hmd_sim/scene_registry.h"
 
 namespace hmd_planner {
 
@@ -55,34 +55,38 @@ std::optional<hmd_msgs::Observation> ControllerNode::waitForObservation(
   return latest_;
 }
 
-bool ControllerNode::plan(hmd_msgs::GetPlan::Request request, const Eigen::Vector2d& episode_goal,
-                          PlanFollower* out, hmd_msgs::Plan* plan, std::string* error) {
+PlanResult ControllerNode::planOverRos(const PlanRequest& request) {
   hmd_msgs::GetPlan srv;
-  srv.request = std::move(request);
-  if (!plan_client_.call(srv)) {
-    *error = "get_plan is not available";
-    return false;
-  }
-  if (!srv.response.success) {
-    *error = "planner refused: " + srv.response.message;
-    return false;
-  }
+  srv.request.start.assign(request.start.data(), request.start.data() + request.start.size());
+  srv.request.goal.assign(request.goal.data(), request.goal.data() + request.goal.size());
+  srv.request.level = request.level;
+  srv.request.seed = request.seed;
+  srv.request.sampler = request.sampler;
+  srv.request.steps = static_cast<uint32_t>(request.steps);
+  srv.request.budget_steps = static_cast<uint32_t>(request.budget_steps);
+  srv.request.first_segment_only = request.first_segment_only;
+  if (!plan_client_.call(srv)) throw std::runtime_error("get_plan is not available");
+  if (!srv.response.success) throw std::runtime_error("planner refused: " + srv.response.message);
   const auto& p = srv.response.plan;
-  Eigen::MatrixXd dense(p.dense_length, p.state_dim);
+  PlanResult result;
+  result.dense.resize(p.dense_length, p.state_dim);
   for (uint32_t t = 0; t < p.dense_length; ++t) {
-    for (uint32_t d = 0; d < p.state_dim; ++d) dense(t, d) = p.dense_states[t * p.state_dim + d];
+    for (uint32_t d = 0; d < p.state_dim; ++d) {
+      result.dense(t, d) = p.dense_states[static_cast<size_t>(t) * p.state_dim + d];
+    }
   }
   const uint32_t rows =
       p.action_dim > 0 ? static_cast<uint32_t>(p.actions.size()) / p.action_dim : 0;
-  plan_actions_.resize(rows, p.action_dim);
+  result.actions.resize(rows, p.action_dim);
   for (uint32_t t = 0; t < rows; ++t) {
     for (uint32_t d = 0; d < p.action_dim; ++d) {
-      plan_actions_(t, d) = p.actions[static_cast<size_t>(t) * p.action_dim + d];
+      result.actions(t, d) = p.actions[static_cast<size_t>(t) * p.action_dim + d];
     }
   }
-  *out = PlanFollower(dense, episode_goal, free_radius_);
-  *plan = p;
-  return true;
+  result.start_level = p.levels.empty() ? 1 : static_cast<int>(p.levels.front().level);
+  // Route keeping applies to planners that size their plans: HM-Diffuser's.
+  result.sized = p.planner == "hmd";
+  return result;
 }
 
 void ControllerNode::execute(const hmd_msgs::GoToGoalGoalConstPtr& goal) {
@@ -107,41 +111,37 @@ void ControllerNode::execute(const hmd_msgs::GoToGoalGoalConstPtr& goal) {
   });
   if (!observation) return abort("no observation of the simulator's current episode");
   const Eigen::Vector2d target(goal->goal[0], goal->goal[1]);
-  PlanFollower follower;
-  int level = 0;
-  std::string error;
-  hmd_msgs::GoToGoalFeedback feedback;
-  auto state = [](const hmd_msgs::Observation& o) {
-    return Eigen::Vector4d(o.state[0], o.state[1], o.state[2], o.state[3]);
-  };
-  auto fullState = [](const hmd_msgs::Observation& o) {
-    return std::vector<float>(o.state.begin(), o.state.begin() + 4);
-  };
-  hmd_msgs::GetPlan::Request request;
-  request.start = fullState(*observation);
-  request.goal = goal->goal;
-  request.level = goal->level;
-  request.seed = goal->seed;
-  hmd_msgs::Plan first_plan;
-  if (!plan(request, target, &follower, &first_plan, &error)) return abort(error);
-  auto startLevel = [](const hmd_msgs::Plan& p) {
-    return p.levels.empty() ? 1 : static_cast<int>(p.levels.front().level);
-  };
-  level = startLevel(first_plan);
-  // The same closed loop as hmd_eval: an HM-Diffuser plan is sized, so replans keep its route.
-  std::optional<RouteKeeper> route;
-  std::optional<hmd_sim::SceneSpec> scene;
-  if (replan_every_ > 0 && first_plan.planner == "hmd" && first_plan.dense_length >= 2) {
-    try {
-      scene = hmd_sim::loadSceneSpec(first_plan.scene);
-    } catch (const std::exception& e) {
-      return abort("plan.scene '" + first_plan.scene + "': " + e.what());
-    }
-    PlanResult dense_route;
-    dense_route.dense = follower.dense();
-    route.emplace(dense_route, target, replan_lookahead_);
+  std::shared_ptr<const hmd_sim::SceneAdapter> scene;
+  try {
+    scene = hmd_sim::makeSceneAdapter(info.response.scene);
+  } catch (const std::exception& e) {
+    return abort("get_info.scene '" + info.response.scene + "': " + e.what());
   }
-  int since_plan = 0;
+  std::unique_ptr<Controller> controller;
+  if (use_plan_actions_) {
+    controller = std::make_unique<PlannedActionController>(target, free_radius_);
+  } else {
+    controller = std::make_unique<PdController>(target, free_radius_);
+  }
+  ClosedLoop loop([this](const PlanRequest& r) { return planOverRos(r); }, scene,
+                  ReplanSchedule{replan_every_, replan_steps_, replan_lookahead_},
+                  std::move(controller));
+  auto state = [](const hmd_msgs::Observation& o) {
+    Eigen::VectorXd s(static_cast<Eigen::Index>(o.state.size()));
+    for (size_t i = 0; i < o.state.size(); ++i) s[static_cast<Eigen::Index>(i)] = o.state[i];
+    return s;
+  };
+  PlanRequest first;
+  first.start = state(*observation);
+  first.goal = target;
+  first.level = goal->level;
+  first.seed = goal->seed;
+  try {
+    loop.begin(first);
+  } catch (const std::exception& e) {
+    return abort(e.what());
+  }
+  hmd_msgs::GoToGoalFeedback feedback;
   bool reached = false;
   uint32_t steps_run = max_steps;
   for (uint32_t step = 0; step < max_steps; ++step) {
@@ -151,32 +151,15 @@ void ControllerNode::execute(const hmd_msgs::GoToGoalGoalConstPtr& goal) {
       server_->setPreempted(result, "preempted");
       return;
     }
-    if (replan_every_ > 0 && step > 0 && step % static_cast<uint32_t>(replan_every_) == 0) {
-      hmd_msgs::GetPlan::Request replan = request;
-      replan.start = fullState(*observation);
-      replan.seed = goal->seed * 1000003ULL + step;
-      replan.steps = static_cast<uint32_t>(replan_steps_);
-      replan.sampler = replan_steps_ > 0 ? "ddim" : "";
-      replan.first_segment_only = true;
-      if (route) {
-        const RouteKeeper::Target aim = route->targetAt(static_cast<int>(step), scene->layout);
-        replan.goal.assign(aim.goal.data(), aim.goal.data() + aim.goal.size());
-        replan.budget_steps = static_cast<uint32_t>(aim.budget_steps);
-      }
-      hmd_msgs::Plan fresh;
-      if (!plan(replan, target, &follower, &fresh, &error)) return abort(error);
-      level = startLevel(fresh);
-      since_plan = 0;
-      ++feedback.replans;
-    }
-    Eigen::Vector2d command = follower.action(state(*observation), since_plan);
-    if (use_plan_actions_ && since_plan < plan_actions_.rows() &&
-        (state(*observation).head<2>() - target).norm() > free_radius_) {
-      command = plan_actions_.row(since_plan).transpose();
+    Eigen::VectorXd command;
+    try {
+      command = loop.act(state(*observation));
+    } catch (const std::exception& e) {
+      return abort(e.what());
     }
     hmd_msgs::Action action;
     action.header.stamp = ros::Time::now();
-    action.data = {static_cast<float>(command.x()), static_cast<float>(command.y())};
+    action.data.assign(command.data(), command.data() + command.size());
     const uint64_t acted_at = observation->step;
     action_pub_.publish(action);
     observation = waitForObservation(
@@ -186,13 +169,13 @@ void ControllerNode::execute(const hmd_msgs::GoToGoalGoalConstPtr& goal) {
       return abort("the simulator was reset during the goal (episode " +
                    std::to_string(observation->episode) + ")");
     }
-    ++since_plan;
     result.total_reward += observation->reward;
     const double distance = (state(*observation).head<2>() - target).norm();
-    reached = reached || distance <= 0.5;
+    reached = reached || scene->goalReached(state(*observation), target);
     feedback.step = step + 1;
     feedback.distance = static_cast<float>(distance);
-    feedback.plan_level = level;
+    feedback.plan_level = loop.currentPlan().start_level;
+    feedback.replans = static_cast<uint32_t>(loop.replans());
     server_->publishFeedback(feedback);
     result.final_distance = static_cast<float>(distance);
     // The simulator refuses actions once its episode has ended (its time limit): stop here.

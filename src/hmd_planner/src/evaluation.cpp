@@ -10,32 +10,10 @@
 #include <stdexcept>
 #include <thread>
 
-#include "hmd_planner/plan_follower.h"
-#include "hmd_planner/route_keeper.h"
-#include "hmd_sim/maze2d_env.h"
+#include "hmd_planner/closed_loop.h"
 #include "hmd_sim/maze_plot.h"
 
 namespace hmd_planner {
-
-EpisodeSetup episodeSetup(const hmd_sim::SceneSpec& scene, const std::string& task, uint64_t seed) {
-  if (task != "single" && task != "multi") {
-    throw std::invalid_argument("task: '" + task + "' is unknown, expected single or multi");
-  }
-  hmd_sim::Maze2dEnv env(scene);
-  EpisodeSetup setup;
-  setup.start = env.reset(hmd_sim::ResetRequest{seed, std::nullopt, std::nullopt});
-  setup.goal = hmd_sim::cellCenter(scene.layout.goalCell());
-  if (task == "multi") {
-    std::mt19937_64 rng(seed ^ 0x4D554C5449ULL);
-    const auto& cells = scene.layout.freeCells();
-    std::uniform_int_distribution<size_t> pick(0, cells.size() - 1);
-    const hmd_sim::Cell here = hmd_sim::cellAt(setup.start[0], setup.start[1]);
-    hmd_sim::Cell goal = cells[pick(rng)];
-    while (goal == here) goal = cells[pick(rng)];
-    setup.goal = hmd_sim::cellCenter(goal);
-  }
-  return setup;
-}
 
 namespace {
 
@@ -58,8 +36,9 @@ EvalConfig resolveProtocol(const Planner& planner, const EvalConfig& config) {
 }
 
 EpisodeResult runEpisode(Planner& planner, const EvalConfig& config, uint64_t seed) {
-  const EpisodeSetup setup = episodeSetup(planner.scene(), config.task, seed);
-  hmd_sim::Maze2dEnv env(planner.scene());
+  const EpisodeSetup setup = planner.scene().evaluationEpisode(config.task, seed);
+  const std::unique_ptr<hmd_sim::MujocoEnv> scene_env = planner.scene().makeEnv();
+  hmd_sim::Env& env = *scene_env;
   env.reset(hmd_sim::ResetRequest{seed, setup.start, setup.goal});
   PlanRequest request;
   request.start = setup.start;
@@ -69,48 +48,31 @@ EpisodeResult runEpisode(Planner& planner, const EvalConfig& config, uint64_t se
   request.steps = config.steps;
   request.eta = config.eta;
   request.candidates = config.candidates;
-  const PlanResult plan = planner.plan(request);
+  ReplanSchedule schedule{config.replan_every, config.replan_steps, config.replan_lookahead};
+  const Eigen::Vector2d goal = setup.goal.head<2>();
+  ClosedLoop loop([&planner](const PlanRequest& r) { return planner.plan(r); },
+                  planner.sceneAdapter(), schedule,
+                  std::make_unique<PdController>(goal, config.free_radius));
+  const PlanResult plan = loop.begin(request);
   EpisodeResult result;
   result.seed = seed;
   result.start_level = plan.start_level;
   result.plan_seconds = plan.seconds;
   result.feasibility = plan.feasibility;
-  result.goal = setup.goal;
-  result.executed.resize(env.episodeSteps() + 1, 4);
+  result.goal = goal;
+  result.executed.resize(env.episodeSteps() + 1, env.obsDim());
   result.executed.row(0) = setup.start.transpose();
-  PlanFollower follower(plan.dense, setup.goal, config.free_radius);
-  int planned_at = 0;
-  std::optional<RouteKeeper> route;
-  if (config.replan_every > 0 && planner.sizesPlan()) {
-    route.emplace(plan, setup.goal, config.replan_lookahead);
-  }
   for (int t = 0; t < env.episodeSteps(); ++t) {
-    if (config.replan_every > 0 && t > 0 && t % config.replan_every == 0) {
-      PlanRequest replan = request;
-      replan.start = env.observation();
-      replan.seed = seed * 1000003ULL + static_cast<uint64_t>(t);
-      replan.steps = config.replan_steps > 0 ? config.replan_steps : config.steps;
-      replan.sampler = config.replan_steps > 0 ? "ddim" : config.sampler;
-      replan.first_segment_only = true;
-      if (route) {
-        const RouteKeeper::Target target = route->targetAt(t, planner.scene().layout);
-        replan.goal = target.goal;
-        replan.budget_steps = target.budget_steps;
-      }
-      const PlanResult fresh = planner.plan(replan);
-      follower = PlanFollower(fresh.dense, setup.goal, config.free_radius);
-      planned_at = t;
-      ++result.replans;
-      result.replan_seconds += fresh.seconds;
-    }
-    const hmd_sim::StepResult step = env.step(follower.action(env.observation(), t - planned_at));
+    const hmd_sim::StepResult step = env.step(loop.act(env.observation()));
     result.executed.row(t + 1) = step.observation.transpose();
     const double reward = step.reward;
     if (reward > 0 && result.first_arrival < 0) result.first_arrival = t + 1;
     result.episode_return += reward;
   }
+  result.replans = loop.replans();
+  result.replan_seconds = loop.replanSeconds();
   if (result.replans > 0) result.replan_seconds /= result.replans;
-  result.score = planner.scene().reference.normalize(result.episode_return);
+  result.score = planner.scene().referenceScores().normalize(result.episode_return);
   result.plan = plan;
   return result;
 }
@@ -124,9 +86,9 @@ EvalSummary evaluate(Planner& planner, const EvalConfig& config,
     throw std::invalid_argument("replan_every and replan_steps: expected >= 0");
   }
   if (config.replan_lookahead < 1) throw std::invalid_argument("replan_lookahead: expected >= 1");
-  episodeSetup(planner.scene(), config.task, config.first_seed);  // validates the task
+  planner.scene().evaluationEpisode(config.task, config.first_seed);  // validates the task
   EvalSummary summary;
-  summary.scene = planner.scene().name;
+  summary.scene = planner.scene().scene();
   summary.planner = planner.kind();
   summary.task = config.task;
   summary.protocol = resolveProtocol(planner, config);

@@ -34,7 +34,7 @@ hmd_msgs::Plan toPlanMessage(const PlanResult& plan, const Planner& planner,
   hmd_msgs::Plan msg;
   msg.header.frame_id = frame_id;
   msg.header.stamp = stamp;
-  msg.scene = planner.scene().name;
+  msg.scene = planner.scene().scene();
   msg.planner = planner.kind();
   msg.state_dim = static_cast<uint32_t>(planner.obsDim());
   msg.action_dim = static_cast<uint32_t>(planner.actionDim());

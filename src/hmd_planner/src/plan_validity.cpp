@@ -10,15 +10,16 @@ void PlanValidityConfig::validate() const {
   if (steps < 1) throw std::invalid_argument("validity.steps: expected >= 1");
 }
 
-PlanValidityProbe::PlanValidityProbe(hmd_sim::SceneSpec scene, PlanValidityConfig config,
-                                     ModelHeader header, DiffusionConfig diffusion)
+PlanValidityProbe::PlanValidityProbe(std::shared_ptr<const hmd_sim::SceneAdapter> scene,
+                                     PlanValidityConfig config, ModelHeader header,
+                                     DiffusionConfig diffusion)
     : scene_(std::move(scene)),
       config_(std::move(config)),
       header_(std::move(header)),
       diffusion_(diffusion) {
   config_.validate();
   for (int i = 0; i < config_.pairs; ++i) {
-    pairs_.push_back(episodeSetup(scene_, "multi", config_.seed + static_cast<uint64_t>(i)));
+    pairs_.push_back(scene_->evaluationEpisode("multi", config_.seed + static_cast<uint64_t>(i)));
   }
 }
 

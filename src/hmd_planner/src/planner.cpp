@@ -6,8 +6,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "hmd_sim/maze2d_env.h"
-
 namespace hmd_planner {
 
 torch::Tensor sampleWith(GaussianDiffusion& diffusion, const Inpainting& condition,
@@ -32,8 +30,8 @@ torch::Tensor toTensor(const Eigen::VectorXd& v) {
   return torch::tensor(data);
 }
 
-Planner::Planner(hmd_sim::SceneSpec scene, int obs_dim, int action_dim, SamplerSettings defaults,
-                 int candidates)
+Planner::Planner(std::shared_ptr<const hmd_sim::SceneAdapter> scene, int obs_dim, int action_dim,
+                 SamplerSettings defaults, int candidates)
     : scene_(std::move(scene)),
       obs_dim_(obs_dim),
       action_dim_(action_dim),
@@ -49,6 +47,7 @@ PlanResult Planner::plan(const PlanRequest& request) {
   at::Generator generator = makeGenerator(request.seed);
   PlanResult result = sample(validated, generator);
   result.feasibility = feasibility(result.dense);
+  result.sized = sizesPlan();
   result.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;
@@ -56,14 +55,15 @@ PlanResult Planner::plan(const PlanRequest& request) {
 
 ValidatedRequest Planner::validate(const PlanRequest& request) const {
   hmd_sim::requireFiniteVector(request.start, obs_dim_, "start");
+  if (!scene_->hasGoal()) scene_->requireValidGoal(request.goal, "goal");
   if (request.goal.size() != 2 && request.goal.size() != obs_dim_) {
     throw std::invalid_argument("goal: expected 2 (x, y) or " + std::to_string(obs_dim_) +
                                 " values, got " + std::to_string(request.goal.size()));
   }
   hmd_sim::requireFiniteVector(request.goal, static_cast<int>(request.goal.size()), "goal");
   // The scene's own checks, so the planner and the simulator refuse the same positions.
-  hmd_sim::requireFreePosition(scene_.layout, request.start.head<2>(), "start");
-  hmd_sim::requireFreePosition(scene_.layout, request.goal.head<2>(), "goal");
+  scene_->requireValidStart(request.start, "start");
+  scene_->requireValidGoal(request.goal, "goal");
   if (request.level != -1 && (request.level < 1 || request.level > levels())) {
     throw std::invalid_argument("level: " + std::to_string(request.level) +
                                 " is out of range, expected -1 (automatic) or 1.." +
@@ -103,34 +103,13 @@ int Planner::resolveCandidates(const PlanRequest& request) const {
   return request.candidates > 0 ? request.candidates : candidates_;
 }
 
-double Planner::feasibility(const Eigen::MatrixXd& dense) const {
-  if (dense.rows() < 2) return 1.0;
-  const double clearance =
-      hmd_sim::Maze2dPhysics::kRadius - hmd_sim::Maze2dPhysics::kMaxContactPenetration;
-  int good = 0;
-  for (Eigen::Index i = 0; i + 1 < dense.rows(); ++i) {
-    bool ok = true;
-    // Three points per step catch a segment that cuts a wall corner.
-    for (double f : {0.0, 0.5, 1.0}) {
-      const Eigen::Vector2d p =
-          (1 - f) * dense.row(i).head<2>().transpose() + f * dense.row(i + 1).head<2>().transpose();
-      ok = ok && scene_.layout.clearance(p) >= clearance;
-    }
-    good += ok ? 1 : 0;
-  }
-  return static_cast<double>(good) / static_cast<double>(dense.rows() - 1);
-}
-
 int Planner::pickCandidate(const std::vector<Eigen::MatrixXd>& dense) const {
   int best = 0;
   double best_feasibility = -1.0;
   double best_length = 0.0;
   for (size_t c = 0; c < dense.size(); ++c) {
     const double f = feasibility(dense[c]);
-    double length = 0.0;
-    for (Eigen::Index i = 0; i + 1 < dense[c].rows(); ++i) {
-      length += (dense[c].row(i + 1).head<2>() - dense[c].row(i).head<2>()).norm();
-    }
+    const double length = scene_->planCost(dense[c]);
     if (f > best_feasibility + 1e-12 ||
         (std::abs(f - best_feasibility) <= 1e-12 && length < best_length)) {
       best = static_cast<int>(c);

@@ -2,6 +2,7 @@
 
 #include "hmd_planner/model_files.h"
 #include "hmd_planner/recursive_planner.h"
+#include "hmd_sim/scene_registry.h"
 
 namespace hmd_planner {
 namespace {
@@ -32,9 +33,9 @@ std::unique_ptr<Planner> loadPlanner(const std::string& dir) {
   }
   const std::string kind = requireField<std::string>(root, "kind", file);
   const std::string scene_name = requireField<std::string>(root, "scene", file);
-  hmd_sim::SceneSpec scene;
+  std::shared_ptr<const hmd_sim::SceneAdapter> scene;
   try {
-    scene = hmd_sim::loadSceneSpec(scene_name);
+    scene = hmd_sim::makeSceneAdapter(scene_name);
   } catch (const std::invalid_argument& e) {
     throw ModelError(file + ": field 'scene': " + e.what());
   }

@@ -48,8 +48,9 @@ bool PlannerNode::init() {
   path_pub_ = nh_.advertise<nav_msgs::Path>("plan_path", 1, true);
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("plan_levels", 1, true);
   service_ = nh_.advertiseService("get_plan", &PlannerNode::onGetPlan, this);
-  ROS_INFO_STREAM("planner_node: " << planner_->kind() << " planner for " << planner_->scene().name
-                                   << " (" << planner_->levels() << " levels) from " << model_dir);
+  ROS_INFO_STREAM("planner_node: " << planner_->kind() << " planner for "
+                                   << planner_->scene().scene() << " (" << planner_->levels()
+                                   << " levels) from " << model_dir);
   return true;
 }
 

@@ -68,8 +68,8 @@ int LevelLayout::intervalsFor(int level, int budget_steps) const {
   return std::clamp(intervals, 1, top_intervals);
 }
 
-RecursivePlanner::RecursivePlanner(hmd_sim::SceneSpec scene, DiffusionModel diffusion,
-                                   std::optional<HeadModel> depth,
+RecursivePlanner::RecursivePlanner(std::shared_ptr<const hmd_sim::SceneAdapter> scene,
+                                   DiffusionModel diffusion, std::optional<HeadModel> depth,
                                    std::optional<HeadModel> inverse_dynamics, LevelLayout layout,
                                    SamplerSettings defaults, int candidates)
     : Planner(std::move(scene), diffusion.header.obs_dim, diffusion.header.action_dim,
@@ -175,8 +175,8 @@ PlanResult RecursivePlanner::sample(const ValidatedRequest& validated, at::Gener
   return result;
 }
 
-HierarchicalPlanner::HierarchicalPlanner(hmd_sim::SceneSpec scene, DiffusionModel high,
-                                         DiffusionModel low,
+HierarchicalPlanner::HierarchicalPlanner(std::shared_ptr<const hmd_sim::SceneAdapter> scene,
+                                         DiffusionModel high, DiffusionModel low,
                                          std::optional<HeadModel> inverse_dynamics, int jump,
                                          int top_intervals, SamplerSettings defaults,
                                          int candidates)
@@ -245,8 +245,8 @@ PlanResult HierarchicalPlanner::sample(const ValidatedRequest& validated,
   return result;
 }
 
-FlatPlanner::FlatPlanner(hmd_sim::SceneSpec scene, DiffusionModel model, SamplerSettings defaults,
-                         int candidates)
+FlatPlanner::FlatPlanner(std::shared_ptr<const hmd_sim::SceneAdapter> scene, DiffusionModel model,
+                         SamplerSettings defaults, int candidates)
     : Planner(std::move(scene), model.header.obs_dim, model.header.action_dim, std::move(defaults),
               candidates),
       model_(std::move(model)) {

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "hmd_sim/maze2d_env.h"
-
 namespace hmd_planner {
 
 RouteKeeper::RouteKeeper(const PlanResult& first_plan, Eigen::Vector2d goal, int lookahead)
@@ -13,12 +11,12 @@ RouteKeeper::RouteKeeper(const PlanResult& first_plan, Eigen::Vector2d goal, int
   if (lookahead < 1) throw std::invalid_argument("replan_lookahead: expected >= 1");
 }
 
-RouteKeeper::Target RouteKeeper::targetAt(int t, const hmd_sim::MazeLayout& layout) const {
+RouteKeeper::Target RouteKeeper::targetAt(int t, const hmd_sim::SceneAdapter& scene) const {
   const int last = static_cast<int>(route_.rows()) - 1;
   // The last route state is the goal: aim at the goal itself rather than repeat it.
   for (int j = t + lookahead_; j < last; ++j) {
     const Eigen::VectorXd state = route_.row(j).transpose();
-    if (hmd_sim::fitsAt(layout, state.head<2>())) return {state, j - t};
+    if (scene.stateFits(state)) return {state, j - t};
   }
   return {goal_, std::max(last - t, lookahead_)};
 }

@@ -12,6 +12,7 @@
 #include <functional>
 
 #include "hmd_planner/evaluation.h"
+#include "hmd_sim/scene_registry.h"
 
 namespace {
 
@@ -25,14 +26,14 @@ class GoToGoalTest : public ::testing::Test {
     hmd_msgs::GetInfo info;
     ASSERT_TRUE(ros::service::call("get_info", info));
     episode_steps_ = info.response.episode_steps;
-    scene_ = hmd_sim::loadSceneSpec(info.response.scene);
+    scene_ = hmd_sim::makeSceneAdapter(info.response.scene);
     ASSERT_TRUE(waitUntil([this] { return client_.isServerConnected(); }, 60.0));
   }
 
   //! Resets the simulator to the seed's evaluation start; returns the goal for the action.
   //! `no_time_limit`: the episode runs past episode_steps (for goals longer than an episode).
   hmd_msgs::GoToGoalGoal resetTo(uint64_t seed, bool no_time_limit = false) {
-    const hmd_planner::EpisodeSetup setup = hmd_planner::episodeSetup(scene_, "single", seed);
+    const hmd_planner::EpisodeSetup setup = scene_->evaluationEpisode("single", seed);
     hmd_msgs::Reset reset;
     reset.request.seed = seed;
     reset.request.start.assign(setup.start.data(), setup.start.data() + 4);
@@ -84,7 +85,7 @@ class GoToGoalTest : public ::testing::Test {
   ros::NodeHandle nh_;
   Client client_{nh_, "go_to_goal", true};
   std::atomic<uint32_t> long_goal_step_{0};
-  hmd_sim::SceneSpec scene_;
+  std::shared_ptr<const hmd_sim::SceneAdapter> scene_;
   uint32_t episode_steps_ = 0;
 };
 

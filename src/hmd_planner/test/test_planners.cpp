@@ -4,6 +4,7 @@
 #include <fstream>
 #include <limits>
 
+#include "hmd_planner/closed_loop.h"
 #include "hmd_planner/evaluation.h"
 #include "hmd_planner/model_files.h"
 #include "hmd_planner/recursive_planner.h"
@@ -11,6 +12,7 @@
 #include "hmd_planner/trainer.h"
 #include "hmd_sim/collector.h"
 #include "hmd_sim/maze2d_env.h"
+#include "hmd_sim/scene_registry.h"
 
 namespace fs = std::filesystem;
 using namespace hmd_planner;
@@ -205,7 +207,7 @@ TEST_F(PlannerTest, FixedHorizonPlannersRefuseABudget) {
 }
 
 TEST_F(PlannerTest, RouteKeeperAimsAtTheFirstPlanStateDueAfterTheLookahead) {
-  const hmd_sim::SceneSpec scene = hmd_sim::loadSceneSpec("maze2d-umaze");
+  const auto scene = hmd_sim::makeSceneAdapter("maze2d-umaze");
   PlanResult first;
   first.dense.resize(6, 4);
   first.dense << 3.0, 1.0, 0, 0,  //
@@ -215,16 +217,16 @@ TEST_F(PlannerTest, RouteKeeperAimsAtTheFirstPlanStateDueAfterTheLookahead) {
       0.0, 0.0, 0, 0,             // due at 4, in a wall cell: skipped
       1.0, 1.0, 0, 0;             // the goal, due at 5
   const RouteKeeper keeper(first, {1.0, 1.0}, 2);
-  RouteKeeper::Target target = keeper.targetAt(0, scene.layout);
+  RouteKeeper::Target target = keeper.targetAt(0, *scene);
   EXPECT_EQ(target.goal.head<2>(), Eigen::Vector2d(3.0, 2.0));
   EXPECT_EQ(target.budget_steps, 2);
-  target = keeper.targetAt(1, scene.layout);
+  target = keeper.targetAt(1, *scene);
   EXPECT_EQ(target.goal.head<2>(), Eigen::Vector2d(3.0, 2.5));
   EXPECT_EQ(target.budget_steps, 2);
-  target = keeper.targetAt(2, scene.layout);  // state 4 is in a wall, then only the goal
+  target = keeper.targetAt(2, *scene);  // state 4 is in a wall, then only the goal
   EXPECT_EQ(target.goal.head<2>(), Eigen::Vector2d(1.0, 1.0));
   EXPECT_EQ(target.budget_steps, 3);
-  EXPECT_EQ(keeper.targetAt(9, scene.layout).budget_steps, 2);  // overdue: the lookahead
+  EXPECT_EQ(keeper.targetAt(9, *scene).budget_steps, 2);  // overdue: the lookahead
   EXPECT_THROW(RouteKeeper(PlanResult{}, {1.0, 1.0}, 2), std::invalid_argument);
   EXPECT_THROW(RouteKeeper(first, {1.0, 1.0}, 0), std::invalid_argument);
 }
@@ -348,7 +350,8 @@ TEST_F(PlannerTest, ClosedLoopEvaluationReplansOnScheduleWithItsOwnStepCount) {
   config.replan_every = 5;
   config.replan_steps = 2;
   const EvalSummary summary = evaluate(*planner, config);
-  hmd_sim::Maze2dEnv env(planner->scene());
+  const auto scene_env = planner->scene().makeEnv();
+  hmd_sim::Env& env = *scene_env;
   const int expected = (env.episodeSteps() - 1) / config.replan_every;
   for (const auto& episode : summary.episodes) {
     EXPECT_EQ(episode.replans, expected);
@@ -416,4 +419,70 @@ TEST_F(PlannerTest, BrokenPlannerFilesNameTheFileAndField) {
     EXPECT_NE(std::string(e.what()).find("trained on 'maze2d-umaze'"), std::string::npos)
         << e.what();
   }
+}
+
+TEST(PdController, FollowsTheNextDenseStateAndAimsAtTheGoalOnlyNearIt) {
+  PlanResult plan;
+  plan.dense.resize(3, 4);
+  plan.dense << 0, 0, 0, 0,  //
+      1, 0, 1, 0,            //
+      2, 0, 0, 0;
+  plan.actions.resize(2, 2);
+  plan.actions << 0.3, -0.3,  //
+      0.7, 0.1;
+  PdController pd(Eigen::Vector2d(5.0, 0.0), 0.5);
+  pd.follow(plan);
+  // a = (waypoint_xy - xy) + (waypoint_v - v), waypoint = plan[step + 1].
+  EXPECT_EQ(pd.action(Eigen::Vector4d(0, 0, 0, 0), 0), Eigen::Vector2d(2.0, 0.0));
+  EXPECT_EQ(pd.action(Eigen::Vector4d(1, 1, 0, 0), 1), Eigen::Vector2d(1.0, -1.0));
+  // Past the plan's end: its last state, at rest.
+  EXPECT_EQ(pd.action(Eigen::Vector4d(0, 0, 0, 1), 9), Eigen::Vector2d(2.0, -1.0));
+  // Within the free radius of the goal: the goal itself, at rest.
+  const Eigen::VectorXd near = pd.action(Eigen::Vector4d(4.8, 0, 0, 0), 0);
+  EXPECT_NEAR(near[0], 0.2, 1e-12);
+  EXPECT_NEAR(near[1], 0.0, 1e-12);
+
+  PlannedActionController planned(Eigen::Vector2d(5.0, 0.0), 0.5);
+  planned.follow(plan);
+  EXPECT_EQ(planned.action(Eigen::Vector4d(0, 0, 0, 0), 1), Eigen::Vector2d(0.7, 0.1));
+  EXPECT_EQ(planned.action(Eigen::Vector4d(0, 0, 0, 0), 2), Eigen::Vector2d(2.0, 0.0));
+  EXPECT_NEAR(planned.action(Eigen::Vector4d(4.8, 0, 0, 0), 0)[0], 0.2, 1e-12);
+}
+
+TEST_F(PlannerTest, TheClosedLoopReplansOnItsScheduleWithDerivedSeedsAlongTheFirstRoute) {
+  auto planner = loadPlanner((root_ / "hmd").string());
+  const hmd_sim::EpisodeSetup setup = planner->scene().evaluationEpisode("single", 1);
+  std::vector<PlanRequest> asked;
+  ClosedLoop loop(
+      [&](const PlanRequest& r) {
+        asked.push_back(r);
+        return planner->plan(r);
+      },
+      planner->sceneAdapter(), ReplanSchedule{4, 2, 6},
+      std::make_unique<PdController>(setup.goal.head<2>(), 0.5));
+  PlanRequest first;
+  first.start = setup.start;
+  first.goal = setup.goal;
+  first.seed = 7;
+  loop.begin(first);
+  EXPECT_TRUE(loop.firstPlan().sized);
+  const auto env = planner->scene().makeEnv();
+  env->reset(hmd_sim::ResetRequest{1, setup.start, setup.goal});
+  for (int t = 0; t < 13; ++t) env->step(loop.act(env->observation()));
+  ASSERT_EQ(asked.size(), 4U);  // the first plan, then replans at steps 4, 8 and 12
+  EXPECT_EQ(loop.replans(), 3);
+  EXPECT_FALSE(asked[0].first_segment_only);
+  for (size_t k = 1; k < asked.size(); ++k) {
+    EXPECT_EQ(asked[k].seed, 7 * 1000003ULL + 4 * k);
+    EXPECT_TRUE(asked[k].first_segment_only);
+    EXPECT_EQ(asked[k].steps, 2);
+    EXPECT_EQ(asked[k].sampler, "ddim");
+    // Route keeping: a state of the first route (a full observation) with a step budget.
+    EXPECT_GT(asked[k].budget_steps, 0);
+    EXPECT_TRUE(planner->scene().stateFits(asked[k].goal));
+  }
+  EXPECT_THROW(ClosedLoop([&](const PlanRequest& r) { return planner->plan(r); },
+                          planner->sceneAdapter(), ReplanSchedule{-1, 0, 26},
+                          std::make_unique<PdController>(setup.goal.head<2>(), 0.5)),
+               std::invalid_argument);
 }

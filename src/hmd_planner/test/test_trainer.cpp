@@ -11,6 +11,7 @@
 #include "hmd_planner/trainer.h"
 #include "hmd_planner/training_recipe.h"
 #include "hmd_sim/collector.h"
+#include "hmd_sim/scene_registry.h"
 
 namespace fs = std::filesystem;
 using namespace hmd_planner;
@@ -202,7 +203,7 @@ TEST_F(TrainerTest, PlanValidityProbeSamplesHeldOutPairsDeterministically) {
   config.pairs = 6;
   config.steps = 3;
   const PlanValidityProbe probe(
-      hmd_sim::loadSceneSpec("maze2d-umaze"), config,
+      hmd_sim::makeSceneAdapter("maze2d-umaze"), config,
       ModelHeader{"memory", "diffusion", "maze2d-umaze", 4, 2, dataset.normalizer()},
       DiffusionConfig{10, false, true, 0, 1.0});
   torch::manual_seed(0);

@@ -10,6 +10,7 @@
 #include "hmd_planner/trainer.h"
 #include "hmd_planner/training_recipe.h"
 #include "hmd_sim/cli_args.h"
+#include "hmd_sim/scene_registry.h"
 
 namespace {
 
@@ -42,9 +43,9 @@ int main(int argc, char** argv) {
                                   " already holds a checkpoint: pass --resume to continue it, "
                                   "or choose another out");
     }
+    // Each rank draws its own batches (the trainer offsets its generator by the rank) and the
+    // trainer averages the initial weights.
     const DataParallelConfig parallel = DataParallelConfig::fromEnvironment();
-    // Each rank draws its own batches; the trainer averages the initial weights.
-    recipe.trainer.seed += static_cast<uint64_t>(parallel.rank);
     std::cout << "loading " << recipe.datasets.size() << " dataset bag(s)\n";
     auto records = TrajectoryDataset::readBags(recipe.datasets);
     if (recipe.join_trajectories) {
@@ -69,7 +70,7 @@ int main(int argc, char** argv) {
                                     " levels, network.unet.num_levels is " +
                                     std::to_string(levels));
       }
-      probe.emplace(hmd_sim::loadSceneSpec(dataset.scene()), *recipe.validity,
+      probe.emplace(hmd_sim::makeSceneAdapter(dataset.scene()), *recipe.validity,
                     ModelHeader{recipe.out, "diffusion", dataset.scene(), dataset.obsDim(),
                                 dataset.actionDim(), dataset.normalizer()},
                     diffusion->diffusion().config());

@@ -13,6 +13,7 @@
 
 #include "hmd_sim/maze2d_env.h"
 #include "hmd_sim/waypoint_controller.h"
+#include "hmd_sim/worker_pool.h"
 
 namespace hmd_sim {
 namespace {
@@ -30,26 +31,6 @@ Eigen::Vector2d jitteredCentre(const Cell& cell, std::mt19937_64& rng) {
   const double dx = jitter(rng);
   const double dy = jitter(rng);
   return cellCenter(cell) + Eigen::Vector2d(dx, dy);
-}
-
-// Runs body(worker_index) on `threads` threads and rethrows the first exception any of them raised.
-void runWorkers(int threads, const std::function<void(int)>& body) {
-  std::exception_ptr failure;
-  std::mutex mutex;
-  std::vector<std::thread> workers;
-  workers.reserve(static_cast<size_t>(threads));
-  for (int w = 0; w < threads; ++w) {
-    workers.emplace_back([&, w] {
-      try {
-        body(w);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (!failure) failure = std::current_exception();
-      }
-    });
-  }
-  for (auto& worker : workers) worker.join();
-  if (failure) std::rethrow_exception(failure);
 }
 
 class ExpertRollout {

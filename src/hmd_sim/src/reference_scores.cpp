@@ -4,11 +4,11 @@
 #include <cmath>
 #include <mutex>
 #include <random>
-#include <thread>
 #include <vector>
 
 #include "hmd_sim/maze2d_env.h"
 #include "hmd_sim/waypoint_controller.h"
+#include "hmd_sim/worker_pool.h"
 
 namespace hmd_sim {
 namespace {
@@ -58,23 +58,20 @@ ReferenceEstimate estimateReferenceScores(const SceneSpec& spec, int episodes, u
   std::atomic<int> next{0};
   std::atomic<int> finished{0};
   std::mutex report;
-  std::vector<std::thread> workers;
-  for (int w = 0; w < std::max(1, threads); ++w) {
-    workers.emplace_back([&] {
-      Maze2dEnv env(spec);
-      for (int e = next++; e < episodes; e = next++) {
-        const uint64_t episode_seed = seed * 1000003ULL + static_cast<uint64_t>(e);
-        expert[static_cast<size_t>(e)] = runEpisode(env, true, episode_seed);
-        random[static_cast<size_t>(e)] = runEpisode(env, false, episode_seed);
-        const int done = ++finished;
-        if (progress) {
-          std::lock_guard<std::mutex> lock(report);
-          progress(done);
-        }
+  // A MuJoCo error in one episode stops every worker and reaches the caller.
+  runWorkers(threads, [&](int /*worker*/) {
+    Maze2dEnv env(spec);
+    for (int e = next++; e < episodes; e = next++) {
+      const uint64_t episode_seed = seed * 1000003ULL + static_cast<uint64_t>(e);
+      expert[static_cast<size_t>(e)] = runEpisode(env, true, episode_seed);
+      random[static_cast<size_t>(e)] = runEpisode(env, false, episode_seed);
+      const int done = ++finished;
+      if (progress) {
+        std::lock_guard<std::mutex> lock(report);
+        progress(done);
       }
-    });
-  }
-  for (auto& worker : workers) worker.join();
+    }
+  });
   return {summarize(random), summarize(expert)};
 }
 

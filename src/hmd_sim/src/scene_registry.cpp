@@ -4,7 +4,9 @@
 #include <stdexcept>
 
 #include "hmd_sim/maze2d_env.h"
+#include "hmd_sim/scenes/locomotion/locomotion_adapter.h"
 #include "hmd_sim/scenes/locomotion/locomotion_env.h"
+#include "hmd_sim/scenes/maze2d/maze2d_adapter.h"
 
 namespace hmd_sim {
 namespace {
@@ -37,6 +39,12 @@ std::unique_ptr<MujocoEnv> makeEnv(const std::string& scene) {
   const std::string family = sceneFamily(scene);
   if (family == "maze2d") return std::make_unique<Maze2dEnv>(scene);
   return std::make_unique<LocomotionEnv>(scene);
+}
+
+std::shared_ptr<const SceneAdapter> makeSceneAdapter(const std::string& scene) {
+  const std::string family = sceneFamily(scene);
+  if (family == "maze2d") return std::make_shared<Maze2dAdapter>(loadSceneSpec(scene));
+  return std::make_shared<LocomotionAdapter>(loadLocomotionSpec(scene));
 }
 
 }  // namespace hmd_sim

@@ -1,7 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <atomic>
+
 #include "hmd_sim/collector.h"
 #include "hmd_sim/maze2d_env.h"
+#include "hmd_sim/reference_scores.h"
+#include "hmd_sim/worker_pool.h"
 
 using hmd_sim::CollectConfig;
 using hmd_sim::CollectKind;
@@ -116,4 +120,33 @@ TEST(Collector, RejectsBadConfigs) {
   config.scene = "maze2d-nowhere";
   EXPECT_THROW(hmd_sim::collect(config), std::invalid_argument);
   EXPECT_THROW(hmd_sim::parseCollectKind("long"), std::invalid_argument);
+}
+
+TEST(ReferenceScores, ExpertBeatsRandomTheSameWhateverTheThreadCount) {
+  const hmd_sim::SceneSpec spec = hmd_sim::loadSceneSpec("maze2d-umaze");
+  int reported = 0;
+  const auto one = hmd_sim::estimateReferenceScores(spec, 6, 3, 1, [&](int done) {
+    EXPECT_EQ(done, reported + 1);
+    reported = done;
+  });
+  const auto two = hmd_sim::estimateReferenceScores(spec, 6, 3, 2);
+  EXPECT_EQ(reported, 6);
+  EXPECT_EQ(one.expert.mean, two.expert.mean);
+  EXPECT_EQ(one.random.mean, two.random.mean);
+  EXPECT_EQ(one.expert.episodes, 6);
+  // The expert reaches the goal and stays; a random walk rarely gets there.
+  EXPECT_GT(one.expert.mean, 100.0);
+  EXPECT_LT(one.random.mean, one.expert.mean);
+  EXPECT_GE(one.expert.stderr_, 0.0);
+}
+
+TEST(WorkerPool, AWorkersExceptionReachesTheCallerAfterEveryWorkerStopped) {
+  std::atomic<int> finished{0};
+  EXPECT_THROW(hmd_sim::runWorkers(2,
+                                   [&](int w) {
+                                     if (w == 1) throw hmd_sim::MujocoError("diverged");
+                                     ++finished;
+                                   }),
+               hmd_sim::MujocoError);
+  EXPECT_EQ(finished.load(), 1);
 }

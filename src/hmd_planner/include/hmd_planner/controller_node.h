@@ -12,7 +12,7 @@
 #include <mutex>
 #include <optional>
 
-#include "hmd_planner/plan_follower.h"
+#include "hmd_planner/planner.h"
 
 namespace hmd_planner {
 
@@ -38,9 +38,9 @@ class ControllerNode {
   //! Waits (wall time) until the latest observation is `usable`; empty on timeout.
   std::optional<hmd_msgs::Observation> waitForObservation(
       const std::function<bool(const hmd_msgs::Observation&)>& usable);
-  //! Calls get_plan; on success `out` follows the plan towards `episode_goal`.
-  bool plan(hmd_msgs::GetPlan::Request request, const Eigen::Vector2d& episode_goal,
-            PlanFollower* out, hmd_msgs::Plan* plan, std::string* error);
+  //! Plans through the get_plan service (the closed loop's PlanFunction); throws
+  //! std::runtime_error saying why when the service is missing or refuses.
+  PlanResult planOverRos(const PlanRequest& request);
 
   ros::NodeHandle nh_;
   ros::NodeHandle pnh_;
@@ -50,7 +50,6 @@ class ControllerNode {
   int replan_steps_ = 0;
   bool use_plan_actions_ = false;
   double observation_timeout_ = 2.0;
-  Eigen::MatrixXd plan_actions_;
 
   ros::Subscriber observation_sub_;
   ros::Publisher action_pub_;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "hmd_planner/planner.h"
+#include "hmd_sim/scene_spec.h"
 
 namespace hmd_planner {
 
@@ -65,12 +66,9 @@ struct EvalSummary {
   std::vector<EpisodeResult> episodes;
 };
 
-//! The start and goal of one episode (seeded); exposed for tests and for the ROS demo.
-struct EpisodeSetup {
-  Eigen::VectorXd start;
-  Eigen::Vector2d goal;
-};
-EpisodeSetup episodeSetup(const hmd_sim::SceneSpec& scene, const std::string& task, uint64_t seed);
+//! The start and goal of one evaluation episode come from the scene's adapter
+//! (SceneAdapter::evaluationEpisode).
+using hmd_sim::EpisodeSetup;
 
 //! Runs every seed across `threads` worker threads in this process (no ROS).
 EvalSummary evaluate(Planner& planner, const EvalConfig& config,

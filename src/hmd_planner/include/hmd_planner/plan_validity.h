@@ -7,7 +7,7 @@
 
 #include "hmd_planner/evaluation.h"
 #include "hmd_planner/recursive_planner.h"
-#include "hmd_sim/scene_spec.h"
+#include "hmd_sim/scene_adapter.h"
 
 namespace hmd_planner {
 
@@ -28,15 +28,15 @@ struct PlanValidityConfig {
 //! U-Net while it trains (the trainer's EMA network, sampled in place without copying it).
 class PlanValidityProbe {
  public:
-  PlanValidityProbe(hmd_sim::SceneSpec scene, PlanValidityConfig config, ModelHeader header,
-                    DiffusionConfig diffusion);
+  PlanValidityProbe(std::shared_ptr<const hmd_sim::SceneAdapter> scene, PlanValidityConfig config,
+                    ModelHeader header, DiffusionConfig diffusion);
 
   //! `network` must be a TemporalUNet conditioned on as many levels as the layout has.
   double measure(const std::shared_ptr<torch::nn::Module>& network) const;
   const PlanValidityConfig& config() const { return config_; }
 
  private:
-  hmd_sim::SceneSpec scene_;
+  std::shared_ptr<const hmd_sim::SceneAdapter> scene_;
   PlanValidityConfig config_;
   ModelHeader header_;
   DiffusionConfig diffusion_;

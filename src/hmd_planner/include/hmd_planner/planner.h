@@ -8,7 +8,7 @@
 
 #include "hmd_planner/gaussian_diffusion.h"
 #include "hmd_planner/trained_models.h"
-#include "hmd_sim/scene_spec.h"
+#include "hmd_sim/scene_adapter.h"
 
 namespace hmd_planner {
 
@@ -53,6 +53,7 @@ struct PlanResult {
   Eigen::MatrixXd actions;              //!< (rows - 1) x action_dim, or empty without a head
   int start_level = 1;
   double feasibility = 1.0;  //!< share of dense steps that stay in free space
+  bool sized = false;        //!< from a planner that sizes its plans (route keeping applies)
   double seconds = 0.0;
 };
 
@@ -74,10 +75,13 @@ class Planner {
   virtual bool sizesPlan() const { return false; }
   //! Validates, then samples without gradients from a generator seeded by the request, and
   //! fills feasibility and timing. Throws std::invalid_argument naming the field for a bad
-  //! request (wrong dims, NaN, start or goal in a wall or off the map, level out of range,
-  //! unknown sampler, a budget for a planner that cannot size its plan).
+  //! request (wrong dims, NaN, start or goal the scene refuses (Maze2D: in a wall or off the map; a
+  //! goal where the scene has none), level out of range, unknown sampler, a budget for a planner
+  //! that cannot size its plan).
   PlanResult plan(const PlanRequest& request);
-  const hmd_sim::SceneSpec& scene() const { return scene_; }
+  //! The scene family's adapter (validation, feasibility, evaluation episodes).
+  const hmd_sim::SceneAdapter& scene() const { return *scene_; }
+  const std::shared_ptr<const hmd_sim::SceneAdapter>& sceneAdapter() const { return scene_; }
   //! What a request's empty sampler, steps 0, eta < 0 and candidates 0 resolve to.
   const SamplerSettings& defaultSettings() const { return defaults_; }
   int defaultCandidates() const { return candidates_; }
@@ -89,18 +93,19 @@ class Planner {
   int actionDim() const { return action_dim_; }
 
  protected:
-  Planner(hmd_sim::SceneSpec scene, int obs_dim, int action_dim, SamplerSettings defaults,
-          int candidates);
+  Planner(std::shared_ptr<const hmd_sim::SceneAdapter> scene, int obs_dim, int action_dim,
+          SamplerSettings defaults, int candidates);
 
   //! Levels, dense states, actions and start level of the best of `candidates` samples.
   virtual PlanResult sample(const ValidatedRequest& request, at::Generator& generator) = 0;
   ValidatedRequest validate(const PlanRequest& request) const;
-  //! Share of consecutive dense states whose segment stays clear of walls.
-  double feasibility(const Eigen::MatrixXd& dense) const;
-  //! Index of the best candidate: most feasible, then shortest.
+  //! The scene's plan feasibility (Maze2D: share of segments clear of walls).
+  double feasibility(const Eigen::MatrixXd& dense) const { return scene_->planFeasibility(dense); }
+  //! Index of the best candidate: most feasible, then the scene's lowest plan cost (Maze2D: the
+  //! shortest).
   int pickCandidate(const std::vector<Eigen::MatrixXd>& dense) const;
 
-  hmd_sim::SceneSpec scene_;
+  std::shared_ptr<const hmd_sim::SceneAdapter> scene_;
   int obs_dim_;
   int action_dim_;
   SamplerSettings defaults_;

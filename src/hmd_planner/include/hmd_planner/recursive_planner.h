@@ -35,7 +35,7 @@ struct LevelLayout {
 //! depth predictor choosing the start level, and an optional inverse-dynamics head for actions.
 class RecursivePlanner : public Planner {
  public:
-  RecursivePlanner(hmd_sim::SceneSpec scene, DiffusionModel diffusion,
+  RecursivePlanner(std::shared_ptr<const hmd_sim::SceneAdapter> scene, DiffusionModel diffusion,
                    std::optional<HeadModel> depth, std::optional<HeadModel> inverse_dynamics,
                    LevelLayout layout, SamplerSettings defaults, int candidates);
 
@@ -65,9 +65,9 @@ class RecursivePlanner : public Planner {
 //! a dense low-level model of jump + 1 states per subgoal pair, all segments in one call.
 class HierarchicalPlanner : public Planner {
  public:
-  HierarchicalPlanner(hmd_sim::SceneSpec scene, DiffusionModel high, DiffusionModel low,
-                      std::optional<HeadModel> inverse_dynamics, int jump, int top_intervals,
-                      SamplerSettings defaults, int candidates);
+  HierarchicalPlanner(std::shared_ptr<const hmd_sim::SceneAdapter> scene, DiffusionModel high,
+                      DiffusionModel low, std::optional<HeadModel> inverse_dynamics, int jump,
+                      int top_intervals, SamplerSettings defaults, int candidates);
 
   std::string kind() const override { return "hd"; }
   int levels() const override { return 2; }
@@ -85,8 +85,8 @@ class HierarchicalPlanner : public Planner {
 //! inpainted; the plan's own action channels are returned as its actions.
 class FlatPlanner : public Planner {
  public:
-  FlatPlanner(hmd_sim::SceneSpec scene, DiffusionModel model, SamplerSettings defaults,
-              int candidates);
+  FlatPlanner(std::shared_ptr<const hmd_sim::SceneAdapter> scene, DiffusionModel model,
+              SamplerSettings defaults, int candidates);
 
   std::string kind() const override { return "diffuser"; }
   int levels() const override { return 1; }

@@ -3,7 +3,7 @@
 #include <Eigen/Core>
 
 #include "hmd_planner/planner.h"
-#include "hmd_sim/maze_layout.h"
+#include "hmd_sim/scene_adapter.h"
 
 namespace hmd_planner {
 
@@ -24,7 +24,8 @@ class RouteKeeper {
   //! `first_plan` must hold a dense plan of at least two states; `goal` is the episode's (x, y).
   RouteKeeper(const PlanResult& first_plan, Eigen::Vector2d goal, int lookahead);
 
-  Target targetAt(int t, const hmd_sim::MazeLayout& layout) const;
+  //! Route states the scene says the agent does not fit at (SceneAdapter::stateFits) are skipped.
+  Target targetAt(int t, const hmd_sim::SceneAdapter& scene) const;
 
  private:
   Eigen::MatrixXd route_;  //!< the first plan's dense states, one per step

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "hmd_sim/mujoco_env.h"
+#include "hmd_sim/scene_adapter.h"
 
 namespace hmd_sim {
 
@@ -19,5 +20,9 @@ std::string sceneFamily(const std::string& scene);
 //! (the sim node, the episode runner) goes through it and never includes a family's headers.
 //! Throws std::invalid_argument listing knownSceneNames() for an unknown scene.
 std::unique_ptr<MujocoEnv> makeEnv(const std::string& scene);
+
+//! The family adapter of a scene (what planners and evaluation ask of it). Throws
+//! std::invalid_argument listing knownSceneNames() for an unknown scene.
+std::shared_ptr<const SceneAdapter> makeSceneAdapter(const std::string& scene);
 
 }  // namespace hmd_sim

@@ -1,0 +1,53 @@
+#pragma once
+
+#include <utility>
+#include <vector>
+
+#include "hmd_sim/scene_adapter.h"
+#include "hmd_sim/scenes/locomotion/locomotion_env.h"
+
+namespace hmd_sim {
+
+//! Hopper and Walker2d behind the scene adapter: no goal (plans maximise return), evaluation
+//! episodes from the seeded noisy initial pose, plan feasibility from joint limits and the
+//! observation's velocity clip.
+class LocomotionAdapter : public SceneAdapter {
+ public:
+  explicit LocomotionAdapter(LocomotionSpec spec);
+
+  const std::string& scene() const override { return spec_.name; }
+  std::string family() const override { return "locomotion"; }
+  std::unique_ptr<MujocoEnv> makeEnv() const override;
+  ReferenceScores referenceScores() const override { return spec_.reference; }
+  int episodeSteps() const override { return spec_.episode_steps; }
+  bool hasGoal() const override { return false; }
+
+  std::vector<std::string> evaluationTasks() const override { return {"return"}; }
+  EpisodeSetup evaluationEpisode(const std::string& task, uint64_t seed) const override;
+
+  //! Every finite observation is a valid start.
+  void requireValidStart(const Eigen::VectorXd& observation,
+                         const std::string& field) const override;
+  //! Always throws: these scenes have no goal.
+  void requireValidGoal(const Eigen::VectorXd& goal, const std::string& field) const override;
+  //! Share of dense states whose joint angles lie within their ranges (plus the soft limits'
+  //! kJointTolerance) and whose velocities lie within the clip.
+  double planFeasibility(const Eigen::MatrixXd& dense) const override;
+  double planCost(const Eigen::MatrixXd& /*dense*/) const override { return 0.0; }
+  bool stateFits(const Eigen::VectorXd& observation) const override;
+  bool goalReached(const Eigen::VectorXd& /*observation*/,
+                   const Eigen::VectorXd& /*goal*/) const override {
+    return false;
+  }
+
+  //! MuJoCo's joint limits are soft: recorded states pass them by a few hundredths of a radian.
+  static constexpr double kJointTolerance = 0.05;
+
+ private:
+  LocomotionSpec spec_;
+  //! (observation index, low, high) of every limited joint angle.
+  std::vector<std::pair<int, std::pair<double, double>>> limits_;
+  int velocity_begin_ = 0;
+};
+
+}  // namespace hmd_sim
