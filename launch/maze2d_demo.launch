@@ -3,9 +3,10 @@
        [rviz:=true] [record:=true] [bag:=episode.bag] [png:=plan.png] [hold:=seconds]
        [replan_every:=steps] [replan_lookahead:=steps] [candidates:=n]
      hold: keep everything up that long after the episode (rviz screenshots).
-     candidates: plans sampled per request, the most wall-free kept (0: the model's planner.yaml;
-       off in the paper protocol); replan_every:=26 candidates:=8 is the closed loop that matches
-       the open-loop plan on Large (README, Measurements). -->
+     candidates: plans sampled per request, the most wall-free kept: 8 by default, as `make demo`
+       (1: the paper protocol, which misses the goal at seed 0; 0: the model's planner.yaml);
+       replan_every:=26 candidates:=8 is the closed loop that matches
+       the open-loop plan on Large (docs/results-maze2d-large.md, Measurements). -->
 <launch>
   <arg name="model" default="$(dirname)/../src/hmd_planner/models/maze2d-large-hmd"/>
   <arg name="scene" default="maze2d-large"/>
@@ -18,7 +19,7 @@
   <arg name="replan_every" default="0"/>
   <arg name="replan_lookahead" default="26"/>
   <arg name="hold" default="0"/>
-  <arg name="candidates" default="0"/>
+  <arg name="candidates" default="8"/>
   <param name="/use_sim_time" value="true"/>
   <node pkg="hmd_sim" type="sim_node" name="sim_node" output="log">
     <param name="scene" value="$(arg scene)"/>

@@ -71,12 +71,12 @@ RoundStats loadRoundStats(const std::string& path) {
     stats.union_coverage = requireField<double>(node, "union_coverage", path);
   }
   const YAML::Node hist = node["histogram"];
-  if (!hist) throw std::runtime_error(path + ": missing field 'histogram'");
+  if (!hist) throw hmd_planner::ModelError(path + ": missing field 'histogram'");
   d.histogram.bin_width = requireField<int>(hist, "bin_width", path);
   d.histogram.first_bin = requireField<int>(hist, "first_bin", path);
   d.histogram.counts = requireField<std::vector<int64_t>>(hist, "counts", path);
   const YAML::Node s = node["stitches"];
-  if (!s) throw std::runtime_error(path + ": missing field 'stitches'");
+  if (!s) throw hmd_planner::ModelError(path + ": missing field 'stitches'");
   auto& c = stats.counts;
   c.attempted = requireField<int64_t>(s, "attempted", path);
   c.accepted = requireField<int64_t>(s, "accepted", path);

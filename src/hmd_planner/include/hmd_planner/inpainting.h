@@ -22,7 +22,6 @@ class Inpainting {
 
   //! Overwrites the fixed entries of x (same shape as the mask) and returns it.
   torch::Tensor apply(const torch::Tensor& x) const;
-  bool empty() const { return !mask_.defined() || !mask_.any().item<bool>(); }
   const torch::Tensor& mask() const { return mask_; }
   const torch::Tensor& values() const { return values_; }
 

@@ -15,7 +15,6 @@ class PlanFollower {
 
   //! Action for the observation at `step` steps after the plan started.
   Eigen::Vector2d action(const Eigen::Vector4d& observation, int step) const;
-  bool empty() const { return dense_.rows() == 0; }
   const Eigen::MatrixXd& dense() const { return dense_; }
 
  private:

@@ -7,7 +7,7 @@
 
 namespace hmd_planner {
 
-//! Shape of Diffuser's temporal U-Net (reference/diffusion-planners.md section 1).
+//! Shape of Diffuser's temporal U-Net (docs/diffusion-core.md).
 struct UNetConfig {
   int transition_dim = 6;               //!< channels of one time step (actions first, then obs)
   int base_dim = 32;                    //!< channels of the first level; also the time embedding
