@@ -109,7 +109,7 @@ write_planner_recipes() {
 
 # write_planner_yaml PLANNER OUT: the planner.yaml that loads what write_planner_recipes trained.
 # eta 1.0: every DDIM step draws DDPM's posterior noise, as the ancestral sampling of Diffuser and
-# HD does; deterministic DDIM (eta 0) scored 20 points lower single-task on Large (README).
+# HD does; deterministic DDIM (eta 0) scored 20 points lower single-task on Large (docs/results-maze2d-large.md).
 write_planner_yaml() {
   case "$1" in
     diffuser) planner_yaml "$2" diffuser "diffusion: diffusion

@@ -1,7 +1,7 @@
 # Experiment: the shipped HM-Diffuser recipe (maze2d-large-hmd.yaml) fine-tuned at a fifth of its
 # learning rate (1e-4 instead of 5e-4), to see whether the noise in the sampled subgoals is the
 # optimiser's step size rather than the model. Continued for 18,000 steps from the 98,000-step
-# model trained at 5e-4 (results: README "Measurements"):
+# model trained at 5e-4 (results: docs/results-maze2d-large.md, "Measurements"):
 #   cp -r models/maze2d-large-hmd models/maze2d-large-hmd-finetune  (the 98k run, with checkpoint/)
 #   make train CONFIG=src/hmd_planner/config/maze2d-large-hmd-finetune.yaml RESUME=1
 kind: diffusion

@@ -2,7 +2,7 @@
 # joined back into the collector's 8 continuous streams (`trajectories: joined`), so the top
 # level's 406-step windows come from the whole stream instead of the 7% of legs that long.
 # Continued for 30,000 steps from the 98,000-step model trained on the legs as recorded
-# (results: README "Measurements"):
+# (results: docs/results-maze2d-large.md, "Measurements"):
 #   cp -r models/maze2d-large-hmd models/maze2d-large-hmd-joined  (the 98k run, with checkpoint/)
 #   make train CONFIG=src/hmd_planner/config/maze2d-large-hmd-joined.yaml RESUME=1
 kind: diffusion

@@ -2,7 +2,7 @@
 # every batch of 64 holds all three levels (22/21/21 windows, each share with its own
 # conditioning pattern) instead of one level drawn per batch, so no Adam step sees only one
 # level. Continued for 20,000 steps from the 98,000-step model trained with single-level
-# batches (results: README "Measurements"):
+# batches (results: docs/results-maze2d-large.md, "Measurements"):
 #   cp -r models/maze2d-large-hmd models/maze2d-large-hmd-mixed  (the 98k run, with checkpoint/)
 #   make train CONFIG=src/hmd_planner/config/maze2d-large-hmd-mixed.yaml RESUME=1
 kind: diffusion

@@ -3,7 +3,7 @@
 # budget_steps). A top-level plan puts the goal at index k <= 26; a refinement window pins c
 # parent subgoals at every m-th index (m = 5 at level 1, 3 at level 2), c = 1 .. 27 / m, as the
 # last, shorter window of a level does. Each batch trains one level with one pattern drawn
-# uniformly. Continued from the shipped 54k-step model (results: README "Measurements"):
+# uniformly. Continued from the shipped 54k-step model (results: docs/results-maze2d-large.md, "Measurements"):
 #   cp -r src/hmd_planner/models/maze2d-large-hmd models/maze2d-large-hmd-sized  (with checkpoint/)
 #   make train CONFIG=src/hmd_planner/config/maze2d-large-hmd-sized.yaml RESUME=1
 kind: diffusion

@@ -1,7 +1,7 @@
 # HM-Diffuser for maze2d-large: ONE level-conditioned U-Net for three levels with strides
 # (1, 5, 15). Every plan window holds 28 states; a top-level plan uses indices 0..26 (26 x 15 = 390
 # steps) with the goal at 26, and a refinement window pins the parent subgoals at every m-th index
-# (m = 5 at level 1, 3 at level 2). See README "HM-Diffuser refinement".
+# (m = 5 at level 1, 3 at level 2). See docs/planners.md, "HM-Diffuser refinement".
 kind: diffusion
 out: models/maze2d-large-hmd/diffusion
 datasets: [data/maze2d-large-standard.bag]

@@ -44,7 +44,7 @@ struct StitchConfig {
   //! share of bridges within the step limit from 16% (10 passes) to 63% (hmd_pte_bench). With the
   //! 60k-step XXLarge stitcher 100 passes keep 16% of the stitches tried, 300 keep 34%, 1000 keep
   //! 60% but pull bridges toward the straight chord between their pinned ends (the passes' fixed
-  //! point), and the round covers fewer start-goal pairs (README, PTE).
+  //! point), and the round covers fewer start-goal pairs (docs/pte.md).
   int smooth_iterations = 300;
   std::string sampler = "ddim";  //!< ddim or ddpm
   int steps = 10;                //!< DDIM steps
