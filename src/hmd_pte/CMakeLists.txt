@@ -26,7 +26,6 @@ add_library(hmd_pte
   src/stitch_round.cpp
   src/round_stats.cpp
   src/pte_run.cpp
-  src/line_chart.cpp
   src/pte_plots.cpp)
 target_include_directories(hmd_pte PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(hmd_pte PUBLIC ${catkin_LIBRARIES} ${TORCH_LIBRARIES} ${OpenCV_LIBS})

@@ -44,6 +44,7 @@ add_library(hmd_sim
   src/dataset_stats.cpp
   src/episode_segments.cpp
   src/return_stats.cpp
+  src/line_chart.cpp
   src/maze_plot.cpp
   src/reference_scores.cpp
   src/progress.cpp

@@ -4,10 +4,10 @@
 #include <cstdio>
 #include <opencv2/imgproc.hpp>
 
-#include "hmd_pte/line_chart.h"
 #include "hmd_pte/pte_run.h"
 #include "hmd_sim/dataset_bag.h"
 #include "hmd_sim/dataset_stats.h"
+#include "hmd_sim/line_chart.h"
 #include "hmd_sim/maze_plot.h"
 
 namespace hmd_pte {
@@ -48,11 +48,11 @@ void plotCoverageMap(const hmd_sim::MazeLayout& layout,
 
 void plotLengthHistograms(const std::vector<RoundStats>& rounds, const std::string& title,
                           const std::string& path) {
-  LineChart chart(title, "trajectory length (steps)", "share of trajectories (%)");
+  hmd_sim::LineChart chart(title, "trajectory length (steps)", "share of trajectories (%)");
   for (const auto& r : rounds) {
     const auto& h = r.dataset.histogram;
     if (r.dataset.trajectories == 0) continue;
-    LineChart::Series s;
+    hmd_sim::LineChart::Series s;
     s.label = r.round == 0 ? "base D0" : "round " + std::to_string(r.round);
     s.colour = hmd_sim::MazePlot::palette(r.round);
     for (size_t i = 0; i < h.counts.size(); ++i) {
@@ -64,20 +64,20 @@ void plotLengthHistograms(const std::vector<RoundStats>& rounds, const std::stri
   }
   cv::Mat image(480, 800, CV_8UC3, cv::Scalar(255, 255, 255));
   chart.draw(image, {0, 0, image.cols, image.rows});
-  savePng(image, path);
+  hmd_sim::savePng(image, path);
 }
 
 void plotPteCurves(const std::vector<std::pair<std::string, std::vector<RoundStats>>>& runs,
                    const std::vector<PaperPoint>& paper, const std::string& title,
                    const std::string& path) {
-  LineChart lengths(title + ": mean length", "round", "mean length (steps)");
-  LineChart coverage(title + ": start-goal coverage", "round", "coverage (%)");
+  hmd_sim::LineChart lengths(title + ": mean length", "round", "mean length (steps)");
+  hmd_sim::LineChart coverage(title + ": start-goal coverage", "round", "coverage (%)");
   int colour = 0;
-  std::vector<LineChart::Series> unions;
+  std::vector<hmd_sim::LineChart::Series> unions;
   for (const auto& [label, rounds] : runs) {
-    LineChart::Series l{label, {}, hmd_sim::MazePlot::palette(colour), false};
-    LineChart::Series c{label, {}, hmd_sim::MazePlot::palette(colour), false};
-    LineChart::Series u{label + ", rounds 1..r", {}, {}, false};
+    hmd_sim::LineChart::Series l{label, {}, hmd_sim::MazePlot::palette(colour), false};
+    hmd_sim::LineChart::Series c{label, {}, hmd_sim::MazePlot::palette(colour), false};
+    hmd_sim::LineChart::Series u{label + ", rounds 1..r", {}, {}, false};
     ++colour;
     for (const auto& r : rounds) {
       l.points.emplace_back(r.round, r.dataset.mean_length);
@@ -101,7 +101,7 @@ void plotPteCurves(const std::vector<std::pair<std::string, std::vector<RoundSta
   cv::Mat image(480, 1400, CV_8UC3, cv::Scalar(255, 255, 255));
   lengths.draw(image, {0, 0, 700, 480});
   coverage.draw(image, {700, 0, 700, 480});
-  savePng(image, path);
+  hmd_sim::savePng(image, path);
 }
 
 std::vector<std::string> plotRun(const std::string& out_dir, const std::string& base_bag,

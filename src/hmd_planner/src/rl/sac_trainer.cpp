@@ -8,8 +8,11 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <opencv2/core.hpp>
 #include <sstream>
 #include <stdexcept>
+
+#include "hmd_sim/line_chart.h"
 
 namespace hmd_planner {
 namespace fs = std::filesystem;
@@ -57,6 +60,32 @@ std::string recipeText(const SacTrainerConfig& c, const std::string& scene) {
 torch::Tensor rows(const std::vector<float>& values, int count, int width) {
   return torch::from_blob(const_cast<float*>(values.data()), {count, width}, torch::kFloat32)
       .clone();
+}
+
+// Redraws DIR/learning-curve.png from every row of DIR/eval.csv (so a resumed run's curve starts
+// at step 0).
+void plotLearningCurve(const fs::path& dir, const std::string& scene, int episodes) {
+  std::ifstream in(dir / "eval.csv");
+  std::string line;
+  std::getline(in, line);  // header
+  hmd_sim::LineChart::Series score{
+      "deterministic policy, mean of " + std::to_string(episodes) + " episodes",
+      {},
+      cv::Scalar(200, 120, 40),
+      false};
+  while (std::getline(in, line)) {
+    std::vector<double> fields;
+    std::stringstream row(line);
+    for (std::string field; std::getline(row, field, ',');) fields.push_back(std::stod(field));
+    if (fields.size() >= 5) score.points.emplace_back(fields[0] / 1000.0, fields[4]);
+  }
+  if (score.points.empty()) return;
+  hmd_sim::LineChart chart("SAC on " + scene + ": evaluation return", "environment steps (x1000)",
+                           "normalized return");
+  chart.add(score);
+  cv::Mat image(480, 720, CV_8UC3, cv::Scalar(255, 255, 255));
+  chart.draw(image, cv::Rect(0, 0, image.cols, image.rows));
+  hmd_sim::savePng(image, (dir / "learning-curve.png").string());
 }
 
 }  // namespace
@@ -223,6 +252,7 @@ int64_t SacTrainer::run(int64_t stop_at, const std::function<void(const SacProgr
       const std::string actor =
           (fs::path(out_dir_) / "actors" / ("actor-" + std::to_string(step_) + ".pt")).string();
       agent_->saveActor(actor);
+      plotLearningCurve(out_dir_, env_->name(), config_.eval_episodes);
       fs::copy_file(actor, fs::path(out_dir_) / "actor.pt", fs::copy_options::overwrite_existing);
     }
     if (result.done()) {

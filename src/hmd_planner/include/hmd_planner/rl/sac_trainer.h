@@ -43,8 +43,9 @@ using EnvFactory = std::function<std::unique_ptr<hmd_sim::Env>()>;
 //! again on the same directory continues from it as if it had never stopped.
 //!
 //! Output directory: run.yaml (the recipe; a resume must match it), eval.csv (step, returns,
-//! normalised score, rates), train.csv (losses every 1000 steps), actors/actor-<step>.pt (the
-//! actor at each evaluation), actor.pt (the latest), checkpoint/ (what a resume reads).
+//! normalised score, rates) and its plot learning-curve.png, train.csv (losses every 1000 steps),
+//! actors/actor-<step>.pt (the actor at each evaluation), actor.pt (the latest), checkpoint/ (what
+//! a resume reads).
 class SacTrainer {
  public:
   SacTrainer(EnvFactory make_env, const SacTrainerConfig& config, std::string out_dir);

@@ -1,4 +1,4 @@
-#include "hmd_pte/line_chart.h"
+#include "hmd_sim/line_chart.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
-namespace hmd_pte {
+namespace hmd_sim {
 namespace {
 
 const cv::Scalar kInk(40, 40, 40);
@@ -105,4 +105,4 @@ void savePng(const cv::Mat& image, const std::string& path) {
   if (!cv::imwrite(path, image)) throw std::runtime_error(path + ": cannot write the PNG");
 }
 
-}  // namespace hmd_pte
+}  // namespace hmd_sim

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-namespace hmd_pte {
+namespace hmd_sim {
 
 //! One panel of lines and markers with axes, ticks, a title and a legend, drawn with OpenCV
 //! into a region of an image (several charts can share one PNG).
@@ -32,4 +32,4 @@ class LineChart {
 //! Writes a PNG; throws std::runtime_error naming the path on failure.
 void savePng(const cv::Mat& image, const std::string& path);
 
-}  // namespace hmd_pte
+}  // namespace hmd_sim
