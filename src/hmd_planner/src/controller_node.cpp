@@ -65,6 +65,7 @@ PlanResult ControllerNode::planOverRos(const PlanRequest& request) {
   srv.request.steps = static_cast<uint32_t>(request.steps);
   srv.request.budget_steps = static_cast<uint32_t>(request.budget_steps);
   srv.request.first_segment_only = request.first_segment_only;
+  srv.request.objective = request.objective;
   if (!plan_client_.call(srv)) throw std::runtime_error("get_plan is not available");
   if (!srv.response.success) throw std::runtime_error("planner refused: " + srv.response.message);
   const auto& p = srv.response.plan;

@@ -54,6 +54,15 @@ PlanResult Planner::plan(const PlanRequest& request) {
 }
 
 ValidatedRequest Planner::validate(const PlanRequest& request) const {
+  if (request.objective == "return") {
+    throw std::invalid_argument(
+        "objective: 'return' (maximise return) needs a value head and guided sampling, which "
+        "this planner does not have; only 'goal' is served");
+  }
+  if (!request.objective.empty() && request.objective != "goal") {
+    throw std::invalid_argument("objective: expected 'goal' or 'return', got '" +
+                                request.objective + "'");
+  }
   hmd_sim::requireFiniteVector(request.start, obs_dim_, "start");
   if (!scene_->hasGoal()) scene_->requireValidGoal(request.goal, "goal");
   if (request.goal.size() != 2 && request.goal.size() != obs_dim_) {

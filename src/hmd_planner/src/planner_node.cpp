@@ -64,6 +64,7 @@ bool PlannerNode::onGetPlan(hmd_msgs::GetPlan::Request& req, hmd_msgs::GetPlan::
           .cast<double>();
   request.level = req.level == 0 ? -1 : req.level;
   request.seed = req.seed;
+  request.objective = req.objective;
   request.sampler = req.sampler.empty() ? sampler_ : req.sampler;
   request.steps = req.steps > 0 ? static_cast<int>(req.steps) : steps_;
   request.eta = eta_;

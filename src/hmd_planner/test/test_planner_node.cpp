@@ -118,6 +118,9 @@ TEST_F(PlannerNodeTest, EveryBadRequestIsRefusedWithItsReason) {
   auto bad_sampler = request({3.0F, 1.0F, 0.0F, 0.0F}, {1.0F, 1.0F});
   bad_sampler.request.sampler = "euler";
   EXPECT_NE(refusal(bad_sampler).find("sampler"), std::string::npos);
+  auto maximise = request({3.0F, 1.0F, 0.0F, 0.0F}, {1.0F, 1.0F});
+  maximise.request.objective = "return";
+  EXPECT_NE(refusal(maximise).find("objective: 'return'"), std::string::npos);
   auto alive = request({3.0F, 1.0F, 0.0F, 0.0F}, {1.0F, 1.0F});
   ASSERT_TRUE(client_.call(alive));
   EXPECT_TRUE(alive.response.success) << alive.response.message;

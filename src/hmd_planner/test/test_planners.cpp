@@ -267,6 +267,12 @@ TEST_F(PlannerTest, BadRequestsNameTheProblem) {
   };
   const Eigen::Vector4d start(3.0, 1.0, 0.0, 0.0);
   PlanRequest r = request(start, {1.0, 1.0});
+  r.objective = "return";
+  expectError(r, "objective: 'return'");
+  r.objective = "reward";
+  expectError(r, "objective: expected 'goal' or 'return', got 'reward'");
+  r.objective = "goal";
+  EXPECT_NO_THROW(planner->plan(r));
   r.start = Eigen::Vector2d(3.0, 1.0);
   expectError(r, "start: expected 4 values");
   r = request(start, {1.0, 1.0});

@@ -27,7 +27,10 @@ torch::Tensor sampleWith(GaussianDiffusion& diffusion, const Inpainting& conditi
 struct PlanRequest {
   Eigen::VectorXd start;  //!< full observation (Maze2D: x, y, vx, vy)
   Eigen::VectorXd goal;   //!< goal position (x, y) or a full observation
-  int level = -1;         //!< start level; -1: Adaptive Plan Pondering (or the top level)
+  //! "goal" (or empty): reach `goal`, inpainted; "return": maximise return with a value head
+  //! (refused until guided sampling exists).
+  std::string objective;
+  int level = -1;  //!< start level; -1: Adaptive Plan Pondering (or the top level)
   uint64_t seed = 0;
   std::string sampler;  //!< empty: the planner's default
   int steps = 0;        //!< 0: the planner's default
