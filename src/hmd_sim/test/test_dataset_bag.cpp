@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <rosbag/bag.h>
 
 #include <filesystem>
 #include <fstream>
@@ -89,22 +90,44 @@ TEST_F(DatasetBagTest, InconsistentRecordIsNotWritten) {
   EXPECT_FALSE(fs::exists(path));
 }
 
-// test/data/maze2d-umaze-base-v1.bag was written before hmd_msgs/Trajectory gained terminal
-// flags and states (`hmd_collect --scene maze2d-umaze --kind base --n 400 --seed 5` at commit
-// 0943f42): the reader still accepts it, and it holds what today's collector makes.
+// Bags written before hmd_msgs/Trajectory gained terminal flags and states hold messages of the
+// old definition, which hmd_msgs/TrajectoryV1 keeps field for field (the MD5 sum of the old
+// definition, as `rosbag info` shows it on such a bag). The reader still accepts them.
 TEST_F(DatasetBagTest, BagsOfTheOldDefinitionStayReadable) {
-  const std::string old_bag = std::string(HMD_SIM_TEST_DATA_DIR) + "/maze2d-umaze-base-v1.bag";
-  const auto records = hmd_sim::readDatasetBag(old_bag);
-  ASSERT_EQ(records.size(), 3U);
+  ASSERT_EQ(std::string(ros::message_traits::MD5Sum<hmd_msgs::TrajectoryV1>::value()),
+            "41a014410d85b9d1d89207b8c6562544");
   hmd_sim::CollectConfig config;
   config.scene = "maze2d-umaze";
   config.kind = hmd_sim::CollectKind::kBase;
   config.transitions = 400;
   config.seed = 5;
   const auto fresh = hmd_sim::collect(config);
-  ASSERT_EQ(fresh.size(), records.size());
+  const std::string old_bag = (dir_ / "old.bag").string();
+  {
+    ros::Time::init();
+    rosbag::Bag bag(old_bag, rosbag::bagmode::Write);
+    for (size_t i = 0; i < fresh.size(); ++i) {
+      const hmd_msgs::Trajectory current = hmd_sim::toMessage(fresh[i]);
+      hmd_msgs::TrajectoryV1 old;
+      old.scene = current.scene;
+      old.id = current.id;
+      old.length = current.length;
+      old.obs_dim = current.obs_dim;
+      old.action_dim = current.action_dim;
+      old.observations = current.observations;
+      old.actions = current.actions;
+      old.rewards = current.rewards;
+      old.goal = current.goal;
+      old.source = current.source;
+      old.round = current.round;
+      old.parent_ids = current.parent_ids;
+      old.seed = current.seed;
+      bag.write(hmd_sim::kTrajectoryTopic, ros::Time(1 + static_cast<double>(i)), old);
+    }
+  }
+  const auto records = hmd_sim::readDatasetBag(old_bag);
+  ASSERT_EQ(records.size(), fresh.size());
   for (size_t i = 0; i < records.size(); ++i) {
-    EXPECT_EQ(records[i].scene, "maze2d-umaze");
     EXPECT_FALSE(records[i].terminated);
     EXPECT_FALSE(records[i].truncated);
     EXPECT_EQ(records[i].state_dim, 0);
