@@ -17,6 +17,7 @@
 #include "hmd_sim/dataset_bag.h"
 #include "hmd_sim/episode_segments.h"
 #include "hmd_sim/progress.h"
+#include "hmd_sim/return_stats.h"
 #include "hmd_sim/scene_registry.h"
 
 namespace {
@@ -110,24 +111,15 @@ int main(int argc, char** argv) {
     }
     if (segment > 0) records = hmd_sim::splitIntoSegments(records, segment);
 
-    const auto reference = hmd_sim::makeEnv(scene)->referenceScores();
-    double total_return = 0.0;
-    int64_t steps = 0;
-    int64_t terminated = 0;
-    for (const auto& r : records) {
-      for (float reward : r.rewards) total_return += reward;
-      steps += r.length();
-      terminated += r.terminated ? 1 : 0;
-    }
-    const double mean_return = total_return / static_cast<double>(records.size());
-    std::printf("%s %s%s: %zu trajectories, %lld steps, mean length %.1f, %lld terminated\n",
-                scene.c_str(), kind.c_str(), segment > 0 ? " segments" : "", records.size(),
-                static_cast<long long>(steps),
-                static_cast<double>(steps) / static_cast<double>(records.size()),
-                static_cast<long long>(terminated));
+    const hmd_sim::ReturnStats stats =
+        hmd_sim::computeReturnStats(records, hmd_sim::makeEnv(scene)->referenceScores());
+    std::printf("%s %s%s: %lld trajectories, %lld steps, mean length %.1f, %lld terminated\n",
+                scene.c_str(), kind.c_str(), segment > 0 ? " segments" : "",
+                static_cast<long long>(stats.trajectories), static_cast<long long>(stats.steps),
+                stats.mean_length, static_cast<long long>(stats.terminated));
     if (segment == 0) {
-      std::printf("mean episode return %.1f, normalized %.1f\n", mean_return,
-                  reference.normalize(mean_return));
+      std::printf("mean episode return %.1f, normalized %.1f\n", stats.mean_return,
+                  stats.mean_normalized);
     }
     const std::string out = args.requiredText("out");
     std::filesystem::create_directories(std::filesystem::path(out).parent_path());

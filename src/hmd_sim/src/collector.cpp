@@ -12,19 +12,12 @@
 #include <thread>
 
 #include "hmd_sim/maze2d_env.h"
+#include "hmd_sim/seeding.h"
 #include "hmd_sim/waypoint_controller.h"
 #include "hmd_sim/worker_pool.h"
 
 namespace hmd_sim {
 namespace {
-
-// SplitMix64: decorrelates the per-trajectory and per-stream seeds derived from one user seed.
-uint64_t mixSeed(uint64_t seed, uint64_t index) {
-  uint64_t z = seed * 0x9E3779B97F4A7C15ULL + index + 0x632BE59BD9B4E019ULL;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
-}
 
 Eigen::Vector2d jitteredCentre(const Cell& cell, std::mt19937_64& rng) {
   std::uniform_real_distribution<double> jitter(-0.1, 0.1);

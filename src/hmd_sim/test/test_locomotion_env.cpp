@@ -49,6 +49,14 @@ Eigen::VectorXd restState(const LocomotionEnv& env) {
   return s;
 }
 
+// Sets the rest state with entry `index` replaced by `value` and says whether it terminates.
+bool terminatesWith(LocomotionEnv& env, int index, double value) {
+  Eigen::VectorXd s = restState(env);
+  s[index] = value;
+  env.setState(s);
+  return env.terminated();
+}
+
 }  // namespace
 
 TEST(LocomotionEnv, HopperModelHasGymsMassesJointsAndActuators) {
@@ -207,12 +215,8 @@ TEST(LocomotionEnv, RewardIsForwardVelocityPlusHealthyBonusMinusControlCost) {
 
 TEST(LocomotionEnv, HopperTerminatesExactlyAtEachHealthyBound) {
   LocomotionEnv env("hopper");
-  const Eigen::VectorXd rest = restState(env);
   const auto terminatedAt = [&](int index, double value) {
-    Eigen::VectorXd s = rest;
-    s[index] = value;
-    env.setState(s);
-    return env.terminated();
+    return terminatesWith(env, index, value);
   };
   EXPECT_FALSE(terminatedAt(1, 0.7 + 1e-9));
   EXPECT_TRUE(terminatedAt(1, 0.7));
@@ -230,12 +234,8 @@ TEST(LocomotionEnv, HopperTerminatesExactlyAtEachHealthyBound) {
 
 TEST(LocomotionEnv, Walker2dTerminatesExactlyAtEachHealthyBound) {
   LocomotionEnv env("walker2d");
-  const Eigen::VectorXd rest = restState(env);
   const auto terminatedAt = [&](int index, double value) {
-    Eigen::VectorXd s = rest;
-    s[index] = value;
-    env.setState(s);
-    return env.terminated();
+    return terminatesWith(env, index, value);
   };
   EXPECT_FALSE(terminatedAt(1, 0.8 + 1e-9));
   EXPECT_TRUE(terminatedAt(1, 0.8));

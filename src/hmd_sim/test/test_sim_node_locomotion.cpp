@@ -141,6 +141,15 @@ class Link {
     std::lock_guard<std::mutex> lock(mutex_);
     return observations_.size();
   }
+  //! Waits until a joint state stamped like `observation` has arrived.
+  bool waitForJointsOf(const hmd_msgs::Observation& observation) {
+    return waitFor([&] {
+      for (const auto& j : joints_) {
+        if (j.header.stamp == observation.header.stamp) return true;
+      }
+      return false;
+    });
+  }
   std::vector<sensor_msgs::JointState> joints() {
     std::lock_guard<std::mutex> lock(mutex_);
     return joints_;
@@ -249,7 +258,7 @@ TEST_F(LocomotionSimNodeTest, ActionsStepAndPublishObservationsJointsTfAndMarker
 
   const hmd_msgs::GetInfo::Response info = link.info();
   EXPECT_EQ(info.step, 5U);
-  ASSERT_TRUE(link.waitFor([&] { return true; }));
+  ASSERT_TRUE(link.waitForJointsOf(last));
   const auto joints = link.joints();
   ASSERT_FALSE(joints.empty());
   EXPECT_EQ(joints.back().name, info.joint_names);
@@ -289,7 +298,6 @@ TEST_F(LocomotionSimNodeTest, FallingTerminatesAndLaterActionsAreRefusedUntilRes
 
   const size_t before = link.observationCount();
   link.act(zeroAction());
-  ASSERT_TRUE(link.waitFor([&] { return true; }));
   const auto deadline = std::chrono::steady_clock::now() + kReplyTimeout;
   while (link.info().rejected_actions == ended.rejected_actions &&
          std::chrono::steady_clock::now() < deadline) {

@@ -3,25 +3,17 @@
 #include <ATen/CPUGeneratorImpl.h>
 
 #include <atomic>
-#include <exception>
 #include <memory>
-#include <mutex>
 #include <random>
 #include <stdexcept>
-#include <thread>
 
 #include "hmd_planner/rl/sac_agent.h"
 #include "hmd_sim/scene_registry.h"
+#include "hmd_sim/seeding.h"
+#include "hmd_sim/worker_pool.h"
 
 namespace hmd_planner {
 namespace {
-
-uint64_t episodeSeed(uint64_t seed, uint64_t episode) {
-  uint64_t z = seed * 0x9E3779B97F4A7C15ULL + episode + 0x632BE59BD9B4E019ULL;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
-}
 
 void appendRow(std::vector<float>& into, const Eigen::VectorXd& values) {
   for (Eigen::Index i = 0; i < values.size(); ++i) into.push_back(static_cast<float>(values[i]));
@@ -39,8 +31,8 @@ class EpisodeRunner {
     }
   }
 
-  hmd_sim::TrajectoryRecord run(uint64_t episode, int64_t max_steps) {
-    const uint64_t seed = episodeSeed(config_.seed, episode);
+  hmd_sim::TrajectoryRecord run(uint64_t episode) {
+    const uint64_t seed = hmd_sim::mixSeed(config_.seed, episode);
     hmd_sim::TrajectoryRecord record;
     record.scene = config_.scene;
     record.id = episode;
@@ -55,7 +47,7 @@ class EpisodeRunner {
     const hmd_sim::Bounds bounds = env_->actionBounds();
     std::uniform_real_distribution<double> uniform(0.0, 1.0);
     Eigen::VectorXd action(env_->actionDim());
-    while (!env_->done() && record.length() < max_steps) {
+    while (!env_->done()) {
       if (policy_) {
         const torch::Tensor input =
             torch::from_blob(obs.data(), {1, obs.size()}, torch::kFloat64).to(torch::kFloat32);
@@ -100,29 +92,16 @@ std::vector<hmd_sim::TrajectoryRecord> collectPolicyEpisodes(
   std::vector<hmd_sim::TrajectoryRecord> out;
   int64_t collected = 0;
   const int batch = 4 * threads;
-  const int episode_steps = hmd_sim::makeEnv(config.scene)->episodeSteps();
   for (uint64_t first = 0; collected < config.transitions; first += static_cast<uint64_t>(batch)) {
     std::vector<hmd_sim::TrajectoryRecord> results(static_cast<size_t>(batch));
     std::atomic<int> next{0};
-    std::exception_ptr failure;
-    std::mutex mutex;
-    std::vector<std::thread> workers;
-    for (int w = 0; w < threads; ++w) {
-      workers.emplace_back([&, w] {
-        torch::NoGradGuard no_grad;
-        try {
-          for (int i = next++; i < batch; i = next++) {
-            results[static_cast<size_t>(i)] = runners[static_cast<size_t>(w)]->run(
-                first + static_cast<uint64_t>(i), episode_steps);
-          }
-        } catch (...) {
-          std::lock_guard<std::mutex> lock(mutex);
-          if (!failure) failure = std::current_exception();
-        }
-      });
-    }
-    for (auto& worker : workers) worker.join();
-    if (failure) std::rethrow_exception(failure);
+    hmd_sim::runWorkers(threads, [&](int w) {
+      torch::NoGradGuard no_grad;
+      for (int i = next++; i < batch; i = next++) {
+        results[static_cast<size_t>(i)] =
+            runners[static_cast<size_t>(w)]->run(first + static_cast<uint64_t>(i));
+      }
+    });
     for (auto& record : results) {
       if (collected >= config.transitions) break;
       const int64_t room = config.transitions - collected;

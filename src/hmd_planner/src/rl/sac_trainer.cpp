@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "hmd_sim/line_chart.h"
+#include "hmd_sim/seeding.h"
 
 namespace hmd_planner {
 namespace fs = std::filesystem;
@@ -23,10 +24,7 @@ constexpr int64_t kLossWindow = 1000;
 constexpr uint64_t kEvalSeedBase = 1000000000ULL;
 
 uint64_t episodeSeed(uint64_t seed, int64_t episode) {
-  uint64_t z = seed + 0x9E3779B97F4A7C15ULL * static_cast<uint64_t>(episode + 1);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
+  return hmd_sim::splitMix64(seed + 0x9E3779B97F4A7C15ULL * static_cast<uint64_t>(episode + 1));
 }
 
 template <typename Rng>

@@ -172,10 +172,10 @@ void LocomotionEnv::resetScene(const ResetRequest& request) {
 double LocomotionEnv::advance(const Eigen::VectorXd& action) {
   const mjModel* m = model();
   mjData* d = mutableData();
-  const Bounds bounds = actionBounds();
   double ctrl_cost = 0.0;
   for (int i = 0; i < m->nu; ++i) {
-    const double a = std::clamp(action[i], bounds.low[i], bounds.high[i]);
+    const double a =
+        std::clamp(action[i], m->actuator_ctrlrange[2 * i], m->actuator_ctrlrange[2 * i + 1]);
     d->ctrl[i] = a;
     ctrl_cost += a * a;
   }
