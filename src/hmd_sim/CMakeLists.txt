@@ -27,29 +27,31 @@ catkin_package(
 
 # ROS-free core: scenes, MuJoCo env, expert, collection, statistics and plots.
 add_library(hmd_sim
-  src/maze_layout.cpp
-  src/scene_spec.cpp
   src/mujoco_model.cpp
   src/yaml_fields.cpp
   src/env.cpp
   src/mujoco_env.cpp
-  src/maze2d_env.cpp
-  src/scenes/locomotion/locomotion_env.cpp
-  src/scenes/maze2d/maze2d_adapter.cpp
-  src/scenes/locomotion/locomotion_adapter.cpp
   src/scene_registry.cpp
-  src/waypoint_controller.cpp
   src/trajectory_record.cpp
-  src/collector.cpp
   src/dataset_stats.cpp
   src/episode_segments.cpp
   src/return_stats.cpp
   src/line_chart.cpp
-  src/maze_plot.cpp
-  src/reference_scores.cpp
   src/progress.cpp
   src/cli_args.cpp
-  src/worker_pool.cpp)
+  src/worker_pool.cpp
+  # Scene families: one folder each, listed only by scene_registry.cpp.
+  src/scenes/maze2d/maze_layout.cpp
+  src/scenes/maze2d/maze2d_spec.cpp
+  src/scenes/maze2d/maze2d_env.cpp
+  src/scenes/maze2d/waypoint_controller.cpp
+  src/scenes/maze2d/collector.cpp
+  src/scenes/maze2d/cell_coverage.cpp
+  src/scenes/maze2d/maze_plot.cpp
+  src/scenes/maze2d/reference_scores.cpp
+  src/scenes/maze2d/maze2d_adapter.cpp
+  src/scenes/locomotion/locomotion_env.cpp
+  src/scenes/locomotion/locomotion_adapter.cpp)
 target_include_directories(hmd_sim PUBLIC include ${EIGEN3_INCLUDE_DIR})
 target_compile_definitions(hmd_sim PRIVATE
   HMD_SIM_SCENE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models/maze2d"
@@ -62,8 +64,10 @@ target_include_directories(hmd_sim_dataset PUBLIC include ${catkin_INCLUDE_DIRS}
 target_link_libraries(hmd_sim_dataset PUBLIC hmd_sim ${catkin_LIBRARIES})
 add_dependencies(hmd_sim_dataset ${catkin_EXPORTED_TARGETS})
 
-foreach(tool hmd_collect hmd_dataset_stats hmd_reference_scores)
-  add_executable(${tool} tools/${tool}.cpp)
+add_executable(hmd_dataset_stats tools/hmd_dataset_stats.cpp)
+target_link_libraries(hmd_dataset_stats hmd_sim_dataset)
+foreach(tool hmd_collect hmd_reference_scores)
+  add_executable(${tool} tools/scenes/maze2d/${tool}.cpp)
   target_link_libraries(${tool} hmd_sim_dataset)
 endforeach()
 
@@ -73,7 +77,7 @@ add_executable(hmd_screenshot tools/hmd_screenshot.cpp)
 target_include_directories(hmd_screenshot PRIVATE ${X11_INCLUDE_DIR})
 target_link_libraries(hmd_screenshot hmd_sim ${X11_LIBRARIES})
 
-add_library(hmd_sim_ros src/sim_node.cpp src/shape_markers.cpp src/maze_markers.cpp src/replay_node.cpp)
+add_library(hmd_sim_ros src/sim_node.cpp src/shape_markers.cpp src/path_markers.cpp src/replay_node.cpp)
 target_link_libraries(hmd_sim_ros PUBLIC hmd_sim_dataset ${catkin_LIBRARIES})
 add_dependencies(hmd_sim_ros ${catkin_EXPORTED_TARGETS})
 add_executable(sim_node nodes/sim_node_main.cpp)
@@ -89,19 +93,23 @@ add_dependencies(sim_loop_bench ${catkin_EXPORTED_TARGETS})
 
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
-  add_executable(hmd_sim_bench bench/env_step_bench.cpp)
+  add_executable(hmd_sim_bench bench/scenes/env_step_bench.cpp)
   target_link_libraries(hmd_sim_bench hmd_sim benchmark::benchmark)
 endif()
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_hmd_sim
-    test/test_maze_layout.cpp
-    test/test_maze2d_env.cpp
-    test/test_locomotion_env.cpp
     test/test_scene_adapters.cpp
-    test/test_collector.cpp
-    test/test_dataset_stats.cpp)
+    test/scenes/maze2d/test_maze_layout.cpp
+    test/scenes/maze2d/test_maze2d_env.cpp
+    test/scenes/maze2d/test_collector.cpp
+    test/scenes/maze2d/test_cell_coverage.cpp
+    test/scenes/locomotion/test_locomotion_env.cpp)
   target_link_libraries(test_hmd_sim hmd_sim GTest::gtest_main)
+  catkin_add_gtest(test_family_includes test/test_family_includes.cpp)
+  target_compile_definitions(test_family_includes PRIVATE
+    HMD_SOURCE_ROOT="${CMAKE_CURRENT_SOURCE_DIR}/..")
+  target_link_libraries(test_family_includes GTest::gtest_main)
   catkin_add_gtest(test_hmd_sim_dataset test/test_dataset_bag.cpp)
   target_link_libraries(test_hmd_sim_dataset hmd_sim_dataset GTest::gtest_main)
 

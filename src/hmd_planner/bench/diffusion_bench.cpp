@@ -7,7 +7,7 @@
 #include <cstdio>
 
 #include "hmd_planner/training_objective.h"
-#include "hmd_sim/collector.h"
+#include "hmd_sim/scene_registry.h"
 
 namespace {
 
@@ -42,11 +42,9 @@ BENCHMARK(denoiserForward)
 
 const TrajectoryDataset& benchDataset() {
   static const TrajectoryDataset dataset = [] {
-    hmd_sim::CollectConfig config;
-    config.scene = "maze2d-large";
-    config.kind = hmd_sim::CollectKind::kStandard;
-    config.transitions = 200000;
-    return TrajectoryDataset(hmd_sim::collect(config), Normalizer::Kind::kLimits);
+    return TrajectoryDataset(
+        hmd_sim::makeSceneAdapter("maze2d-large")->collectDemonstrations(200000, 0, 2),
+        Normalizer::Kind::kLimits);
   }();
   return dataset;
 }

@@ -127,7 +127,7 @@ int runDemo(ros::NodeHandle& nh, const ros::NodeHandle& pnh) {
     std::snprintf(title, sizeof(title), "%s %s seed %d: score %.1f (grey = executed)",
                   first_plan.planner.c_str(), scene->scene().c_str(), seed,
                   scene->referenceScores().normalize(result->total_reward));
-    hmd_planner::plotEpisode(hmd_sim::loadSceneSpec(scene->scene()), episode, title, png);
+    hmd_planner::plotEpisode(*scene, episode, title, png);
     std::printf("plan levels drawn to %s\n", png.c_str());
   }
   if (hold > 0.0) {

@@ -11,7 +11,6 @@
 #include <thread>
 
 #include "hmd_planner/closed_loop.h"
-#include "hmd_sim/maze_plot.h"
 
 namespace hmd_planner {
 
@@ -178,27 +177,14 @@ std::string toJson(const EvalSummary& s) {
 
 namespace hmd_planner {
 
-void plotEpisode(const hmd_sim::SceneSpec& scene, const EpisodeResult& episode,
+void plotEpisode(const hmd_sim::SceneAdapter& scene, const EpisodeResult& episode,
                  const std::string& title, const std::string& path) {
-  hmd_sim::MazePlot plot(scene.layout, 56);
-  auto points = [](const Eigen::MatrixXd& states) {
-    std::vector<cv::Point2d> xy;
-    for (Eigen::Index i = 0; i < states.rows(); ++i) xy.emplace_back(states(i, 0), states(i, 1));
-    return xy;
-  };
-  plot.drawPath(points(episode.executed), cv::Scalar(160, 160, 160), 5);
-  for (const auto& level : episode.plan.levels) {
-    const cv::Scalar colour = hmd_sim::MazePlot::palette(level.level + 2);
-    const auto xy = points(level.states);
-    plot.drawPath(xy, colour, level.level == 1 ? 2 : 1);
-    if (level.level > 1 || episode.plan.levels.size() == 1) {
-      for (const auto& p : xy) plot.drawMarker(p, colour, 2 + 2 * level.level);
-    }
-  }
-  plot.drawMarker({episode.executed(0, 0), episode.executed(0, 1)}, cv::Scalar(0, 0, 0), 7);
-  plot.drawMarker({episode.goal.x(), episode.goal.y()}, cv::Scalar(0, 160, 0), 7);
-  plot.drawTitle(title);
-  plot.save(path);
+  hmd_sim::EpisodePicture picture;
+  for (const auto& level : episode.plan.levels) picture.plan.push_back({level.level, level.states});
+  picture.executed = episode.executed;
+  if (scene.hasGoal()) picture.goal = episode.goal;
+  picture.title = title;
+  scene.plotEpisode(picture, path);
 }
 
 }  // namespace hmd_planner

@@ -6,7 +6,7 @@
 #include "hmd_planner/model_files.h"
 #include "hmd_planner/trained_models.h"
 #include "hmd_planner/trainer.h"
-#include "hmd_sim/collector.h"
+#include "hmd_sim/scene_registry.h"
 
 namespace fs = std::filesystem;
 using namespace hmd_planner;
@@ -18,11 +18,9 @@ class ModelFilesTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     source_ = fs::temp_directory_path() / ("hmd_model_src_" + std::to_string(::getpid()));
-    hmd_sim::CollectConfig collect;
-    collect.scene = "maze2d-umaze";
-    collect.kind = hmd_sim::CollectKind::kStandard;
-    collect.transitions = 2000;
-    const TrajectoryDataset dataset(hmd_sim::collect(collect), Normalizer::Kind::kLimits);
+    const TrajectoryDataset dataset(
+        hmd_sim::makeSceneAdapter("maze2d-umaze")->collectDemonstrations(2000, 0, 2),
+        Normalizer::Kind::kLimits);
     DiffusionObjective objective(dataset, UNetConfig{6, 16, {1, 2}, 5, 0},
                                  DiffusionConfig{10, false, true, 2, 1.0},
                                  {{0, WindowSpec{8, 1, true}}}, ConditionMode::kStartGoal, 0);

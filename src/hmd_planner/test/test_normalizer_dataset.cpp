@@ -4,7 +4,7 @@
 
 #include "hmd_planner/continuous_join.h"
 #include "hmd_planner/trajectory_dataset.h"
-#include "hmd_sim/collector.h"
+#include "hmd_sim/scene_registry.h"
 
 using hmd_planner::Normalizer;
 using hmd_planner::TrajectoryDataset;
@@ -14,12 +14,10 @@ using hmd_planner::WindowSpec;
 namespace {
 
 std::vector<hmd_sim::TrajectoryRecord> smallData() {
-  hmd_sim::CollectConfig config;
-  config.scene = "maze2d-umaze";
-  config.kind = hmd_sim::CollectKind::kStandard;
-  config.transitions = 4000;
-  return hmd_sim::collect(config);
+  return hmd_sim::makeSceneAdapter("maze2d-umaze")->collectDemonstrations(4000, 0, 2);
 }
+
+double mazeGap() { return hmd_sim::makeSceneAdapter("maze2d-umaze")->continuationGap(); }
 
 }  // namespace
 
@@ -105,7 +103,7 @@ TEST(ContinuousJoin, AppendsLegsThatStartWhereThePreviousEnded) {
   // Leg 1 starts one step after leg 0's last state; leg 2 starts elsewhere (a reset).
   std::vector<hmd_sim::TrajectoryRecord> legs{leg(1.0F, 1.0F, 4, 0), leg(1.2F, 1.0F, 3, 1),
                                               leg(3.0F, 3.0F, 5, 2)};
-  const auto joined = hmd_planner::joinContinuous(legs, hmd_planner::maze2dContinuationGap());
+  const auto joined = hmd_planner::joinContinuous(legs, mazeGap(), {0, 1});
   ASSERT_EQ(joined.size(), 2U);
   EXPECT_EQ(joined[0].length(), 7);
   EXPECT_EQ(joined[0].id, 0U);
@@ -113,15 +111,15 @@ TEST(ContinuousJoin, AppendsLegsThatStartWhereThePreviousEnded) {
   EXPECT_FLOAT_EQ(joined[0].observationAt(4)[0], 1.2F);
   EXPECT_FLOAT_EQ(joined[0].observationAt(6)[0], 1.3F);
   EXPECT_EQ(joined[1].length(), 5);
-  EXPECT_EQ(hmd_planner::joinContinuous(legs, 0.01).size(), 3U);  // 0.05 apart: not joined
-  EXPECT_THROW(hmd_planner::joinContinuous(legs, -1.0), std::invalid_argument);
+  EXPECT_EQ(hmd_planner::joinContinuous(legs, 0.01, {0, 1}).size(), 3U);  // 0.05 apart: not joined
+  EXPECT_THROW(hmd_planner::joinContinuous(legs, -1.0, {0, 1}), std::invalid_argument);
 }
 
 TEST(ContinuousJoin, RejoinsTheStandardCollectorsStreams) {
   // The collector runs 8 streams without resets and cuts each at every arrival.
   const auto legs = smallData();
   ASSERT_GT(legs.size(), 8U);
-  const auto joined = hmd_planner::joinContinuous(legs, hmd_planner::maze2dContinuationGap());
+  const auto joined = hmd_planner::joinContinuous(legs, mazeGap(), {0, 1});
   EXPECT_EQ(joined.size(), 8U);
   int64_t before = 0;
   int64_t after = 0;

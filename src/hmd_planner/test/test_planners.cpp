@@ -10,8 +10,6 @@
 #include "hmd_planner/recursive_planner.h"
 #include "hmd_planner/route_keeper.h"
 #include "hmd_planner/trainer.h"
-#include "hmd_sim/collector.h"
-#include "hmd_sim/maze2d_env.h"
 #include "hmd_sim/scene_registry.h"
 
 namespace fs = std::filesystem;
@@ -28,11 +26,9 @@ class PlannerTest : public ::testing::Test {
     torch::set_num_threads(2);
     root_ = fs::temp_directory_path() / ("hmd_planner_test_" + std::to_string(::getpid()));
     fs::remove_all(root_);
-    hmd_sim::CollectConfig collect;
-    collect.scene = "maze2d-umaze";
-    collect.kind = hmd_sim::CollectKind::kStandard;
-    collect.transitions = 6000;
-    const TrajectoryDataset data(hmd_sim::collect(collect), Normalizer::Kind::kLimits);
+    const TrajectoryDataset data(
+        hmd_sim::makeSceneAdapter("maze2d-umaze")->collectDemonstrations(6000, 0, 2),
+        Normalizer::Kind::kLimits);
     const UNetConfig hmd_unet{4, 16, {1, 2}, 5, 3};
     const DiffusionConfig diffusion{10, false, true, 0, 1.0};
     train(data,

@@ -9,8 +9,8 @@
 #include <string>
 
 #include "hmd_planner/planner.h"
-#include "hmd_sim/collector.h"
 #include "hmd_sim/dataset_bag.h"
+#include "hmd_sim/scene_registry.h"
 
 namespace fs = std::filesystem;
 
@@ -25,11 +25,9 @@ class TrainPlannerScript : public ::testing::Test {
     root_ = fs::temp_directory_path() / ("hmd_train_planner_" + std::to_string(::getpid()));
     fs::remove_all(root_);
     fs::create_directories(root_);
-    hmd_sim::CollectConfig collect;
-    collect.scene = "maze2d-umaze";
-    collect.kind = hmd_sim::CollectKind::kStandard;
-    collect.transitions = 50000;
-    hmd_sim::writeDatasetBag((root_ / "umaze.bag").string(), hmd_sim::collect(collect));
+    hmd_sim::writeDatasetBag(
+        (root_ / "umaze.bag").string(),
+        hmd_sim::makeSceneAdapter("maze2d-umaze")->collectDemonstrations(50000, 0, 2));
   }
   static void TearDownTestSuite() { fs::remove_all(root_); }
 

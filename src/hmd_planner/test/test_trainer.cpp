@@ -10,7 +10,6 @@
 #include "hmd_planner/trained_models.h"
 #include "hmd_planner/trainer.h"
 #include "hmd_planner/training_recipe.h"
-#include "hmd_sim/collector.h"
 #include "hmd_sim/scene_registry.h"
 
 namespace fs = std::filesystem;
@@ -23,11 +22,7 @@ class TrainerTest : public ::testing::Test {
   void SetUp() override {
     dir_ = fs::temp_directory_path() / ("hmd_trainer_test_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
-    hmd_sim::CollectConfig config;
-    config.scene = "maze2d-umaze";
-    config.kind = hmd_sim::CollectKind::kStandard;
-    config.transitions = 3000;
-    records_ = hmd_sim::collect(config);
+    records_ = hmd_sim::makeSceneAdapter("maze2d-umaze")->collectDemonstrations(3000, 0, 2);
   }
   void TearDown() override { fs::remove_all(dir_); }
 

@@ -9,7 +9,6 @@
 #include "hmd_planner/evaluation.h"
 #include "hmd_sim/cli_args.h"
 #include "hmd_sim/progress.h"
-#include "hmd_sim/scene_spec.h"
 
 int main(int argc, char** argv) {
   using namespace hmd_planner;
@@ -46,15 +45,14 @@ int main(int argc, char** argv) {
                   summary.mean_replan_seconds,
                   summary.mean_replan_seconds > 0 ? 1.0 / summary.mean_replan_seconds : 0.0);
     }
-    if (args.has("png") && planner->scene().family() == "maze2d") {
+    if (args.has("png")) {
       const EpisodeResult& first = summary.episodes.front();
       char title[200];
       std::snprintf(title, sizeof(title),
                     "%s %s seed %llu: score %.1f, levels %d..1, grey = executed",
                     summary.planner.c_str(), summary.scene.c_str(),
                     static_cast<unsigned long long>(first.seed), first.score, first.start_level);
-      plotEpisode(hmd_sim::loadSceneSpec(planner->scene().scene()), first, title,
-                  args.text("png", ""));
+      plotEpisode(planner->scene(), first, title, args.text("png", ""));
       std::printf("wrote %s\n", args.text("png", "").c_str());
     }
     if (args.has("out")) {

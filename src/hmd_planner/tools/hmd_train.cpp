@@ -48,8 +48,15 @@ int main(int argc, char** argv) {
     const DataParallelConfig parallel = DataParallelConfig::fromEnvironment();
     std::cout << "loading " << recipe.datasets.size() << " dataset bag(s)\n";
     auto records = TrajectoryDataset::readBags(recipe.datasets);
-    if (recipe.join_trajectories) {
-      records = joinContinuous(std::move(records), maze2dContinuationGap());
+    if (recipe.join_trajectories && !records.empty()) {
+      const auto scene = hmd_sim::makeSceneAdapter(records.front().scene);
+      if (scene->continuationGap() <= 0.0) {
+        throw std::invalid_argument(config_path + ": field 'join_trajectories' is true, but " +
+                                    scene->scene() +
+                                    "'s trajectories never continue one another (episodes end "
+                                    "by termination or time limit): expected false");
+      }
+      records = joinContinuous(std::move(records), scene->continuationGap(), scene->reachDims());
     }
     const TrajectoryDataset dataset(records, recipe.normalizer);
     std::cout << dataset.trajectories() << " trajectories, " << dataset.transitions()

@@ -11,9 +11,8 @@
 #include "hmd_pte/stitch_round.h"
 #include "hmd_sim/cli_args.h"
 #include "hmd_sim/dataset_bag.h"
-#include "hmd_sim/maze2d_env.h"
 #include "hmd_sim/progress.h"
-#include "hmd_sim/scene_spec.h"
+#include "hmd_sim/scene_registry.h"
 
 int main(int argc, char** argv) {
   using namespace hmd_pte;
@@ -21,7 +20,7 @@ int main(int argc, char** argv) {
     const hmd_sim::CliArgs args(argc, argv,
                                 {"scene", "base", "models", "transitions", "stitches", "batch",
                                  "steps", "threads", "seed", "smooth", "delta", "source-context"});
-    const hmd_sim::SceneSpec scene = hmd_sim::loadSceneSpec(args.requiredText("scene"));
+    const auto scene = hmd_sim::makeSceneAdapter(args.requiredText("scene"));
     PteConfig config;
     config.transitions = args.integer("transitions", 0, 0, 1'000'000'000);
     config.stitches = args.integer("stitches", config.transitions > 0 ? 0 : 2000, 0, 100'000'000);
@@ -39,11 +38,13 @@ int main(int argc, char** argv) {
 
     const auto base = hmd_sim::readDatasetBag(args.requiredText("base"));
     if (base.empty()) throw std::invalid_argument("--base: the base bag holds no trajectories");
-    const double max_step = BridgeCheck::largestStep(base) * config.stitch.step_margin;
-    Stitcher stitcher(loadStitchModels(args.requiredText("models")), scene, config.stitch, max_step,
-                      hmd_sim::Maze2dPhysics::kTimestep);
+    const double max_step =
+        BridgeCheck::largestStep(base, scene->reachDims()) * config.stitch.step_margin;
+    Stitcher stitcher(loadStitchModels(args.requiredText("models")), scene, config.stitch,
+                      max_step);
     const auto index_start = std::chrono::steady_clock::now();
-    const TargetIndex index(base, config.stitch.max_prefix, config.stitch.delta);
+    const TargetIndex index(base, config.stitch.max_prefix, config.stitch.delta,
+                            scene->reachDims());
     const double index_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - index_start).count();
 

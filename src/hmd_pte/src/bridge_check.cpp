@@ -3,35 +3,54 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-
-#include "hmd_sim/maze2d_env.h"
+#include <utility>
 
 namespace hmd_pte {
+namespace {
 
-BridgeCheck::BridgeCheck(hmd_sim::MazeLayout layout, double max_step)
-    : layout_(std::move(layout)), max_step_(max_step) {
+// Two dimensions keep std::hypot, which Maze2D's results were produced with.
+double stepLength(const float* from, const float* to, const std::vector<int>& dims) {
+  if (dims.size() == 2) {
+    return std::hypot(to[dims[0]] - from[dims[0]], to[dims[1]] - from[dims[1]]);
+  }
+  float squared = 0.0F;
+  for (const int d : dims) squared += (to[d] - from[d]) * (to[d] - from[d]);
+  return std::sqrt(squared);
+}
+
+}  // namespace
+
+BridgeCheck::BridgeCheck(std::shared_ptr<const hmd_sim::SceneAdapter> scene, double max_step)
+    : scene_(std::move(scene)), max_step_(max_step) {
+  if (!scene_) throw std::invalid_argument("bridge check: no scene");
   if (!(max_step > 0.0)) throw std::invalid_argument("bridge check: max_step must be > 0");
+  reach_dims_ = scene_->reachDims();
+  if (reach_dims_.empty()) {
+    throw std::invalid_argument("bridge check: scene '" + scene_->scene() +
+                                "' has no reach dimensions");
+  }
 }
 
 BridgeVerdict BridgeCheck::check(const float* states, int obs_dim, int first, int last) const {
+  Eigen::VectorXd state(obs_dim);
   for (int t = first; t < last; ++t) {
     const float* s = states + static_cast<size_t>(t) * static_cast<size_t>(obs_dim);
-    if (!hmd_sim::fitsAt(layout_, Eigen::Vector2d(s[0], s[1]))) return BridgeVerdict::kWall;
-    if (t > first) {
-      const float* p = s - obs_dim;
-      if (std::hypot(s[0] - p[0], s[1] - p[1]) > max_step_) return BridgeVerdict::kStep;
+    for (int d = 0; d < obs_dim; ++d) state[d] = s[d];
+    if (!scene_->stateFits(state)) return BridgeVerdict::kWall;
+    if (t > first && stepLength(s - obs_dim, s, reach_dims_) > max_step_) {
+      return BridgeVerdict::kStep;
     }
   }
   return BridgeVerdict::kValid;
 }
 
-double BridgeCheck::largestStep(const std::vector<hmd_sim::TrajectoryRecord>& records) {
+double BridgeCheck::largestStep(const std::vector<hmd_sim::TrajectoryRecord>& records,
+                                const std::vector<int>& reach_dims) {
   double largest = 0.0;
   for (const auto& r : records) {
     for (int t = 1; t < r.length(); ++t) {
-      const float* s = r.observationAt(t);
-      const float* p = r.observationAt(t - 1);
-      largest = std::max(largest, static_cast<double>(std::hypot(s[0] - p[0], s[1] - p[1])));
+      largest =
+          std::max(largest, stepLength(r.observationAt(t - 1), r.observationAt(t), reach_dims));
     }
   }
   return largest;

@@ -3,7 +3,7 @@
 #include <hmd_msgs/PteProgress.h>
 
 #include "hmd_pte/pte_plots.h"
-#include "hmd_sim/scene_spec.h"
+#include "hmd_sim/scene_registry.h"
 
 namespace hmd_pte {
 
@@ -59,7 +59,7 @@ bool PteNode::init() {
   try {
     c.strategy = parseStrategy(strategy);
     c.validate();
-    hmd_sim::loadSceneSpec(spec_.scene);
+    hmd_sim::makeSceneAdapter(spec_.scene);
   } catch (const std::exception& e) {
     ROS_ERROR_STREAM("pte_node: " << e.what());
     return false;
@@ -122,8 +122,8 @@ int PteNode::run() {
   try {
     const auto rounds = runPte(spec_, events);
     if (plots_) {
-      const auto scene = hmd_sim::loadSceneSpec(spec_.scene);
-      plotRun(spec_.out_dir, spec_.base_bag, scene.layout, toString(spec_.config.strategy));
+      plotRun(spec_.out_dir, spec_.base_bag, *hmd_sim::makeSceneAdapter(spec_.scene),
+              toString(spec_.config.strategy));
     }
     const RoundStats& final_round = rounds.back();
     publish(last, resumed, final_round.dataset.mean_length, final_round.dataset.coverage, true,

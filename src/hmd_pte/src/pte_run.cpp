@@ -10,8 +10,7 @@
 
 #include "hmd_sim/dataset_bag.h"
 #include "hmd_sim/dataset_stats.h"
-#include "hmd_sim/maze2d_env.h"
-#include "hmd_sim/scene_spec.h"
+#include "hmd_sim/scene_registry.h"
 
 namespace hmd_pte {
 namespace {
@@ -133,18 +132,18 @@ std::vector<RoundStats> loadRunStats(const std::string& out_dir) {
 std::vector<RoundStats> runPte(const PteRunSpec& spec, const PteRunEvents& events) {
   const PteConfig& config = spec.config;
   config.validate();
-  const hmd_sim::SceneSpec scene = hmd_sim::loadSceneSpec(spec.scene);
+  const std::shared_ptr<const hmd_sim::SceneAdapter> scene = hmd_sim::makeSceneAdapter(spec.scene);
   StitchModels models = loadStitchModels(spec.models_dir);
   const std::vector<hmd_sim::TrajectoryRecord> base = hmd_sim::readDatasetBag(spec.base_bag);
   requireMatchingBase(base, spec, models);
-  const double max_step = config.stitch.max_step > 0.0
-                              ? config.stitch.max_step
-                              : BridgeCheck::largestStep(base) * config.stitch.step_margin;
+  const double max_step =
+      config.stitch.max_step > 0.0
+          ? config.stitch.max_step
+          : BridgeCheck::largestStep(base, scene->reachDims()) * config.stitch.step_margin;
   fs::create_directories(spec.out_dir);
   writeOrCheckRunFile(spec, max_step);
   torch::set_num_threads(config.threads);
-  Stitcher stitcher(std::move(models), scene, config.stitch, max_step,
-                    hmd_sim::Maze2dPhysics::kTimestep);
+  Stitcher stitcher(std::move(models), scene, config.stitch, max_step);
 
   std::vector<RoundStats> all;
   const std::string base_stats = roundStatsPath(spec.out_dir, 0);
@@ -152,14 +151,19 @@ std::vector<RoundStats> runPte(const PteRunSpec& spec, const PteRunEvents& event
     all.push_back(loadRoundStats(base_stats));
     all.back().union_coverage = all.back().dataset.coverage;
   } else {
-    all.push_back({0, hmd_sim::computeDatasetStats(base, scene.layout), {}});
+    const auto coverage = scene->makeDatasetCoverage();
+    all.push_back({0, hmd_sim::computeDatasetStats(base, coverage.get()), {}});
     all.back().union_coverage = all.back().dataset.coverage;
     saveRoundStats(all.back(), base_stats);
   }
   // Recomputed from the bags on a resume too, so a run's union never depends on which rounds
   // were written by an earlier invocation.
-  hmd_sim::CoverageUnion rounds_union(scene.layout);
-  const TargetIndex base_index(base, config.stitch.max_prefix, config.stitch.delta);
+  const std::unique_ptr<hmd_sim::DatasetCoverage> rounds_union = scene->makeDatasetCoverage();
+  auto add_to_union = [&](const std::vector<hmd_sim::TrajectoryRecord>& records) {
+    return rounds_union ? rounds_union->add(records) : -1.0;
+  };
+  const TargetIndex base_index(base, config.stitch.max_prefix, config.stitch.delta,
+                               scene->reachDims());
   std::vector<hmd_sim::TrajectoryRecord> previous = base;
   for (int r = 1; r <= config.rounds; ++r) {
     const std::string bag = roundBagPath(spec.out_dir, r);
@@ -167,7 +171,7 @@ std::vector<RoundStats> runPte(const PteRunSpec& spec, const PteRunEvents& event
       if (events.round_started) events.round_started(r, true);
       previous = hmd_sim::readDatasetBag(bag);
       all.push_back(loadRoundStats(roundStatsPath(spec.out_dir, r)));
-      all.back().union_coverage = rounds_union.add(previous);
+      all.back().union_coverage = add_to_union(previous);
       if (events.round_finished) events.round_finished(all.back());
       continue;
     }
@@ -175,14 +179,18 @@ std::vector<RoundStats> runPte(const PteRunSpec& spec, const PteRunEvents& event
     const bool linear = config.strategy == Strategy::kLinear;
     const std::vector<hmd_sim::TrajectoryRecord>& targets = linear ? base : previous;
     std::optional<TargetIndex> round_index;
-    if (!linear) round_index.emplace(previous, config.stitch.max_prefix, config.stitch.delta);
+    if (!linear) {
+      round_index.emplace(previous, config.stitch.max_prefix, config.stitch.delta,
+                          scene->reachDims());
+    }
     StitchRoundResult result =
         runStitchRound(stitcher, previous, targets, linear ? base_index : *round_index, r, config,
                        events.progress);
     hmd_sim::writeDatasetBag(bag, result.trajectories);
+    const auto coverage = scene->makeDatasetCoverage();
     all.push_back(
-        {r, hmd_sim::computeDatasetStats(result.trajectories, scene.layout), result.counts});
-    all.back().union_coverage = rounds_union.add(result.trajectories);
+        {r, hmd_sim::computeDatasetStats(result.trajectories, coverage.get()), result.counts});
+    all.back().union_coverage = add_to_union(result.trajectories);
     saveRoundStats(all.back(), roundStatsPath(spec.out_dir, r));
     if (events.round_finished) events.round_finished(all.back());
     previous = std::move(result.trajectories);

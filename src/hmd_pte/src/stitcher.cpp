@@ -5,7 +5,6 @@
 #include <stdexcept>
 
 #include "hmd_planner/model_files.h"
-#include "hmd_sim/maze2d_env.h"
 
 namespace hmd_pte {
 namespace {
@@ -66,19 +65,29 @@ StitchCounts& StitchCounts::operator+=(const StitchCounts& other) {
   return *this;
 }
 
-Stitcher::Stitcher(StitchModels models, const hmd_sim::SceneSpec& scene, const StitchConfig& config,
-                   double max_step, double dt)
+Stitcher::Stitcher(StitchModels models, std::shared_ptr<const hmd_sim::SceneAdapter> scene,
+                   const StitchConfig& config, double max_step)
     : models_(std::move(models)),
+      scene_(std::move(scene)),
+      reach_dims_(scene_->reachDims()),
+      velocity_of_position_(scene_->velocityOfPosition()),
       config_(config),
-      check_(scene.layout, max_step),
+      check_(scene_, max_step),
       obs_dim_(models_.stitcher.header.obs_dim),
       action_dim_(models_.stitcher.header.action_dim),
-      dt_(dt) {
-  if (!(dt > 0.0)) throw std::invalid_argument("stitcher: dt must be > 0");
-  if (models_.stitcher.header.scene != scene.name) {
+      dt_(scene_->controlPeriod()) {
+  if (!(dt_ > 0.0)) throw std::invalid_argument("stitcher: the control period must be > 0");
+  if (models_.stitcher.header.scene != scene_->scene()) {
     throw std::invalid_argument("stitcher: the models are for scene '" +
-                                models_.stitcher.header.scene + "', the run is for '" + scene.name +
-                                "'");
+                                models_.stitcher.header.scene + "', the run is for '" +
+                                scene_->scene() + "'");
+  }
+  for (const auto& [position, velocity] : velocity_of_position_) {
+    if (std::max(position, velocity) >= obs_dim_) {
+      throw std::invalid_argument("stitcher: scene '" + scene_->scene() +
+                                  "' pairs observation columns beyond the models' obs_dim " +
+                                  std::to_string(obs_dim_));
+    }
   }
   if (config_.source_context + config_.max_prefix + 2 > models_.horizon) {
     throw std::invalid_argument(
@@ -107,7 +116,7 @@ void Stitcher::smoothPath(std::vector<float>& path) const {
   std::vector<float> next = path;
   for (int pass = 0; pass < config_.smooth_iterations; ++pass) {
     for (int q = 1; q + 1 < rows; ++q) {
-      for (int d = 0; d < 2; ++d) {
+      for (const int d : reach_dims_) {
         next[q * obs_dim_ + d] =
             0.25F * (path[(q - 1) * obs_dim_ + d] + 2.0F * path[q * obs_dim_ + d] +
                      path[(q + 1) * obs_dim_ + d]);
@@ -116,10 +125,9 @@ void Stitcher::smoothPath(std::vector<float>& path) const {
     path.swap(next);
     next = path;
   }
-  if (obs_dim_ < 4) return;
   for (int q = 1; q + 1 < rows; ++q) {
-    for (int d = 0; d < 2; ++d) {
-      path[q * obs_dim_ + 2 + d] =
+    for (const auto& [d, v] : velocity_of_position_) {
+      path[q * obs_dim_ + v] =
           static_cast<float>((path[q * obs_dim_ + d] - path[(q - 1) * obs_dim_ + d]) / dt_);
     }
   }
@@ -292,7 +300,11 @@ std::vector<StitchedTrajectory> Stitcher::stitchBatch(
     out.actions.insert(out.actions.end(), action, action + bridge_values);
     action += bridge_values;
     out.actions.insert(out.actions.end(), t.actions.begin(), t.actions.end());
-    hmd_sim::setSparseGoalRewards(out, Eigen::Vector2d(t.goal.at(0), t.goal.at(1)));
+    out.goal = t.goal;
+    if (!scene_->labelRewardsFromStates(out)) {
+      throw std::invalid_argument("stitcher: scene '" + scene_->scene() +
+                                  "' needs a learned reward head to label stitched rewards");
+    }
     stitched.push_back({std::move(out), kept[i].hit.distance});
   }
   counts.accepted += static_cast<int64_t>(kept.size());

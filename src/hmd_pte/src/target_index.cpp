@@ -9,30 +9,40 @@
 namespace hmd_pte {
 
 TargetIndex::TargetIndex(const std::vector<hmd_sim::TrajectoryRecord>& targets, int max_prefix,
-                         double delta)
-    : delta_(delta), targets_(static_cast<int64_t>(targets.size())) {
+                         double delta, std::vector<int> reach_dims)
+    : delta_(delta), dims_(std::move(reach_dims)), targets_(static_cast<int64_t>(targets.size())) {
   if (targets.empty()) throw std::invalid_argument("target index: the target set T is empty");
   if (!(delta > 0.0)) throw std::invalid_argument("target index: delta must be > 0");
   if (max_prefix < 0) throw std::invalid_argument("target index: max_prefix must be >= 0");
+  if (dims_.empty()) throw std::invalid_argument("target index: no reach dimensions");
+  if (*std::min_element(dims_.begin(), dims_.end()) < 0) {
+    throw std::invalid_argument("target index: reach dimensions must be >= 0");
+  }
+  const int widest = *std::max_element(dims_.begin(), dims_.end());
+  const bool planar = dims_.size() >= 2;
   std::vector<Entry> raw;
+  std::vector<float> raw_coords;
   float max_x = std::numeric_limits<float>::lowest();
   float max_y = std::numeric_limits<float>::lowest();
   min_x_ = min_y_ = std::numeric_limits<float>::max();
   for (size_t i = 0; i < targets.size(); ++i) {
     const auto& t = targets[i];
-    if (t.obs_dim < 2) {
+    if (t.obs_dim <= widest) {
       throw std::invalid_argument("target index: trajectory " + std::to_string(t.id) +
-                                  " has obs_dim " + std::to_string(t.obs_dim) +
-                                  ", expected >= 2 (x, y first)");
+                                  " has obs_dim " + std::to_string(t.obs_dim) + ", expected > " +
+                                  std::to_string(widest) + " (the scene's reach dimensions)");
     }
     const int head = std::min(max_prefix + 1, t.length());
     for (int k = 0; k < head; ++k) {
       const float* s = t.observationAt(k);
-      raw.push_back({s[0], s[1], static_cast<int32_t>(i), k});
-      min_x_ = std::min(min_x_, s[0]);
-      min_y_ = std::min(min_y_, s[1]);
-      max_x = std::max(max_x, s[0]);
-      max_y = std::max(max_y, s[1]);
+      const float x = s[dims_[0]];
+      const float y = planar ? s[dims_[1]] : 0.0F;
+      raw.push_back({x, y, static_cast<int32_t>(i), k});
+      for (const int d : dims_) raw_coords.push_back(s[d]);
+      min_x_ = std::min(min_x_, x);
+      min_y_ = std::min(min_y_, y);
+      max_x = std::max(max_x, x);
+      max_y = std::max(max_y, y);
     }
   }
   if (raw.empty()) throw std::invalid_argument("target index: every target trajectory is empty");
@@ -48,19 +58,42 @@ TargetIndex::TargetIndex(const std::vector<hmd_sim::TrajectoryRecord>& targets, 
   }
   for (size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
   entries_.resize(raw.size());
+  coords_.resize(raw_coords.size());
+  const size_t width = dims_.size();
   std::vector<int64_t> fill(cell_start_.begin(), cell_start_.end() - 1);
   for (size_t i = 0; i < raw.size(); ++i) {
-    entries_[static_cast<size_t>(fill[static_cast<size_t>(key[i])]++)] = raw[i];
+    const auto slot = static_cast<size_t>(fill[static_cast<size_t>(key[i])]++);
+    entries_[slot] = raw[i];
+    std::copy_n(raw_coords.begin() + static_cast<std::ptrdiff_t>(i * width), width,
+                coords_.begin() + static_cast<std::ptrdiff_t>(slot * width));
   }
+}
+
+float TargetIndex::distance(size_t e, const float* point) const {
+  const size_t width = dims_.size();
+  const float* entry = coords_.data() + e * width;
+  // Two dimensions keep std::hypot, which Maze2D's results were produced with.
+  if (width == 2) return std::hypot(entry[0] - point[0], entry[1] - point[1]);
+  float squared = 0.0F;
+  for (size_t d = 0; d < width; ++d) squared += (entry[d] - point[d]) * (entry[d] - point[d]);
+  return std::sqrt(squared);
 }
 
 std::vector<TargetHit> TargetIndex::reachable(const float* bridge, int horizon, int obs_dim,
                                               int min_index) const {
   std::unordered_map<int32_t, TargetHit> best;
   const auto limit = static_cast<float>(delta_);
+  const int widest = *std::max_element(dims_.begin(), dims_.end());
+  if (obs_dim <= widest) {
+    throw std::invalid_argument("target index: bridge obs_dim " + std::to_string(obs_dim) +
+                                " lacks reach dimension " + std::to_string(widest));
+  }
+  std::vector<float> point(dims_.size());
   for (int j = std::max(0, min_index); j < horizon; ++j) {
-    const float x = bridge[static_cast<size_t>(j) * static_cast<size_t>(obs_dim)];
-    const float y = bridge[static_cast<size_t>(j) * static_cast<size_t>(obs_dim) + 1];
+    const float* state = bridge + static_cast<size_t>(j) * static_cast<size_t>(obs_dim);
+    for (size_t d = 0; d < dims_.size(); ++d) point[d] = state[dims_[d]];
+    const float x = point[0];
+    const float y = dims_.size() >= 2 ? point[1] : 0.0F;
     const auto cx = static_cast<int64_t>(std::floor((x - min_x_) / delta_));
     const auto cy = static_cast<int64_t>(std::floor((y - min_y_) / delta_));
     for (int64_t ix = std::max<int64_t>(0, cx - 1); ix <= std::min(cols_ - 1, cx + 1); ++ix) {
@@ -69,7 +102,7 @@ std::vector<TargetHit> TargetIndex::reachable(const float* bridge, int horizon, 
         for (int64_t e = cell_start_[static_cast<size_t>(c)];
              e < cell_start_[static_cast<size_t>(c + 1)]; ++e) {
           const Entry& entry = entries_[static_cast<size_t>(e)];
-          const float d = std::hypot(entry.x - x, entry.y - y);
+          const float d = distance(static_cast<size_t>(e), point.data());
           if (d > limit) continue;
           auto [it, inserted] =
               best.try_emplace(entry.target, TargetHit{entry.target, entry.k, j, d});

@@ -7,9 +7,9 @@
 #include "hmd_planner/model_files.h"
 #include "hmd_planner/trainer.h"
 #include "hmd_pte/pte_run.h"
-#include "hmd_sim/collector.h"
 #include "hmd_sim/dataset_bag.h"
-#include "hmd_sim/maze2d_env.h"
+#include "hmd_sim/scene_registry.h"
+#include "hmd_sim/scenes/maze2d/collector.h"
 
 namespace fs = std::filesystem;
 using namespace hmd_pte;
@@ -104,10 +104,10 @@ TEST_F(PteTest, LinearRoundsGrowAndEveryStitchIsFeasible) {
   const PteRunSpec s = spec("linear", Strategy::kLinear, 3);
   const auto rounds = runPte(s);
   ASSERT_EQ(rounds.size(), 4U);
-  const auto scene = hmd_sim::loadSceneSpec("maze2d-umaze");
+  const auto scene = hmd_sim::makeSceneAdapter("maze2d-umaze");
   // What the dynamics allow per step: D0's largest step (the velocity clip, 5 m/s, plus one step
   // of full thrust, 0.24 m/s, times dt, and a little contact push) with the default margin.
-  const double d0_step = BridgeCheck::largestStep(base_);
+  const double d0_step = BridgeCheck::largestStep(base_, scene->reachDims());
   EXPECT_LE(d0_step, 0.055);
   const double allowed = d0_step * s.config.stitch.step_margin;
   std::set<uint64_t> base_ids;
@@ -138,7 +138,7 @@ TEST_F(PteTest, LinearRoundsGrowAndEveryStitchIsFeasible) {
       double largest = 0.0;
       for (int i = 0; i < t.length(); ++i) {
         const float* x = t.observationAt(i);
-        EXPECT_TRUE(hmd_sim::fitsAt(scene.layout, {x[0], x[1]})) << "state " << i;
+        EXPECT_TRUE(scene->stateFits(Eigen::Vector2d(x[0], x[1]))) << "state " << i;
         if (i > 0) {
           const float* p = t.observationAt(i - 1);
           largest = std::max(largest, static_cast<double>(std::hypot(x[0] - p[0], x[1] - p[1])));

@@ -8,8 +8,8 @@
 #include <mutex>
 #include <string>
 
-#include "hmd_sim/collector.h"
 #include "hmd_sim/dataset_bag.h"
+#include "hmd_sim/scenes/maze2d/collector.h"
 
 namespace fs = std::filesystem;
 

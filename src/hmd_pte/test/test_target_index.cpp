@@ -6,7 +6,7 @@
 
 #include "hmd_pte/bridge_check.h"
 #include "hmd_pte/target_index.h"
-#include "hmd_sim/scene_spec.h"
+#include "hmd_sim/scene_registry.h"
 
 using hmd_pte::BridgeCheck;
 using hmd_pte::BridgeVerdict;
@@ -43,7 +43,7 @@ TEST(TargetIndex, FindsExactlyTheTargetsABruteForceScanFinds) {
   for (uint64_t i = 0; i < 400; ++i) targets.push_back(randomWalk(rng, i, 40));
   constexpr int kPrefix = 6;
   constexpr double kDelta = 0.4;
-  const TargetIndex index(targets, kPrefix, kDelta);
+  const TargetIndex index(targets, kPrefix, kDelta, {0, 1});
   EXPECT_EQ(index.indexedStates(), 400 * (kPrefix + 1));
   for (int trial = 0; trial < 20; ++trial) {
     const TrajectoryRecord bridge = randomWalk(rng, 1000, 30);
@@ -73,15 +73,40 @@ TEST(TargetIndex, FindsExactlyTheTargetsABruteForceScanFinds) {
   }
 }
 
+TEST(TargetIndex, MeasuresEveryReachDimensionNotOnlyTheGridsTwo) {
+  // Two targets at the same (x, y) but apart in column 2: only the near one is within delta
+  // when all three reach dimensions count; both are when only x, y do.
+  std::mt19937_64 rng(3);
+  TrajectoryRecord near = randomWalk(rng, 0, 3);
+  TrajectoryRecord far = near;
+  far.id = 1;
+  for (int t = 0; t < far.length(); ++t) far.observations[static_cast<size_t>(t) * 4 + 2] = 5.0F;
+  const std::vector<TrajectoryRecord> targets{near, far};
+  const std::vector<float> bridge(near.observations.begin(), near.observations.begin() + 4);
+  const TargetIndex planar(targets, 2, 0.5, {0, 1});
+  const TargetIndex spatial(targets, 2, 0.5, {0, 1, 2});
+  EXPECT_EQ(planar.reachable(bridge.data(), 1, 4, 0).size(), 2U);
+  const auto hits = spatial.reachable(bridge.data(), 1, 4, 0);
+  ASSERT_EQ(hits.size(), 1U);
+  EXPECT_EQ(hits[0].target, 0);
+  EXPECT_EQ(hits[0].k, 0);
+  EXPECT_FLOAT_EQ(hits[0].distance, 0.0F);
+  // One reach dimension: the grid degenerates to a line.
+  EXPECT_EQ(TargetIndex(targets, 2, 0.5, {2}).reachable(bridge.data(), 1, 4, 0).size(), 1U);
+  EXPECT_THROW(spatial.reachable(bridge.data(), 1, 2, 0), std::invalid_argument);
+}
+
 TEST(TargetIndex, RejectsEmptyTargetsAndBadDelta) {
-  EXPECT_THROW(TargetIndex({}, 5, 0.5), std::invalid_argument);
+  EXPECT_THROW(TargetIndex({}, 5, 0.5, {0, 1}), std::invalid_argument);
   std::mt19937_64 rng(1);
-  EXPECT_THROW(TargetIndex({randomWalk(rng, 0, 5)}, 5, 0.0), std::invalid_argument);
+  EXPECT_THROW(TargetIndex({randomWalk(rng, 0, 5)}, 5, 0.0, {0, 1}), std::invalid_argument);
+  EXPECT_THROW(TargetIndex({randomWalk(rng, 0, 5)}, 5, 0.5, {}), std::invalid_argument);
+  EXPECT_THROW(TargetIndex({randomWalk(rng, 0, 5)}, 5, 0.5, {0, 9}), std::invalid_argument);
 }
 
 TEST(BridgeCheck, RefusesWallsAndStepsLongerThanTheDynamicsAllow) {
-  const auto scene = hmd_sim::loadSceneSpec("maze2d-umaze");
-  const BridgeCheck check(scene.layout, 0.06);
+  const auto scene = hmd_sim::makeSceneAdapter("maze2d-umaze");
+  const BridgeCheck check(scene, 0.06);
   // Free row of umaze: cells (1, 1)..(1, 3).
   std::vector<float> ok;
   for (int t = 0; t <= 20; ++t) ok.insert(ok.end(), {1.0F, 1.0F + 0.05F * t, 0.0F, 0.0F});
@@ -93,5 +118,5 @@ TEST(BridgeCheck, RefusesWallsAndStepsLongerThanTheDynamicsAllow) {
   wall[size_t{4} * 20] = 0.0F;  // cell (0, 2) is the outer wall
   wall[size_t{4} * 19] = 0.05F;
   EXPECT_EQ(check.check(wall.data(), 4, 19, 21), BridgeVerdict::kWall);
-  EXPECT_THROW(BridgeCheck(scene.layout, 0.0), std::invalid_argument);
+  EXPECT_THROW(BridgeCheck(scene, 0.0), std::invalid_argument);
 }

@@ -8,7 +8,7 @@
 #include "hmd_pte/pte_run.h"
 #include "hmd_sim/cli_args.h"
 #include "hmd_sim/progress.h"
-#include "hmd_sim/scene_spec.h"
+#include "hmd_sim/scene_registry.h"
 
 int main(int argc, char** argv) {
   using namespace hmd_pte;
@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
         {"no-plots"});
     PteRunSpec spec;
     spec.scene = args.requiredText("scene");
-    const hmd_sim::SceneSpec scene = hmd_sim::loadSceneSpec(spec.scene);
+    const auto scene = hmd_sim::makeSceneAdapter(spec.scene);
     spec.base_bag = args.requiredText("base");
     spec.models_dir = args.requiredText("models");
     spec.out_dir = args.requiredText("out");
@@ -79,8 +79,7 @@ int main(int argc, char** argv) {
     const std::vector<RoundStats> rounds = runPte(spec, events);
     std::cout << "\n" << formatRoundStats(rounds.front()) << "\n";
     if (!args.isSet("no-plots")) {
-      for (const auto& path :
-           plotRun(spec.out_dir, spec.base_bag, scene.layout, toString(c.strategy))) {
+      for (const auto& path : plotRun(spec.out_dir, spec.base_bag, *scene, toString(c.strategy))) {
         std::cout << "wrote " << path << "\n";
       }
     }

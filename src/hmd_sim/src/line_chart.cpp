@@ -105,4 +105,13 @@ void savePng(const cv::Mat& image, const std::string& path) {
   if (!cv::imwrite(path, image)) throw std::runtime_error(path + ": cannot write the PNG");
 }
 
+cv::Scalar plotPalette(int i) {
+  const double hue = std::fmod(i * 0.618033988749895, 1.0) * 180.0;
+  cv::Mat hsv(1, 1, CV_8UC3, cv::Scalar(hue, 200, 220));
+  cv::Mat bgr;
+  cv::cvtColor(hsv, bgr, cv::COLOR_HSV2BGR);
+  const cv::Vec3b c = bgr.at<cv::Vec3b>(0, 0);
+  return {static_cast<double>(c[0]), static_cast<double>(c[1]), static_cast<double>(c[2])};
+}
+
 }  // namespace hmd_sim

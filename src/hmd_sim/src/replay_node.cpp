@@ -3,8 +3,9 @@
 #include <stdexcept>
 
 #include "hmd_sim/dataset_bag.h"
-#include "hmd_sim/maze_markers.h"
-#include "hmd_sim/scene_spec.h"
+#include "hmd_sim/path_markers.h"
+#include "hmd_sim/scene_registry.h"
+#include "hmd_sim/shape_markers.h"
 
 namespace hmd_sim {
 
@@ -17,7 +18,7 @@ bool ReplayNode::init() {
     ROS_ERROR_STREAM("replay_node: parameter ~keep is " << keep_ << ", expected in [1, 10000]");
     return false;
   }
-  maze_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("replay/maze", 1, true);
+  scene_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("replay/scene", 1, true);
   trajectories_pub_ =
       nh_.advertise<visualization_msgs::MarkerArray>("replay/trajectories", 1, true);
   trajectory_sub_ = nh_.subscribe(kTrajectoryTopic, 100, &ReplayNode::onTrajectory, this);
@@ -26,19 +27,27 @@ bool ReplayNode::init() {
 
 void ReplayNode::onTrajectory(const hmd_msgs::Trajectory::ConstPtr& message) {
   TrajectoryRecord record;
+  std::vector<Eigen::Vector3d> path;
   try {
     record = fromMessage(*message);
     validateRecord(record, "trajectory " + std::to_string(message->id));
-    if (record.obs_dim < 2) throw std::invalid_argument("obs_dim must be >= 2 (x, y first)");
-    if (scene_.empty()) {
-      const SceneSpec spec = loadSceneSpec(record.scene);
-      visualization_msgs::MarkerArray maze;
-      maze.markers.push_back(wallMarker(spec.layout, frame_id_));
-      maze_pub_.publish(maze);
-      scene_ = record.scene;
-    } else if (record.scene != scene_) {
+    if (!scene_) {
+      auto scene = makeSceneAdapter(record.scene);
+      path = scene->tracePath(record);
+      // Only the world's own geoms: bodies move, and nothing publishes their frames here.
+      std::vector<SceneShape> world;
+      for (const SceneShape& shape : scene->makeEnv()->geomShapes()) {
+        if (shape.body.empty()) world.push_back(shape);
+      }
+      visualization_msgs::MarkerArray markers;
+      appendShapeMarkers(world, frame_id_, "scene", markers);
+      scene_pub_.publish(markers);
+      scene_ = std::move(scene);
+    } else if (record.scene != scene_->scene()) {
       throw std::invalid_argument("scene '" + record.scene + "' differs from the replay's '" +
-                                  scene_ + "'");
+                                  scene_->scene() + "'");
+    } else {
+      path = scene_->tracePath(record);
     }
   } catch (const std::exception& e) {
     ++refused_;
@@ -47,8 +56,8 @@ void ReplayNode::onTrajectory(const hmd_msgs::Trajectory::ConstPtr& message) {
   }
   // Round 0 (base / standard) blue, PTE rounds shade towards orange.
   const float heat = std::min(1.0F, static_cast<float>(record.round) / 5.0F);
-  shown_.push_back(trajectoryMarker(record, frame_id_, "trajectories", next_id_++ % keep_,
-                                    rgba(0.2F + 0.8F * heat, 0.5F, 1.0F - 0.8F * heat, 0.9F)));
+  shown_.push_back(pathMarker(path, frame_id_, "trajectories", next_id_++ % keep_,
+                              rgba(0.2F + 0.8F * heat, 0.5F, 1.0F - 0.8F * heat, 0.9F)));
   if (static_cast<int>(shown_.size()) > keep_) shown_.pop_front();
   visualization_msgs::MarkerArray markers;
   markers.markers.assign(shown_.begin(), shown_.end());

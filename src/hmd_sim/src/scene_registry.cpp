@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "hmd_sim/maze2d_env.h"
 #include "hmd_sim/scenes/locomotion/locomotion_adapter.h"
 #include "hmd_sim/scenes/locomotion/locomotion_env.h"
 #include "hmd_sim/scenes/maze2d/maze2d_adapter.h"
+#include "hmd_sim/scenes/maze2d/maze2d_env.h"
 
 namespace hmd_sim {
 namespace {
@@ -24,13 +24,13 @@ bool contains(const std::vector<std::string>& names, const std::string& name) {
 }  // namespace
 
 std::vector<std::string> knownSceneNames() {
-  std::vector<std::string> names = knownScenes();
+  std::vector<std::string> names = maze2dScenes();
   for (const auto& name : locomotionScenes()) names.push_back(name);
   return names;
 }
 
 std::string sceneFamily(const std::string& scene) {
-  if (contains(knownScenes(), scene)) return "maze2d";
+  if (contains(maze2dScenes(), scene)) return "maze2d";
   if (contains(locomotionScenes(), scene)) return "locomotion";
   throwUnknown(scene);
 }
@@ -43,7 +43,7 @@ std::unique_ptr<MujocoEnv> makeEnv(const std::string& scene) {
 
 std::shared_ptr<const SceneAdapter> makeSceneAdapter(const std::string& scene) {
   const std::string family = sceneFamily(scene);
-  if (family == "maze2d") return std::make_shared<Maze2dAdapter>(loadSceneSpec(scene));
+  if (family == "maze2d") return std::make_shared<Maze2dAdapter>(loadMaze2dSpec(scene));
   return std::make_shared<LocomotionAdapter>(loadLocomotionSpec(scene));
 }
 

@@ -4,8 +4,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "hmd_sim/collector.h"
 #include "hmd_sim/dataset_bag.h"
+#include "hmd_sim/scene_registry.h"
+#include "hmd_sim/scenes/maze2d/collector.h"
 
 namespace fs = std::filesystem;
 
@@ -20,12 +21,7 @@ class DatasetBagTest : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
 
   static std::vector<hmd_sim::TrajectoryRecord> sample(uint64_t seed) {
-    hmd_sim::CollectConfig config;
-    config.scene = "maze2d-umaze";
-    config.kind = hmd_sim::CollectKind::kStandard;
-    config.transitions = 5000;
-    config.seed = seed;
-    return hmd_sim::collect(config);
+    return hmd_sim::makeSceneAdapter("maze2d-umaze")->collectDemonstrations(5000, seed, 2);
   }
 
   fs::path dir_;

@@ -1,6 +1,9 @@
 // The scene adapters: what the planner and evaluation ask of each family.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <filesystem>
+
 #include "hmd_sim/scene_registry.h"
 
 namespace {
@@ -76,4 +79,141 @@ TEST(LocomotionAdapter, HasNoGoalAndJudgesPlansByJointLimitsAndVelocityClip) {
   plan.row(2) = fast.transpose();
   plan.row(3) = ok.transpose();
   EXPECT_DOUBLE_EQ(hopper->planFeasibility(plan), 0.75);
+}
+
+namespace {
+
+hmd_sim::TrajectoryRecord mazePath(std::initializer_list<std::pair<float, float>> xy,
+                                   std::vector<float> goal) {
+  hmd_sim::TrajectoryRecord r;
+  r.scene = "maze2d-umaze";
+  r.obs_dim = 4;
+  r.action_dim = 2;
+  r.goal = std::move(goal);
+  for (const auto& [x, y] : xy) {
+    r.observations.insert(r.observations.end(), {x, y, 0.0F, 0.0F});
+    r.actions.insert(r.actions.end(), {0.0F, 0.0F});
+    r.rewards.push_back(-1.0F);
+  }
+  return r;
+}
+
+std::string temporaryPng(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("hmd_adapter_" + name + ".png")).string();
+}
+
+}  // namespace
+
+TEST(Maze2dAdapter, GivesTheDataHooksMaze2dsTerms) {
+  const auto maze = hmd_sim::makeSceneAdapter("maze2d-umaze");
+  EXPECT_DOUBLE_EQ(maze->controlPeriod(), maze->makeEnv()->dt());
+  // One step moves at most sqrt(2) x 5 m/s x 0.01 s; the join allows half a step more.
+  EXPECT_NEAR(maze->continuationGap(), 1.5 * std::sqrt(2.0) * 0.05, 1e-12);
+  EXPECT_EQ(maze->reachDims(), (std::vector<int>{0, 1}));
+  EXPECT_EQ(maze->velocityOfPosition(), (std::vector<std::pair<int, int>>{{0, 2}, {1, 3}}));
+
+  // The sparse reward: 1 within 0.5 of the goal (1, 1).
+  auto path = mazePath({{3.0F, 1.0F}, {1.6F, 1.0F}, {1.4F, 1.0F}}, {1.0F, 1.0F});
+  ASSERT_TRUE(maze->labelRewardsFromStates(path));
+  EXPECT_EQ(path.rewards, (std::vector<float>{0.0F, 0.0F, 1.0F}));
+  auto no_goal = mazePath({{1.0F, 1.0F}}, {});
+  EXPECT_THROW(maze->labelRewardsFromStates(no_goal), std::invalid_argument);
+
+  // Coverage: the path visits the free cells (3, 1) and (1, 1) in that order ((2, 1) is a wall):
+  // one ordered pair of umaze's 7 x 6.
+  auto coverage = maze->makeDatasetCoverage();
+  ASSERT_NE(coverage, nullptr);
+  const auto count = coverage->of({path});
+  EXPECT_EQ(count.covered, 1);
+  EXPECT_EQ(count.total, 42);
+  EXPECT_DOUBLE_EQ(coverage->add({path}), count.share());
+  EXPECT_NE(maze->describeDataset({path}).find("ordered cell pairs"), std::string::npos);
+
+  const auto trace = maze->tracePath(path);
+  ASSERT_EQ(trace.size(), 3U);
+  EXPECT_DOUBLE_EQ(trace[1].x(), 1.6F);
+  EXPECT_DOUBLE_EQ(trace[1].y(), 1.0);
+
+  // Pictures are written through the adapter.
+  const std::string dataset_png = temporaryPng("maze_dataset");
+  hmd_sim::DatasetPicture picture;
+  picture.title = "umaze";
+  maze->plotDataset({path}, picture, dataset_png);
+  picture.coverage_map = true;
+  maze->plotDataset({path}, picture, dataset_png);
+  EXPECT_GT(std::filesystem::file_size(dataset_png), 1000U);
+  hmd_sim::EpisodePicture episode;
+  episode.executed = rows({{3.0, 1.0, 0.0, 0.0}, {2.0, 1.0, 0.0, 0.0}});
+  episode.plan.push_back({1, episode.executed});
+  episode.goal = Eigen::Vector2d(1.0, 1.0);
+  const std::string episode_png = temporaryPng("maze_episode");
+  maze->plotEpisode(episode, episode_png);
+  EXPECT_GT(std::filesystem::file_size(episode_png), 1000U);
+  std::filesystem::remove(dataset_png);
+  std::filesystem::remove(episode_png);
+
+  // Scripted demonstrations: the expert's streams, the same for a seed.
+  const auto demos = maze->collectDemonstrations(600, 3, 2);
+  int64_t steps = 0;
+  for (const auto& d : demos) steps += d.length();
+  EXPECT_GE(steps, 600);
+  EXPECT_EQ(demos, maze->collectDemonstrations(600, 3, 1));
+}
+
+TEST(LocomotionAdapter, LeavesRewardsToAHeadAndDrawsFromFullStates) {
+  const auto hopper = hmd_sim::makeSceneAdapter("hopper");
+  EXPECT_DOUBLE_EQ(hopper->controlPeriod(), 0.008);
+  EXPECT_EQ(hopper->continuationGap(), 0.0);
+  EXPECT_EQ(hopper->reachDims().size(), 11U);
+  EXPECT_TRUE(hopper->velocityOfPosition().empty());
+  EXPECT_EQ(hopper->makeDatasetCoverage(), nullptr);
+  EXPECT_THROW(hopper->collectDemonstrations(100, 0, 1), std::invalid_argument);
+
+  // An episode of random actions with the full states recorded, as make collect writes them.
+  auto env = hopper->makeEnv();
+  hmd_sim::TrajectoryRecord episode;
+  episode.scene = "hopper";
+  episode.obs_dim = env->obsDim();
+  episode.action_dim = env->actionDim();
+  episode.state_dim = env->stateDim();
+  episode.source = hmd_sim::TrajectorySource::kEpisode;
+  Eigen::VectorXd obs = env->reset(hmd_sim::ResetRequest{1, std::nullopt, std::nullopt});
+  Eigen::MatrixXd executed(20, env->obsDim());
+  for (int t = 0; t < 20; ++t) {
+    executed.row(t) = obs.transpose();
+    const Eigen::VectorXd state = env->state();
+    for (int i = 0; i < obs.size(); ++i) episode.observations.push_back(static_cast<float>(obs[i]));
+    for (int i = 0; i < state.size(); ++i) episode.states.push_back(static_cast<float>(state[i]));
+    const Eigen::VectorXd action = Eigen::VectorXd::Constant(env->actionDim(), 0.1);
+    for (int i = 0; i < action.size(); ++i) episode.actions.push_back(0.1F);
+    const auto step = env->step(action);
+    episode.rewards.push_back(static_cast<float>(step.reward));
+    obs = step.observation;
+  }
+  hmd_sim::TrajectoryRecord copy = episode;
+  EXPECT_FALSE(hopper->labelRewardsFromStates(copy));
+  EXPECT_EQ(copy, episode);
+  EXPECT_NE(hopper->describeDataset({episode}).find("return"), std::string::npos);
+
+  const auto trace = hopper->tracePath(episode);
+  ASSERT_EQ(trace.size(), 20U);
+  EXPECT_DOUBLE_EQ(trace[0].x(), episode.states[0]);  // x
+  EXPECT_DOUBLE_EQ(trace[0].z(), episode.states[1]);  // torso height
+  hmd_sim::TrajectoryRecord observations_only = episode;
+  observations_only.state_dim = 0;
+  observations_only.states.clear();
+  EXPECT_THROW(hopper->tracePath(observations_only), std::invalid_argument);
+
+  const std::string dataset_png = temporaryPng("hopper_dataset");
+  hopper->plotDataset({episode}, hmd_sim::DatasetPicture{}, dataset_png);
+  EXPECT_GT(std::filesystem::file_size(dataset_png), 1000U);
+  hmd_sim::EpisodePicture picture;
+  picture.executed = executed;
+  picture.plan.push_back({1, executed});
+  picture.title = "hopper";
+  const std::string episode_png = temporaryPng("hopper_episode");
+  hopper->plotEpisode(picture, episode_png);
+  EXPECT_GT(std::filesystem::file_size(episode_png), 1000U);
+  std::filesystem::remove(dataset_png);
+  std::filesystem::remove(episode_png);
 }

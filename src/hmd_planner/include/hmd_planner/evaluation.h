@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "hmd_planner/planner.h"
-#include "hmd_sim/scene_spec.h"
 
 namespace hmd_planner {
 
@@ -77,9 +76,9 @@ EvalSummary evaluate(Planner& planner, const EvalConfig& config,
 //! {"scene", "planner", "task", "seeds", "mean", "stderr", "scores", ...} as JSON text.
 std::string toJson(const EvalSummary& summary);
 
-//! Draws an episode: every plan level (coarse levels as larger dots), the executed path, start
-//! and goal; writes a PNG.
-void plotEpisode(const hmd_sim::SceneSpec& scene, const EpisodeResult& episode,
+//! Draws an episode through the scene's adapter (Maze2D: every plan level, coarse levels as
+//! larger dots, the executed path, start and goal); writes a PNG.
+void plotEpisode(const hmd_sim::SceneAdapter& scene, const EpisodeResult& episode,
                  const std::string& title, const std::string& path);
 
 }  // namespace hmd_planner

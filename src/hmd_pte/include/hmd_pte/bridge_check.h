@@ -1,22 +1,27 @@
 #pragma once
 
+#include <memory>
 #include <vector>
 
-#include "hmd_sim/maze_layout.h"
+#include "hmd_sim/scene_adapter.h"
 #include "hmd_sim/trajectory_record.h"
 
 namespace hmd_pte {
 
 //! Why a sampled bridge is refused.
-enum class BridgeVerdict { kValid, kWall, kStep };
+enum class BridgeVerdict {
+  kValid,
+  kWall,  //!< a state the scene does not accept (SceneAdapter::stateFits; Maze2D: in a wall)
+  kStep   //!< a step longer than the dynamics allow
+};
 
-//! What a stitched trajectory must satisfy: every position fits the agent in free space
-//! (hmd_sim::fitsAt) and no two consecutive positions lie further apart than max_step, the largest
-//! move the dynamics allow per step.
+//! What a stitched trajectory must satisfy: every state fits the scene
+//! (SceneAdapter::stateFits) and no two consecutive states lie further apart than max_step in
+//! the scene's reach dimensions (Maze2D: x, y), the largest move the dynamics allow per step.
 class BridgeCheck {
  public:
-  BridgeCheck(hmd_sim::MazeLayout layout, double max_step);
-
+  //! Throws std::invalid_argument for a non-positive max_step or a scene without reach dims.
+  BridgeCheck(std::shared_ptr<const hmd_sim::SceneAdapter> scene, double max_step);
   //! States rows [first, last) of a rows x obs_dim array; steps are checked between consecutive
   //! rows of that range.
   BridgeVerdict check(const float* states, int obs_dim, int first, int last) const;
@@ -24,12 +29,13 @@ class BridgeCheck {
     return check(record.observations.data(), record.obs_dim, 0, record.length());
   }
   double maxStep() const { return max_step_; }
-
-  //! Largest position change between consecutive states in the records.
-  static double largestStep(const std::vector<hmd_sim::TrajectoryRecord>& records);
+  //! Largest change in `reach_dims` between consecutive states in the records.
+  static double largestStep(const std::vector<hmd_sim::TrajectoryRecord>& records,
+                            const std::vector<int>& reach_dims);
 
  private:
-  hmd_sim::MazeLayout layout_;
+  std::shared_ptr<const hmd_sim::SceneAdapter> scene_;
+  std::vector<int> reach_dims_;
   double max_step_;
 };
 

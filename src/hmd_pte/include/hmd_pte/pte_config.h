@@ -15,7 +15,7 @@ enum class Strategy {
 Strategy parseStrategy(const std::string& text);
 std::string toString(Strategy strategy);
 
-//! How one stitch is made. Positions are the first two observation dimensions (Maze2D's x, y).
+//! How one stitch is made. Distances are in the scene's reach dimensions (Maze2D: x, y).
 struct StitchConfig {
   //! Reachability threshold: a target is a candidate when one of its first max_prefix + 1
   //! positions lies within delta of a bridge position.

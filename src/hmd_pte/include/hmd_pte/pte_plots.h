@@ -5,16 +5,10 @@
 #include <vector>
 
 #include "hmd_pte/round_stats.h"
-#include "hmd_sim/maze_layout.h"
+#include "hmd_sim/scene_adapter.h"
 #include "hmd_sim/trajectory_record.h"
 
 namespace hmd_pte {
-
-//! The maze with every free cell shaded by the share of other free cells some trajectory reaches
-//! from it (white 0% .. dark green 100%), plus a few of the longest trajectories.
-void plotCoverageMap(const hmd_sim::MazeLayout& layout,
-                     const std::vector<hmd_sim::TrajectoryRecord>& records,
-                     const std::string& title, const std::string& path);
 
 //! Length distributions of rounds 0..R as one line per round (share of trajectories per bin).
 void plotLengthHistograms(const std::vector<RoundStats>& rounds, const std::string& title,
@@ -33,9 +27,12 @@ void plotPteCurves(const std::vector<std::pair<std::string, std::vector<RoundSta
                    const std::vector<PaperPoint>& paper, const std::string& title,
                    const std::string& path);
 
-//! For a run directory: coverage-round-NN.png for rounds 0..R (round 0 from `base_bag`) and
-//! lengths.png. `label` names the run in titles (e.g. "linear"). Returns the paths written.
+//! For a run directory: coverage-round-NN.png for rounds 0..R (round 0 from `base_bag`), each the
+//! scene's dataset picture (SceneAdapter::plotDataset with coverage_map; Maze2D: free cells
+//! shaded by the share of other free cells some trajectory reaches from them, white 0% .. dark
+//! green 100%, and the longest trajectories), and lengths.png. `label` names the run in titles
+//! (e.g. "linear"). Returns the paths written.
 std::vector<std::string> plotRun(const std::string& out_dir, const std::string& base_bag,
-                                 const hmd_sim::MazeLayout& layout, const std::string& label);
+                                 const hmd_sim::SceneAdapter& scene, const std::string& label);
 
 }  // namespace hmd_pte

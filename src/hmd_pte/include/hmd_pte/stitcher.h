@@ -12,7 +12,7 @@
 #include "hmd_pte/bridge_check.h"
 #include "hmd_pte/pte_config.h"
 #include "hmd_pte/target_index.h"
-#include "hmd_sim/scene_spec.h"
+#include "hmd_sim/scene_adapter.h"
 
 namespace hmd_pte {
 
@@ -58,10 +58,11 @@ struct StitchedTrajectory {
 //! source || bridge || target. Both denoising passes of a batch are one call each.
 class Stitcher {
  public:
-  //! max_step: see StitchConfig; the caller resolves 0 to the value derived from D0. dt: the
-  //! scene's control period (velocities of smoothed bridges are position differences over it).
-  Stitcher(StitchModels models, const hmd_sim::SceneSpec& scene, const StitchConfig& config,
-           double max_step, double dt);
+  //! max_step: see StitchConfig; the caller resolves 0 to the value derived from D0. The scene
+  //! gives the reach dimensions, the bridge check, the control period (velocities of smoothed
+  //! bridges are position differences over it) and the reward labels.
+  Stitcher(StitchModels models, std::shared_ptr<const hmd_sim::SceneAdapter> scene,
+           const StitchConfig& config, double max_step);
 
   //! Stitches every source once. Kept trajectories come back in source order, with parent_ids
   //! {source id, target id} and their bridge gap; the caller sets id, round and seed.
@@ -82,10 +83,14 @@ class Stitcher {
   //! -1 when none of the c draws is reachable.
   int chooseHit(const std::vector<TargetHit>& hits, int64_t targets, std::mt19937_64& rng) const;
   torch::Tensor normalizeObs(const float* obs, int rows) const;
-  //! Smooths the free rows [1, rows - 1) of a bridge path and rewrites their velocities.
+  //! Smooths the reach dimensions of the free rows [1, rows - 1) of a bridge path and rewrites
+  //! the velocities that belong to them.
   void smoothPath(std::vector<float>& path) const;
 
   StitchModels models_;
+  std::shared_ptr<const hmd_sim::SceneAdapter> scene_;
+  std::vector<int> reach_dims_;
+  std::vector<std::pair<int, int>> velocity_of_position_;
   StitchConfig config_;
   BridgeCheck check_;
   hmd_planner::SamplerSettings sampler_;

@@ -16,13 +16,17 @@ struct TargetHit {
   float distance = 0.0F;
 };
 
-//! Uniform grid over the (x, y) positions of every target's first max_prefix + 1 states, with
-//! cells of side delta, so the reachability filter looks at the 3 x 3 cells around each bridge
-//! state instead of scanning all of T.
+//! Reachability of target heads in the scene's reach dimensions (SceneAdapter::reachDims(); Maze2D:
+//! x, y): a uniform grid over the first two of them of every target's first max_prefix + 1
+//! states, with cells of side delta, so the filter looks at the 3 x 3 cells around each bridge
+//! state instead of scanning all of T; the distance is Euclidean over all reach dimensions (a
+//! state within delta in all of them is within delta in the first two, so the grid misses none).
 class TargetIndex {
  public:
-  //! Throws std::invalid_argument for an empty target set or a non-positive delta.
-  TargetIndex(const std::vector<hmd_sim::TrajectoryRecord>& targets, int max_prefix, double delta);
+  //! Throws std::invalid_argument for an empty target set, a non-positive delta, no reach
+  //! dimensions or a target whose observation lacks one of them.
+  TargetIndex(const std::vector<hmd_sim::TrajectoryRecord>& targets, int max_prefix, double delta,
+              std::vector<int> reach_dims);
 
   //! Every target with a head state within delta of bridge positions [min_index, horizon), each
   //! with its closest pair, sorted by target. `bridge` is horizon x obs_dim, row-major.
@@ -35,14 +39,17 @@ class TargetIndex {
 
  private:
   struct Entry {
-    float x;
+    float x;  // the first two reach dimensions (y = 0 with one)
     float y;
     int32_t target;
     int32_t k;
   };
   int64_t cellKey(int64_t ix, int64_t iy) const { return ix * rows_ + iy; }
+  //! Reach-space distance between entry e and a state (its reach coordinates in `point`).
+  float distance(size_t e, const float* point) const;
 
   double delta_;
+  std::vector<int> dims_;
   int64_t targets_;
   float min_x_ = 0.0F;
   float min_y_ = 0.0F;
@@ -50,6 +57,7 @@ class TargetIndex {
   int64_t rows_ = 0;                 // cells along y
   std::vector<int64_t> cell_start_;  // CSR: entries of cell c are [cell_start_[c], [c + 1])
   std::vector<Entry> entries_;
+  std::vector<float> coords_;  // entries_.size() x dims_.size(), in entries_' order
 };
 
 }  // namespace hmd_pte

@@ -29,6 +29,9 @@ class LineChart {
   std::vector<Series> series_;
 };
 
+//! A distinct colour (BGR) for index i: golden-ratio hue steps, so neighbours differ.
+cv::Scalar plotPalette(int i);
+
 //! Writes a PNG; throws std::runtime_error naming the path on failure.
 void savePng(const cv::Mat& image, const std::string& path);
 

@@ -5,17 +5,19 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include <deque>
+#include <memory>
 #include <string>
 
-#include "hmd_sim/maze_layout.h"
+#include "hmd_sim/scene_adapter.h"
 
 namespace hmd_sim {
 
 //! Draws dataset trajectories replayed from a bag (`rosbag play`, topic /dataset/trajectory) for
-//! rviz: `replay/maze` (latched walls of the trajectories' scene) and `replay/trajectories` (the
-//! last ~keep trajectories, coloured by PTE round). Private parameters: ~keep (20), ~frame_id
-//! (world). Trajectories of another scene than the first one, or malformed, are refused with a
-//! warning and counted.
+//! rviz: `replay/scene` (latched: the world's geoms of the trajectories' scene, e.g. Maze2D's
+//! walls or the locomotion floor) and `replay/trajectories` (the last ~keep trajectories as
+//! SceneAdapter::tracePath draws them, coloured by PTE round). Private parameters: ~keep (20),
+//! ~frame_id (world). Trajectories of another scene than the first one, or malformed, are refused
+//! with a warning and counted.
 class ReplayNode {
  public:
   ReplayNode(ros::NodeHandle& nh, ros::NodeHandle& pnh);
@@ -28,11 +30,11 @@ class ReplayNode {
   ros::NodeHandle nh_;
   ros::NodeHandle pnh_;
   ros::Subscriber trajectory_sub_;
-  ros::Publisher maze_pub_;
+  ros::Publisher scene_pub_;
   ros::Publisher trajectories_pub_;
   std::string frame_id_;
   int keep_ = 20;
-  std::string scene_;
+  std::shared_ptr<const SceneAdapter> scene_;
   std::deque<visualization_msgs::Marker> shown_;
   int next_id_ = 0;
   int64_t refused_ = 0;

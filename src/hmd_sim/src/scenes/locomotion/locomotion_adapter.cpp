@@ -1,6 +1,14 @@
 #include "hmd_sim/scenes/locomotion/locomotion_adapter.h"
 
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <numeric>
+#include <opencv2/core.hpp>
 #include <stdexcept>
+
+#include "hmd_sim/line_chart.h"
+#include "hmd_sim/return_stats.h"
 
 namespace hmd_sim {
 
@@ -14,6 +22,8 @@ LocomotionAdapter::LocomotionAdapter(LocomotionSpec spec) : spec_(std::move(spec
     limits_.push_back({obs_index, {m->jnt_range[2 * j], m->jnt_range[2 * j + 1]}});
   }
   velocity_begin_ = m->nq - 1;
+  obs_dim_ = env.obsDim();
+  control_period_ = env.dt();
 }
 
 std::unique_ptr<MujocoEnv> LocomotionAdapter::makeEnv() const {
@@ -58,6 +68,74 @@ double LocomotionAdapter::planFeasibility(const Eigen::MatrixXd& dense) const {
     good += stateFits(dense.row(t).transpose()) ? 1 : 0;
   }
   return static_cast<double>(good) / static_cast<double>(dense.rows());
+}
+
+std::vector<int> LocomotionAdapter::reachDims() const {
+  std::vector<int> dims(static_cast<size_t>(obs_dim_));
+  std::iota(dims.begin(), dims.end(), 0);
+  return dims;
+}
+
+std::string LocomotionAdapter::describeDataset(const std::vector<TrajectoryRecord>& records) const {
+  return formatReturnStats(computeReturnStats(records, spec_.reference));
+}
+
+void LocomotionAdapter::plotDataset(const std::vector<TrajectoryRecord>& records,
+                                    const DatasetPicture& picture, const std::string& path) const {
+  const ReturnStats stats = computeReturnStats(records, spec_.reference);
+  char line[96];
+  std::snprintf(line, sizeof(line), ", mean normalized return %.1f", stats.mean_normalized);
+  const std::string title = picture.title + ": " + std::to_string(stats.trajectories) +
+                            (stats.segments ? " segments" : " episodes" + std::string(line));
+  plotReturnStats(stats, title, path);
+}
+
+void LocomotionAdapter::plotEpisode(const EpisodePicture& picture, const std::string& path) const {
+  // Torso height, torso angle and the first two joint angles: where a fall shows first.
+  const int dims = std::min(4, obs_dim_);
+  static const char* const kNames[] = {"torso height", "torso angle", "joint 1", "joint 2"};
+  LineChart chart(picture.title, "step", "observation");
+  for (int d = 0; d < dims; ++d) {
+    LineChart::Series executed{std::string(kNames[d]), {}, plotPalette(d), false};
+    for (Eigen::Index t = 0; t < picture.executed.rows(); ++t) {
+      executed.points.emplace_back(static_cast<double>(t), picture.executed(t, d));
+    }
+    chart.add(std::move(executed));
+    if (picture.plan.empty()) continue;
+    const Eigen::MatrixXd& dense = picture.plan.back().states;
+    LineChart::Series planned{std::string(kNames[d]) + " (plan)", {}, plotPalette(d), true};
+    for (Eigen::Index t = 0; t < dense.rows(); ++t) {
+      planned.points.emplace_back(static_cast<double>(t), dense(t, d));
+    }
+    chart.add(std::move(planned));
+  }
+  cv::Mat image(480, 900, CV_8UC3, cv::Scalar(255, 255, 255));
+  chart.draw(image, {0, 0, 900, 480});
+  savePng(image, path);
+}
+
+std::vector<Eigen::Vector3d> LocomotionAdapter::tracePath(const TrajectoryRecord& record) const {
+  if (record.state_dim < 2 || record.states.empty()) {
+    throw std::invalid_argument(
+        "trajectory " + std::to_string(record.id) + ": no full states recorded (state_dim " +
+        std::to_string(record.state_dim) + "), expected the qpos with x that make collect writes");
+  }
+  std::vector<Eigen::Vector3d> points;
+  points.reserve(static_cast<size_t>(record.length()));
+  for (int t = 0; t < record.length(); ++t) {
+    const float* s = record.stateAt(t);
+    points.emplace_back(s[0], 0.0, s[1]);
+  }
+  return points;
+}
+
+std::vector<TrajectoryRecord> LocomotionAdapter::collectDemonstrations(int64_t /*transitions*/,
+                                                                       uint64_t /*seed*/,
+                                                                       int /*threads*/) const {
+  throw std::invalid_argument("scene '" + spec_.name +
+                              "': locomotion data come from SAC policies, not a scripted "
+                              "expert: make collect SCENE=" +
+                              spec_.name + " KIND=random|medium|medium-replay|expert");
 }
 
 }  // namespace hmd_sim

@@ -40,6 +40,29 @@ class LocomotionAdapter : public SceneAdapter {
     return false;
   }
 
+  double controlPeriod() const override { return control_period_; }
+  double continuationGap() const override { return 0.0; }
+  //! The whole observation: which part of a pose makes a bridge land on a target is what the
+  //! segment PTE (the locomotion planning issue) measures.
+  std::vector<int> reachDims() const override;
+  std::vector<std::pair<int, int>> velocityOfPosition() const override { return {}; }
+  //! Always false: the dense reward needs the x velocity the observation leaves out, so a
+  //! learned reward head labels stitched states.
+  bool labelRewardsFromStates(TrajectoryRecord& /*record*/) const override { return false; }
+  std::unique_ptr<DatasetCoverage> makeDatasetCoverage() const override { return nullptr; }
+  std::string describeDataset(const std::vector<TrajectoryRecord>& records) const override;
+  void plotDataset(const std::vector<TrajectoryRecord>& records, const DatasetPicture& picture,
+                   const std::string& path) const override;
+  //! The executed (solid) and first planned (markers) observations over time, the torso's
+  //! height and angle and the first joints.
+  void plotEpisode(const EpisodePicture& picture, const std::string& path) const override;
+  //! Needs the full states (qpos[0] = x, qpos[1] = height) that make collect records.
+  std::vector<Eigen::Vector3d> tracePath(const TrajectoryRecord& record) const override;
+  //! Always throws: locomotion datasets come from SAC policies (make collect,
+  //! hmd_collect_policy).
+  std::vector<TrajectoryRecord> collectDemonstrations(int64_t transitions, uint64_t seed,
+                                                      int threads) const override;
+
   //! MuJoCo's joint limits are soft: recorded states pass them by a few hundredths of a radian.
   static constexpr double kJointTolerance = 0.05;
 
@@ -48,6 +71,8 @@ class LocomotionAdapter : public SceneAdapter {
   //! (observation index, low, high) of every limited joint angle.
   std::vector<std::pair<int, std::pair<double, double>>> limits_;
   int velocity_begin_ = 0;
+  int obs_dim_ = 0;
+  double control_period_ = 0.0;
 };
 
 }  // namespace hmd_sim

@@ -1,7 +1,7 @@
 #pragma once
 
 #include "hmd_sim/scene_adapter.h"
-#include "hmd_sim/scene_spec.h"
+#include "hmd_sim/scenes/maze2d/maze2d_spec.h"
 
 namespace hmd_sim {
 
@@ -9,7 +9,7 @@ namespace hmd_sim {
 //! fixed-goal (single) and random-goal (multi) evaluation episodes.
 class Maze2dAdapter : public SceneAdapter {
  public:
-  explicit Maze2dAdapter(SceneSpec spec) : spec_(std::move(spec)) {}
+  explicit Maze2dAdapter(Maze2dSpec spec) : spec_(std::move(spec)) {}
 
   const std::string& scene() const override { return spec_.name; }
   std::string family() const override { return "maze2d"; }
@@ -33,10 +33,29 @@ class Maze2dAdapter : public SceneAdapter {
   bool stateFits(const Eigen::VectorXd& observation) const override;
   bool goalReached(const Eigen::VectorXd& observation, const Eigen::VectorXd& goal) const override;
 
-  const SceneSpec& spec() const { return spec_; }
+  double controlPeriod() const override;
+  //! 1.5 x the largest move of one step (sqrt(2) x the speed clip x dt): consecutive pieces of
+  //! one collection stream, and nothing else, lie this close.
+  double continuationGap() const override;
+  std::vector<int> reachDims() const override { return {0, 1}; }
+  std::vector<std::pair<int, int>> velocityOfPosition() const override { return {{0, 2}, {1, 3}}; }
+  //! The sparse goal reward against record.goal (x, y); throws std::invalid_argument for a record
+  //! without a 2-D goal.
+  bool labelRewardsFromStates(TrajectoryRecord& record) const override;
+  std::unique_ptr<DatasetCoverage> makeDatasetCoverage() const override;
+  std::string describeDataset(const std::vector<TrajectoryRecord>& records) const override;
+  void plotDataset(const std::vector<TrajectoryRecord>& records, const DatasetPicture& picture,
+                   const std::string& path) const override;
+  void plotEpisode(const EpisodePicture& picture, const std::string& path) const override;
+  std::vector<Eigen::Vector3d> tracePath(const TrajectoryRecord& record) const override;
+  //! The waypoint expert's continuous streams (CollectKind::kStandard).
+  std::vector<TrajectoryRecord> collectDemonstrations(int64_t transitions, uint64_t seed,
+                                                      int threads) const override;
+
+  const Maze2dSpec& spec() const { return spec_; }
 
  private:
-  SceneSpec spec_;
+  Maze2dSpec spec_;
 };
 
 }  // namespace hmd_sim

@@ -3,11 +3,11 @@
 #include <iostream>
 
 #include "hmd_sim/cli_args.h"
-#include "hmd_sim/collector.h"
 #include "hmd_sim/dataset_bag.h"
 #include "hmd_sim/dataset_stats.h"
 #include "hmd_sim/progress.h"
-#include "hmd_sim/scene_spec.h"
+#include "hmd_sim/scenes/maze2d/collector.h"
+#include "hmd_sim/scenes/maze2d/maze2d_spec.h"
 
 int main(int argc, char** argv) {
   using namespace hmd_sim;
@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
                         "max-length", "max-cells"});
     CollectConfig config;
     config.scene = args.text("scene", config.scene);
-    const SceneSpec spec = loadSceneSpec(config.scene);  // fails early on an unknown scene
+    const Maze2dSpec spec = loadMaze2dSpec(config.scene);  // fails early on an unknown scene
     config.kind = parseCollectKind(args.text("kind", "base"));
     config.transitions = args.integer("n", config.transitions, 1, 1'000'000'000);
     config.seed = args.unsignedInteger("seed", 0);
@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
     line.finish(total);
     const double collect_seconds = line.elapsedSeconds();
     writeDatasetBag(out, records);
-    const DatasetStats stats = computeDatasetStats(records, spec.layout);
+    const DatasetStats stats = computeDatasetStats(records, nullptr);
     std::cout << "collected in " << collect_seconds << " s: " << stats.trajectories
               << " trajectories, mean length " << stats.mean_length << "; wrote " << out << "\n";
     return 0;

@@ -1,4 +1,4 @@
-#include "hmd_sim/scene_spec.h"
+#include "hmd_sim/scenes/maze2d/maze2d_spec.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -7,19 +7,19 @@
 
 namespace hmd_sim {
 
-std::string defaultSceneDir() { return HMD_SIM_SCENE_DIR; }
+std::string maze2dSceneDir() { return HMD_SIM_SCENE_DIR; }
 
-std::vector<std::string> knownScenes(const std::string& dir) { return yamlFileStems(dir); }
+std::vector<std::string> maze2dScenes(const std::string& dir) { return yamlFileStems(dir); }
 
-SceneSpec loadSceneSpec(const std::string& name, const std::string& dir) {
+Maze2dSpec loadMaze2dSpec(const std::string& name, const std::string& dir) {
   const std::string file = sceneFilePath(name, dir);
   const YAML::Node root = loadYamlFile(file);
-  SceneSpec spec{requireYamlField<std::string>(root, "name", file),
-                 MazeLayout{},
-                 requireYamlField<int>(root, "episode_steps", file),
-                 {requireYamlField<double>(root, "ref_min_score", file),
-                  requireYamlField<double>(root, "ref_max_score", file)},
-                 requireYamlField<std::string>(root, "ref_source", file)};
+  Maze2dSpec spec{requireYamlField<std::string>(root, "name", file),
+                  MazeLayout{},
+                  requireYamlField<int>(root, "episode_steps", file),
+                  {requireYamlField<double>(root, "ref_min_score", file),
+                   requireYamlField<double>(root, "ref_max_score", file)},
+                  requireYamlField<std::string>(root, "ref_source", file)};
   if (spec.name != name) {
     throw std::invalid_argument(file + ": field 'name' is '" + spec.name + "', expected '" + name +
                                 "'");

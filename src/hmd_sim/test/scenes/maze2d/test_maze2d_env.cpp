@@ -2,7 +2,7 @@
 
 #include <random>
 
-#include "hmd_sim/maze2d_env.h"
+#include "hmd_sim/scenes/maze2d/maze2d_env.h"
 
 using hmd_sim::Maze2dEnv;
 using hmd_sim::Maze2dPhysics;

@@ -5,13 +5,13 @@
 
 #include "hmd_sim/cli_args.h"
 #include "hmd_sim/progress.h"
-#include "hmd_sim/reference_scores.h"
+#include "hmd_sim/scenes/maze2d/reference_scores.h"
 
 int main(int argc, char** argv) {
   using namespace hmd_sim;
   try {
     const CliArgs args(argc, argv, {"scene", "episodes", "seed", "threads"});
-    const SceneSpec spec = loadSceneSpec(args.requiredText("scene"));
+    const Maze2dSpec spec = loadMaze2dSpec(args.requiredText("scene"));
     const int episodes = static_cast<int>(args.integer("episodes", 100, 1, 1000000));
     ProgressLine line(std::cout, "episodes", episodes, "episodes");
     const ReferenceEstimate estimate = estimateReferenceScores(

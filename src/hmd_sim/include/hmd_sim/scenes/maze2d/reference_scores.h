@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <functional>
 
-#include "hmd_sim/scene_spec.h"
+#include "hmd_sim/scenes/maze2d/maze2d_spec.h"
 
 namespace hmd_sim {
 
@@ -21,7 +21,7 @@ struct ReferenceEstimate {
 
 //! D4RL's recipe: `episodes` episodes of episode_steps steps from random starts to the scene's
 //! fixed goal, no early stop; the return counts the steps that end within 0.5 of the goal.
-ReferenceEstimate estimateReferenceScores(const SceneSpec& spec, int episodes, uint64_t seed,
+ReferenceEstimate estimateReferenceScores(const Maze2dSpec& spec, int episodes, uint64_t seed,
                                           int threads,
                                           const std::function<void(int)>& progress = {});
 

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "hmd_sim/maze_layout.h"
-#include "hmd_sim/scene_spec.h"
+#include "hmd_sim/scenes/maze2d/maze2d_spec.h"
+#include "hmd_sim/scenes/maze2d/maze_layout.h"
 
 using hmd_sim::Cell;
 using hmd_sim::MazeLayout;
@@ -55,13 +55,13 @@ TEST(MazeLayout, DistancesAndPaths) {
 }
 
 TEST(SceneFiles, EveryShippedSceneLoadsAndIsConnected) {
-  const auto scenes = hmd_sim::knownScenes();
+  const auto scenes = hmd_sim::maze2dScenes();
   for (const char* expected :
        {"maze2d-umaze", "maze2d-medium", "maze2d-large", "maze2d-giant", "maze2d-xxlarge"}) {
     EXPECT_NE(std::find(scenes.begin(), scenes.end(), expected), scenes.end()) << expected;
   }
   for (const auto& name : scenes) {
-    const hmd_sim::SceneSpec spec = hmd_sim::loadSceneSpec(name);
+    const hmd_sim::Maze2dSpec spec = hmd_sim::loadMaze2dSpec(name);
     const auto dist = spec.layout.distancesFrom(spec.layout.goalCell());
     for (size_t i = 0; i < dist.size(); ++i) {
       EXPECT_GE(dist[i], 0) << name << ": cell " << hmd_sim::toString(spec.layout.freeCells()[i])
@@ -72,16 +72,16 @@ TEST(SceneFiles, EveryShippedSceneLoadsAndIsConnected) {
 }
 
 TEST(SceneFiles, SizesMatchTheirSources) {
-  const auto large = hmd_sim::loadSceneSpec("maze2d-large");
+  const auto large = hmd_sim::loadMaze2dSpec("maze2d-large");
   EXPECT_EQ(large.layout.rows(), 9);
   EXPECT_EQ(large.layout.cols(), 12);
   EXPECT_EQ(large.layout.goalCell(), (Cell{7, 9}));
   EXPECT_DOUBLE_EQ(large.reference.min, 6.7);
   EXPECT_DOUBLE_EQ(large.reference.max, 273.99);
-  const auto giant = hmd_sim::loadSceneSpec("maze2d-giant");
+  const auto giant = hmd_sim::loadMaze2dSpec("maze2d-giant");
   EXPECT_EQ(giant.layout.rows(), 12);
   EXPECT_EQ(giant.layout.cols(), 16);
-  const auto xxlarge = hmd_sim::loadSceneSpec("maze2d-xxlarge");
+  const auto xxlarge = hmd_sim::loadMaze2dSpec("maze2d-xxlarge");
   EXPECT_EQ(xxlarge.layout.rows() * xxlarge.layout.cols(),
             4 * large.layout.rows() * large.layout.cols());
   // Long corridors: about twice Large's longest shortest path (19 cells).
@@ -90,7 +90,7 @@ TEST(SceneFiles, SizesMatchTheirSources) {
 
 TEST(SceneFiles, UnknownSceneListsTheKnownOnes) {
   try {
-    hmd_sim::loadSceneSpec("maze2d-huge");
+    hmd_sim::loadMaze2dSpec("maze2d-huge");
     FAIL();
   } catch (const std::invalid_argument& e) {
     const std::string what = e.what();

@@ -1,4 +1,4 @@
-#include "hmd_sim/waypoint_controller.h"
+#include "hmd_sim/scenes/maze2d/waypoint_controller.h"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "hmd_sim/reference_scores.h"
+#include "hmd_sim/scenes/maze2d/reference_scores.h"
 
 #include <atomic>
 #include <cmath>
@@ -6,8 +6,8 @@
 #include <random>
 #include <vector>
 
-#include "hmd_sim/maze2d_env.h"
-#include "hmd_sim/waypoint_controller.h"
+#include "hmd_sim/scenes/maze2d/maze2d_env.h"
+#include "hmd_sim/scenes/maze2d/waypoint_controller.h"
 #include "hmd_sim/worker_pool.h"
 
 namespace hmd_sim {
@@ -51,7 +51,7 @@ double runEpisode(Maze2dEnv& env, bool expert, uint64_t seed) {
 
 }  // namespace
 
-ReferenceEstimate estimateReferenceScores(const SceneSpec& spec, int episodes, uint64_t seed,
+ReferenceEstimate estimateReferenceScores(const Maze2dSpec& spec, int episodes, uint64_t seed,
                                           int threads, const std::function<void(int)>& progress) {
   std::vector<double> expert(static_cast<size_t>(episodes));
   std::vector<double> random(static_cast<size_t>(episodes));

@@ -1,4 +1,4 @@
-#include "hmd_sim/maze_layout.h"
+#include "hmd_sim/scenes/maze2d/maze_layout.h"
 
 #include <algorithm>
 #include <cmath>

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "hmd_sim/maze_layout.h"
+#include "hmd_sim/scenes/maze2d/maze_layout.h"
 #include "hmd_sim/trajectory_record.h"
 
 namespace hmd_sim {
@@ -26,9 +26,6 @@ class MazePlot {
   const cv::Mat& image() const { return image_; }
   //! Writes a PNG; throws std::runtime_error naming the path on failure.
   void save(const std::string& path) const;
-
-  //! A distinct colour for index i (golden-ratio hue steps).
-  static cv::Scalar palette(int i);
 
  private:
   cv::Point toPixel(const cv::Point2d& xy) const;

@@ -1,7 +1,7 @@
 #pragma once
 
 #include "hmd_sim/mujoco_env.h"
-#include "hmd_sim/scene_spec.h"
+#include "hmd_sim/scenes/maze2d/maze2d_spec.h"
 #include "hmd_sim/trajectory_record.h"
 
 namespace hmd_sim {
@@ -30,13 +30,13 @@ void requireFreePosition(const MazeLayout& layout, const Eigen::Vector2d& xy,
 //! Maze2D's sparse reward for every state of a record against `goal`: 1 within kGoalRadius.
 void setSparseGoalRewards(TrajectoryRecord& record, const Eigen::Vector2d& goal);
 //! Builds the MJCF of a maze: D4RL's point mass and one box per maximal rectangle of wall cells.
-std::string buildMaze2dMjcf(const SceneSpec& spec);
+std::string buildMaze2dMjcf(const Maze2dSpec& spec);
 
 //! D4RL Maze2D: a point mass (x, y) driven by two motors, obs (x, y, vx, vy), sparse reward
 //! ||xy - goal|| <= 0.5. Coordinates follow cellAt()/cellCenter().
 class Maze2dEnv : public MujocoEnv {
  public:
-  explicit Maze2dEnv(SceneSpec spec);
+  explicit Maze2dEnv(Maze2dSpec spec);
   //! Loads the shipped scene file of that name.
   explicit Maze2dEnv(const std::string& scene);
 
@@ -61,7 +61,7 @@ class Maze2dEnv : public MujocoEnv {
 
   Eigen::VectorXd state() const override { return observation(); }
 
-  const SceneSpec& spec() const { return spec_; }
+  const Maze2dSpec& spec() const { return spec_; }
   const MazeLayout& layout() const { return spec_.layout; }
 
   void requireFreePosition(const Eigen::Vector2d& xy, const std::string& field) const {
@@ -77,7 +77,7 @@ class Maze2dEnv : public MujocoEnv {
   void writeState(const Eigen::VectorXd& state) override;
 
  private:
-  SceneSpec spec_;
+  Maze2dSpec spec_;
   Eigen::VectorXd goal_;
 };
 

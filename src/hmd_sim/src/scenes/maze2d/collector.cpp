@@ -1,4 +1,4 @@
-#include "hmd_sim/collector.h"
+#include "hmd_sim/scenes/maze2d/collector.h"
 
 #include <algorithm>
 #include <atomic>
@@ -11,9 +11,9 @@
 #include <stdexcept>
 #include <thread>
 
-#include "hmd_sim/maze2d_env.h"
+#include "hmd_sim/scenes/maze2d/maze2d_env.h"
+#include "hmd_sim/scenes/maze2d/waypoint_controller.h"
 #include "hmd_sim/seeding.h"
-#include "hmd_sim/waypoint_controller.h"
 #include "hmd_sim/worker_pool.h"
 
 namespace hmd_sim {

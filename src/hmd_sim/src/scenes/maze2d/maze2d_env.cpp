@@ -1,4 +1,4 @@
-#include "hmd_sim/maze2d_env.h"
+#include "hmd_sim/scenes/maze2d/maze2d_env.h"
 
 #include <algorithm>
 #include <cmath>
@@ -54,7 +54,7 @@ std::vector<WallBox> mergeWalls(const MazeLayout& layout) {
 
 }  // namespace
 
-std::string buildMaze2dMjcf(const SceneSpec& spec) {
+std::string buildMaze2dMjcf(const Maze2dSpec& spec) {
   using P = Maze2dPhysics;
   std::ostringstream xml;
   xml << "<mujoco model=\"" << spec.name << "\">\n"
@@ -96,9 +96,9 @@ std::string buildMaze2dMjcf(const SceneSpec& spec) {
   return xml.str();
 }
 
-Maze2dEnv::Maze2dEnv(const std::string& scene) : Maze2dEnv(loadSceneSpec(scene)) {}
+Maze2dEnv::Maze2dEnv(const std::string& scene) : Maze2dEnv(loadMaze2dSpec(scene)) {}
 
-Maze2dEnv::Maze2dEnv(SceneSpec spec)
+Maze2dEnv::Maze2dEnv(Maze2dSpec spec)
     : MujocoEnv(loadModelFromXml(buildMaze2dMjcf(spec)), /*frame_skip=*/1), spec_(std::move(spec)) {
   goal_ = cellCenter(spec_.layout.goalCell());
   reset(ResetRequest{});

@@ -8,8 +8,8 @@
 #include <map>
 #include <random>
 
-#include "hmd_sim/maze2d_env.h"
 #include "hmd_sim/scenes/locomotion/locomotion_env.h"
+#include "hmd_sim/scenes/maze2d/maze2d_env.h"
 
 namespace {
 

@@ -4,7 +4,7 @@
 #include <random>
 #include <vector>
 
-#include "hmd_sim/maze_layout.h"
+#include "hmd_sim/scenes/maze2d/maze_layout.h"
 
 namespace hmd_sim {
 

@@ -2,9 +2,9 @@
 
 #include <atomic>
 
-#include "hmd_sim/collector.h"
-#include "hmd_sim/maze2d_env.h"
-#include "hmd_sim/reference_scores.h"
+#include "hmd_sim/scenes/maze2d/collector.h"
+#include "hmd_sim/scenes/maze2d/maze2d_env.h"
+#include "hmd_sim/scenes/maze2d/reference_scores.h"
 #include "hmd_sim/worker_pool.h"
 
 using hmd_sim::CollectConfig;
@@ -123,7 +123,7 @@ TEST(Collector, RejectsBadConfigs) {
 }
 
 TEST(ReferenceScores, ExpertBeatsRandomTheSameWhateverTheThreadCount) {
-  const hmd_sim::SceneSpec spec = hmd_sim::loadSceneSpec("maze2d-umaze");
+  const hmd_sim::Maze2dSpec spec = hmd_sim::loadMaze2dSpec("maze2d-umaze");
   int reported = 0;
   const auto one = hmd_sim::estimateReferenceScores(spec, 6, 3, 1, [&](int done) {
     EXPECT_EQ(done, reported + 1);

@@ -1,4 +1,4 @@
-#include "hmd_sim/maze_plot.h"
+#include "hmd_sim/scenes/maze2d/maze_plot.h"
 
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
@@ -71,15 +71,6 @@ void MazePlot::drawTitle(const std::string& text) {
 
 void MazePlot::save(const std::string& path) const {
   if (!cv::imwrite(path, image_)) throw std::runtime_error(path + ": could not write the PNG");
-}
-
-cv::Scalar MazePlot::palette(int i) {
-  const double hue = std::fmod(i * 0.618033988749895, 1.0) * 180.0;
-  cv::Mat hsv(1, 1, CV_8UC3, cv::Scalar(hue, 200, 220));
-  cv::Mat bgr;
-  cv::cvtColor(hsv, bgr, cv::COLOR_HSV2BGR);
-  const cv::Vec3b c = bgr.at<cv::Vec3b>(0, 0);
-  return {static_cast<double>(c[0]), static_cast<double>(c[1]), static_cast<double>(c[2])};
 }
 
 }  // namespace hmd_sim
