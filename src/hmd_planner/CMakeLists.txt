@@ -20,29 +20,29 @@ catkin_package(
 
 # ROS-free diffusion core (LibTorch). Reads datasets through hmd_sim_dataset (rosbag, no master).
 add_library(hmd_diffusion
-  src/temporal_unet.cpp
-  src/diffusion_schedule.cpp
-  src/inpainting.cpp
-  src/gaussian_diffusion.cpp
-  src/normalizer.cpp
-  src/trajectory_dataset.cpp
-  src/mlp_heads.cpp
-  src/model_files.cpp
-  src/training_objective.cpp
-  src/trainer.cpp
-  src/trained_models.cpp
-  src/training_recipe.cpp
-  src/data_parallel.cpp
-  src/planner.cpp
-  src/recursive_planner.cpp
-  src/planner_loader.cpp
-  src/evaluation.cpp
-  src/route_keeper.cpp
-  src/continuous_join.cpp
-  src/plan_validity.cpp
-  src/plan_follower.cpp
-  src/controller.cpp
-  src/closed_loop.cpp
+  src/diffusion/temporal_unet.cpp
+  src/diffusion/diffusion_schedule.cpp
+  src/diffusion/inpainting.cpp
+  src/diffusion/gaussian_diffusion.cpp
+  src/diffusion/normalizer.cpp
+  src/diffusion/mlp_heads.cpp
+  src/training/trajectory_dataset.cpp
+  src/training/training_objective.cpp
+  src/training/trainer.cpp
+  src/training/training_recipe.cpp
+  src/training/data_parallel.cpp
+  src/training/continuous_join.cpp
+  src/training/plan_validity.cpp
+  src/planning/model_files.cpp
+  src/planning/trained_models.cpp
+  src/planning/planner.cpp
+  src/planning/recursive_planner.cpp
+  src/planning/planner_loader.cpp
+  src/planning/route_keeper.cpp
+  src/control/plan_follower.cpp
+  src/control/controller.cpp
+  src/control/closed_loop.cpp
+  src/evaluation/evaluation.cpp
   src/rl/replay_buffer.cpp
   src/rl/sac_agent.cpp
   src/rl/sac_trainer.cpp
@@ -65,7 +65,8 @@ target_link_libraries(hmd_eval hmd_diffusion)
 add_executable(hmd_planner_bench bench/planner_bench.cpp)
 target_link_libraries(hmd_planner_bench hmd_diffusion)
 
-add_library(hmd_planner_ros src/planner_node.cpp src/plan_messages.cpp src/controller_node.cpp)
+add_library(hmd_planner_ros
+  src/ros/planner_node.cpp src/ros/plan_messages.cpp src/ros/controller_node.cpp)
 target_link_libraries(hmd_planner_ros PUBLIC hmd_diffusion ${catkin_LIBRARIES})
 foreach(node planner_node controller_node maze2d_demo_node)
   add_executable(${node} nodes/${node}_main.cpp)

@@ -77,7 +77,8 @@ add_executable(hmd_screenshot tools/hmd_screenshot.cpp)
 target_include_directories(hmd_screenshot PRIVATE ${X11_INCLUDE_DIR})
 target_link_libraries(hmd_screenshot hmd_sim ${X11_LIBRARIES})
 
-add_library(hmd_sim_ros src/sim_node.cpp src/shape_markers.cpp src/path_markers.cpp src/replay_node.cpp)
+add_library(hmd_sim_ros
+  src/ros/sim_node.cpp src/ros/shape_markers.cpp src/ros/path_markers.cpp src/ros/replay_node.cpp)
 target_link_libraries(hmd_sim_ros PUBLIC hmd_sim_dataset ${catkin_LIBRARIES})
 add_dependencies(hmd_sim_ros ${catkin_EXPORTED_TARGETS})
 add_executable(sim_node nodes/sim_node_main.cpp)

@@ -6,7 +6,7 @@
 #include <chrono>
 #include <cstdio>
 
-#include "hmd_planner/training_objective.h"
+#include "hmd_planner/training/training_objective.h"
 #include "hmd_sim/scene_registry.h"
 
 namespace {

@@ -9,7 +9,7 @@
 #include <chrono>
 #include <cstdio>
 
-#include "hmd_planner/recursive_planner.h"
+#include "hmd_planner/planning/recursive_planner.h"
 #include "hmd_sim/cli_args.h"
 #include "hmd_sim/scene_registry.h"
 

@@ -1,6 +1,6 @@
 #include <ros/ros.h>
 
-#include "hmd_planner/controller_node.h"
+#include "hmd_planner/ros/controller_node.h"
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "controller_node");

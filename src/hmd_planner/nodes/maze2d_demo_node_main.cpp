@@ -13,7 +13,7 @@
 #include <cstdio>
 #include <mutex>
 
-#include "hmd_planner/evaluation.h"
+#include "hmd_planner/evaluation/evaluation.h"
 #include "hmd_sim/scene_registry.h"
 
 namespace {

@@ -1,6 +1,6 @@
 #include <ros/ros.h>
 
-#include "hmd_planner/planner_node.h"
+#include "hmd_planner/ros/planner_node.h"
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "planner_node");

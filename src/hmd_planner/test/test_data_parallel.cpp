@@ -4,7 +4,7 @@
 
 #include <filesystem>
 
-#include "hmd_planner/data_parallel.h"
+#include "hmd_planner/training/data_parallel.h"
 
 using hmd_planner::DataParallelConfig;
 using hmd_planner::GradientAverager;

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "hmd_planner/gaussian_diffusion.h"
+#include "hmd_planner/diffusion/gaussian_diffusion.h"
 
 using hmd_planner::DiffusionConfig;
 using hmd_planner::DiffusionSchedule;
@@ -83,9 +83,9 @@ TEST(GaussianDiffusion, ConditionedEntriesComeOutExactly) {
 TEST(GaussianDiffusion, WindowsAtAnyTimeAndColumnsAreInpainted) {
   auto d = tinyDiffusion(10);
   Inpainting c(2, 16, 6);
-  c.setWindow(0, 2, torch::full({2, 4, 4}, 0.25F));   // prefix window of states
-  c.setWindow(12, 2, torch::full({2, 4, 4}, -0.5F));  // suffix window
-  c.set(7, 3, torch::tensor({0.9F}));                 // one coordinate mid-way
+  for (int64_t t = 0; t < 4; ++t) c.set(t, 2, torch::full({2, 4}, 0.25F));    // prefix of states
+  for (int64_t t = 12; t < 16; ++t) c.set(t, 2, torch::full({2, 4}, -0.5F));  // suffix
+  c.set(7, 3, torch::tensor({0.9F}));  // one coordinate mid-way
   auto gen = hmd_planner::makeGenerator(2);
   const auto sample = d.sampleDdim(c, {}, 10, 0.0, gen);
   EXPECT_TRUE(torch::equal(sample.masked_select(c.mask()), c.values().masked_select(c.mask())));
@@ -123,7 +123,7 @@ TEST(GaussianDiffusion, LossIgnoresConditionedEntriesAndWeightsTheFirstAction) {
   auto d = tinyDiffusion(20);
   const auto x0 = torch::zeros({4, 16, 6});
   Inpainting all(4, 16, 6);
-  all.setWindow(0, 0, x0);
+  for (int64_t t = 0; t < 16; ++t) all.set(t, 0, x0.select(1, t));
   auto gen = hmd_planner::makeGenerator(0);
   EXPECT_FLOAT_EQ(d.loss(x0, all, {}, gen).item<float>(), 0.0F);
 }
@@ -152,4 +152,38 @@ TEST(GaussianDiffusion, TinyModelLearnsStraightLines) {
   std::printf("straight lines, mean |error|: untrained %.3f, trained %.3f\n", untrained, trained);
   EXPECT_LT(trained, 0.05);
   EXPECT_LT(trained, 0.2 * untrained);
+}
+
+// The guidance seam: a guide runs at every step with gradients of its own, moves x_t, and the
+// conditioning still holds exactly afterwards.
+TEST(GaussianDiffusion, AGuideMovesEveryStepWithItsOwnGradientsAndConditionsStillHold) {
+  auto d = tinyDiffusion(10);
+  const auto condition = startGoal(2, 16);
+  const torch::Tensor level = torch::zeros({2}, torch::kLong);
+  int calls = 0;
+  // Gradient ascent on a stand-in value, sum(x[..., 2]): its gradient is 1 on column 2.
+  const hmd_planner::SampleGuide guide = [&](const torch::Tensor& x, const torch::Tensor& t,
+                                             const torch::Tensor& variance) {
+    ++calls;
+    EXPECT_EQ(t.size(0), 2);
+    EXPECT_EQ(variance.sizes(), (std::vector<int64_t>{2, 1, 1}));
+    torch::AutoGradMode enabled(true);
+    const torch::Tensor leaf = x.detach().requires_grad_(true);
+    const torch::Tensor value = leaf.select(2, 2).sum();
+    const torch::Tensor grad = torch::autograd::grad({value}, {leaf})[0];
+    return (leaf + 0.1 * grad).detach();
+  };
+  auto plain_gen = hmd_planner::makeGenerator(4);
+  auto guided_gen = hmd_planner::makeGenerator(4);
+  const auto plain = d.sampleDdim(condition, level, 5, 0.0, plain_gen);
+  const auto guided = d.sampleDdim(condition, level, 5, 0.0, guided_gen, guide);
+  EXPECT_EQ(calls, 5);
+  EXPECT_FALSE(guided.requires_grad());
+  EXPECT_FALSE(torch::allclose(plain, guided));
+  EXPECT_TRUE(torch::equal(condition.apply(guided), guided));
+  auto ddpm_gen = hmd_planner::makeGenerator(4);
+  calls = 0;
+  const auto ddpm = d.sampleDdpm(condition, level, ddpm_gen, guide);
+  EXPECT_EQ(calls, 10);
+  EXPECT_TRUE(torch::equal(condition.apply(ddpm), ddpm));
 }

@@ -11,7 +11,7 @@
 #include <atomic>
 #include <functional>
 
-#include "hmd_planner/evaluation.h"
+#include "hmd_planner/evaluation/evaluation.h"
 #include "hmd_sim/scene_registry.h"
 
 namespace {

@@ -3,9 +3,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "hmd_planner/model_files.h"
-#include "hmd_planner/trained_models.h"
-#include "hmd_planner/trainer.h"
+#include "hmd_planner/planning/model_files.h"
+#include "hmd_planner/planning/trained_models.h"
+#include "hmd_planner/training/trainer.h"
 #include "hmd_sim/scene_registry.h"
 
 namespace fs = std::filesystem;

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "hmd_planner/continuous_join.h"
-#include "hmd_planner/trajectory_dataset.h"
+#include "hmd_planner/training/continuous_join.h"
+#include "hmd_planner/training/trajectory_dataset.h"
 #include "hmd_sim/scene_registry.h"
 
 using hmd_planner::Normalizer;

@@ -1,15 +1,16 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 
-#include "hmd_planner/closed_loop.h"
-#include "hmd_planner/evaluation.h"
-#include "hmd_planner/model_files.h"
-#include "hmd_planner/recursive_planner.h"
-#include "hmd_planner/route_keeper.h"
-#include "hmd_planner/trainer.h"
+#include "hmd_planner/control/closed_loop.h"
+#include "hmd_planner/evaluation/evaluation.h"
+#include "hmd_planner/planning/model_files.h"
+#include "hmd_planner/planning/recursive_planner.h"
+#include "hmd_planner/planning/route_keeper.h"
+#include "hmd_planner/training/trainer.h"
 #include "hmd_sim/scene_registry.h"
 
 namespace fs = std::filesystem;
@@ -245,10 +246,23 @@ TEST_F(PlannerTest, SameSeedSamePlanAndCandidatesAreBatched) {
   auto planner = loadPlanner((root_ / "hmd").string());
   auto r = request({3.0, 3.0, 0.0, 0.0}, {1.0, 2.0});
   EXPECT_TRUE(planner->plan(r).dense.isApprox(planner->plan(r).dense));
+  EXPECT_EQ(planner->plan(r).candidate_feasibility.size(), 1U);
+  // Four candidates in one batch: the kept plan is the most feasible of them, and the cheapest
+  // (shortest) among equally feasible ones.
   r.candidates = 4;
   const PlanResult best = planner->plan(r);
-  EXPECT_EQ(best.dense.rows(),
-            planner->plan(request({3.0, 3.0, 0.0, 0.0}, {1.0, 2.0})).dense.rows());
+  ASSERT_EQ(best.candidate_feasibility.size(), 4U);
+  ASSERT_EQ(best.candidate_cost.size(), 4U);
+  const double most =
+      *std::max_element(best.candidate_feasibility.begin(), best.candidate_feasibility.end());
+  EXPECT_DOUBLE_EQ(best.feasibility, most);
+  EXPECT_DOUBLE_EQ(best.feasibility, planner->scene().planFeasibility(best.dense));
+  const double cost = planner->scene().planCost(best.dense);
+  for (size_t c = 0; c < 4; ++c) {
+    if (best.candidate_feasibility[c] >= most - 1e-12) EXPECT_LE(cost, best.candidate_cost[c]);
+  }
+  EXPECT_TRUE(std::find(best.candidate_cost.begin(), best.candidate_cost.end(), cost) !=
+              best.candidate_cost.end());
 }
 
 TEST_F(PlannerTest, BadRequestsNameTheProblem) {

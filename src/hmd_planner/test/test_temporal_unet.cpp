@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "hmd_planner/mlp_heads.h"
-#include "hmd_planner/temporal_unet.h"
+#include "hmd_planner/diffusion/mlp_heads.h"
+#include "hmd_planner/diffusion/temporal_unet.h"
 
 using hmd_planner::TemporalUNet;
 using hmd_planner::UNetConfig;

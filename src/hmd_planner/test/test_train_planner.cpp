@@ -8,7 +8,7 @@
 #include <sstream>
 #include <string>
 
-#include "hmd_planner/planner.h"
+#include "hmd_planner/planning/planner.h"
 #include "hmd_sim/dataset_bag.h"
 #include "hmd_sim/scene_registry.h"
 

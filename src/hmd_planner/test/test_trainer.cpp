@@ -5,11 +5,11 @@
 #include <fstream>
 #include <sstream>
 
-#include "hmd_planner/model_files.h"
-#include "hmd_planner/plan_validity.h"
-#include "hmd_planner/trained_models.h"
-#include "hmd_planner/trainer.h"
-#include "hmd_planner/training_recipe.h"
+#include "hmd_planner/planning/model_files.h"
+#include "hmd_planner/planning/trained_models.h"
+#include "hmd_planner/training/plan_validity.h"
+#include "hmd_planner/training/trainer.h"
+#include "hmd_planner/training/training_recipe.h"
 #include "hmd_sim/scene_registry.h"
 
 namespace fs = std::filesystem;

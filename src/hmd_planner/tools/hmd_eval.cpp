@@ -6,7 +6,7 @@
 #include <fstream>
 #include <iostream>
 
-#include "hmd_planner/evaluation.h"
+#include "hmd_planner/evaluation/evaluation.h"
 #include "hmd_sim/cli_args.h"
 #include "hmd_sim/progress.h"
 

@@ -5,10 +5,10 @@
 #include <iostream>
 #include <optional>
 
-#include "hmd_planner/continuous_join.h"
-#include "hmd_planner/model_files.h"
-#include "hmd_planner/trainer.h"
-#include "hmd_planner/training_recipe.h"
+#include "hmd_planner/planning/model_files.h"
+#include "hmd_planner/training/continuous_join.h"
+#include "hmd_planner/training/trainer.h"
+#include "hmd_planner/training/training_recipe.h"
 #include "hmd_sim/cli_args.h"
 #include "hmd_sim/scene_registry.h"
 

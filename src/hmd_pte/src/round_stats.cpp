@@ -7,7 +7,7 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "hmd_planner/model_files.h"
+#include "hmd_planner/planning/model_files.h"
 
 namespace hmd_pte {
 

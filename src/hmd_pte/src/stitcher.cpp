@@ -4,7 +4,7 @@
 #include <chrono>
 #include <stdexcept>
 
-#include "hmd_planner/model_files.h"
+#include "hmd_planner/planning/model_files.h"
 
 namespace hmd_pte {
 namespace {

@@ -4,8 +4,8 @@
 #include <fstream>
 #include <set>
 
-#include "hmd_planner/model_files.h"
-#include "hmd_planner/trainer.h"
+#include "hmd_planner/planning/model_files.h"
+#include "hmd_planner/training/trainer.h"
 #include "hmd_pte/pte_run.h"
 #include "hmd_sim/dataset_bag.h"
 #include "hmd_sim/scene_registry.h"

@@ -1,6 +1,6 @@
 #include <ros/ros.h>
 
-#include "hmd_sim/replay_node.h"
+#include "hmd_sim/ros/replay_node.h"
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "replay_node");

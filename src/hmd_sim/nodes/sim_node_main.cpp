@@ -1,6 +1,6 @@
 #include <ros/ros.h>
 
-#include "hmd_sim/sim_node.h"
+#include "hmd_sim/ros/sim_node.h"
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "sim_node");

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "hmd_planner/planner.h"
-#include "hmd_planner/trained_models.h"
+#include "hmd_planner/planning/planner.h"
+#include "hmd_planner/planning/trained_models.h"
 #include "hmd_pte/bridge_check.h"
 #include "hmd_pte/pte_config.h"
 #include "hmd_pte/target_index.h"

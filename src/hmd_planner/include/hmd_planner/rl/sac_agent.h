@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "hmd_planner/mlp_heads.h"
+#include "hmd_planner/diffusion/mlp_heads.h"
 
 namespace hmd_planner {
 

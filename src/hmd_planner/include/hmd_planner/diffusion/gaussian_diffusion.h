@@ -1,0 +1,71 @@
+#pragma once
+
+#include <ATen/core/Generator.h>
+#include <torch/torch.h>
+
+#include <functional>
+
+#include "hmd_planner/diffusion/diffusion_schedule.h"
+#include "hmd_planner/diffusion/inpainting.h"
+#include "hmd_planner/diffusion/temporal_unet.h"
+
+namespace hmd_planner {
+
+struct DiffusionConfig {
+  int n_steps = 256;
+  bool predict_epsilon = false;  //!< Diffuser predicts x0 (false) in Maze2D and locomotion
+  bool clip_denoised = true;     //!< clamp the predicted x0 to [-1, 1] (limits normalizer)
+  int action_dim = 0;            //!< columns [0, action_dim) hold actions
+  double action_weight = 1.0;    //!< loss weight of the first action (Diffuser: 1 maze, 10 loco)
+};
+
+//! A seeded CPU generator: same seed, same samples.
+at::Generator makeGenerator(uint64_t seed);
+
+//! Where guidance enters the samplers (Diffuser's value-guided n_step_guided_p_sample; the
+//! locomotion planning issue supplies the value head): called at every denoising step before the
+//! model's prediction with x_t, the step index t ([B]) and DDPM's posterior variance at t
+//! ([B, 1, 1]); returns the moved x_t, on which the sampler re-applies the conditioning. The
+//! samplers run without gradients; a guide enables them inside itself (torch::AutoGradMode)
+//! around its value head only.
+using SampleGuide = std::function<torch::Tensor(const torch::Tensor& x_t, const torch::Tensor& t,
+                                                const torch::Tensor& posterior_variance)>;
+
+//! Diffuser's Gaussian diffusion over trajectories [B, H, C] with inpainting conditioning, the
+//! DDPM ancestral sampler and a DDIM sampler with any number of steps.
+class GaussianDiffusion {
+ public:
+  GaussianDiffusion(TemporalUNet model, DiffusionConfig config);
+
+  const DiffusionConfig& config() const { return config_; }
+  const DiffusionSchedule& schedule() const { return schedule_; }
+  TemporalUNet& model() { return model_; }
+
+  //! Weighted L2 loss at uniformly drawn steps; conditioned entries contribute no error.
+  torch::Tensor loss(const torch::Tensor& x0, const Inpainting& condition,
+                     const torch::Tensor& level, at::Generator& generator);
+
+  //! The model's estimate of x0 from x_t (clipped when clip_denoised).
+  torch::Tensor predictStart(const torch::Tensor& x_t, const torch::Tensor& t,
+                             const torch::Tensor& level);
+
+  //! Ancestral sampling over all n_steps, as Diffuser. The shape comes from the condition.
+  torch::Tensor sampleDdpm(const Inpainting& condition, const torch::Tensor& level,
+                           at::Generator& generator, const SampleGuide& guide = {});
+  //! DDIM over `steps` evenly spaced steps (1..n_steps); eta = 0 deterministic, eta = 1 draws
+  //! DDPM's posterior variance.
+  torch::Tensor sampleDdim(const Inpainting& condition, const torch::Tensor& level, int steps,
+                           double eta, at::Generator& generator, const SampleGuide& guide = {});
+
+  //! The step indices DDIM visits, from the last to 0.
+  std::vector<int64_t> ddimTimesteps(int steps) const;
+
+ private:
+  torch::Tensor lossWeights(int64_t horizon, int64_t channels) const;
+
+  TemporalUNet model_;
+  DiffusionConfig config_;
+  DiffusionSchedule schedule_;
+};
+
+}  // namespace hmd_planner

@@ -1,0 +1,84 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "hmd_planner/planning/planner.h"
+
+namespace hmd_planner {
+
+//! Diffuser's Maze2D protocol: plan once at t = 0, follow the dense plan open loop with the PD
+//! rule a = (wp_xy - xy) + (wp_v - v), wp = plan[t + 1] (the last state with zero velocity once
+//! the plan is used up), for the scene's episode length; return = steps within 0.5 of the goal.
+struct EvalConfig {
+  std::string task = "single";  //!< single: fixed goal, random start; multi: random both
+  int seeds = 200;
+  uint64_t first_seed = 0;
+  int threads = 2;
+  //! The paper's restriction: the controller may head straight for the goal only within this
+  //! distance of it; elsewhere it must follow the plan.
+  double free_radius = 0.5;
+  int candidates = 0;  //!< 0: the planner's default (1 = the paper's protocol)
+  std::string sampler;
+  int steps = 0;
+  double eta = -1.0;  //!< < 0: the planner's default
+  //! Closed loop: every `replan_every` steps (0: never, the paper's protocol) a new plan from the
+  //! current state in replanning mode (first window of each level), denoised with `replan_steps`
+  //! DDIM steps (0: `steps`). Must not exceed the dense first window, or the agent would idle.
+  //! A planner that sizes its plans (HM-Diffuser) keeps the first plan's route and replans to
+  //! its state `replan_lookahead` steps ahead (RouteKeeper; 26 = one dense window of the
+  //! shipped layout).
+  int replan_every = 0;
+  int replan_steps = 0;
+  int replan_lookahead = 26;
+};
+
+struct EpisodeResult {
+  uint64_t seed = 0;
+  PlanResult plan;           //!< the plan the episode followed
+  Eigen::MatrixXd executed;  //!< visited states, one row per step (start included)
+  Eigen::Vector2d goal = Eigen::Vector2d::Zero();
+  double episode_return = 0.0;
+  double score = 0.0;  //!< normalised x100
+  int start_level = 0;
+  double plan_seconds = 0.0;
+  int replans = 0;
+  double replan_seconds = 0.0;  //!< mean time of one replanning decision
+  double feasibility = 0.0;
+  int first_arrival = -1;  //!< first step within 0.5 of the goal, -1 if never
+};
+
+struct EvalSummary {
+  std::string scene;
+  std::string planner;
+  std::string task;
+  double mean = 0.0;
+  double stderr_ = 0.0;
+  double mean_plan_seconds = 0.0;
+  double mean_replan_seconds = 0.0;  //!< over every replanning decision of every episode
+  double success_rate = 0.0;         //!< share of episodes that reached the goal
+  //! The config the episodes ran under, with the planner's defaults filled in (sampler, steps,
+  //! eta, candidates, and replan_steps when replanning), so a results file names its protocol.
+  EvalConfig protocol;
+  std::vector<EpisodeResult> episodes;
+};
+
+//! The start and goal of one evaluation episode come from the scene's adapter
+//! (SceneAdapter::evaluationEpisode).
+using hmd_sim::EpisodeSetup;
+
+//! Runs every seed across `threads` worker threads in this process (no ROS).
+EvalSummary evaluate(Planner& planner, const EvalConfig& config,
+                     const std::function<void(int done)>& progress = {});
+
+//! {"scene", "planner", "task", "seeds", "mean", "stderr", "scores", ...} as JSON text.
+std::string toJson(const EvalSummary& summary);
+
+//! Draws an episode through the scene's adapter (Maze2D: every plan level, coarse levels as
+//! larger dots, the executed path, start and goal); writes a PNG.
+void plotEpisode(const hmd_sim::SceneAdapter& scene, const EpisodeResult& episode,
+                 const std::string& title, const std::string& path);
+
+}  // namespace hmd_planner

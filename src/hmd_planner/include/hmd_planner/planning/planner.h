@@ -1,0 +1,131 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hmd_planner/diffusion/gaussian_diffusion.h"
+#include "hmd_planner/planning/trained_models.h"
+#include "hmd_sim/scene_adapter.h"
+
+namespace hmd_planner {
+
+//! How a plan is denoised.
+struct SamplerSettings {
+  std::string sampler = "ddim";  //!< "ddim" or "ddpm"
+  int steps = 20;                //!< DDIM steps (DDPM always runs every step)
+  double eta = 0.0;              //!< DDIM noise (0: deterministic given the initial noise)
+};
+
+//! Draws one batch of trajectories with the configured sampler.
+torch::Tensor sampleWith(GaussianDiffusion& diffusion, const Inpainting& condition,
+                         const torch::Tensor& level, const SamplerSettings& settings,
+                         at::Generator& generator);
+
+struct PlanRequest {
+  Eigen::VectorXd start;  //!< full observation (Maze2D: x, y, vx, vy)
+  Eigen::VectorXd goal;   //!< goal position (x, y) or a full observation
+  //! "goal" (or empty): reach `goal`, inpainted; "return": maximise return with a value head
+  //! (refused until guided sampling exists).
+  std::string objective;
+  int level = -1;  //!< start level; -1: Adaptive Plan Pondering (or the top level)
+  uint64_t seed = 0;
+  std::string sampler;  //!< empty: the planner's default
+  int steps = 0;        //!< 0: the planner's default
+  //! DDIM noise: < 0 the planner's default; 0 deterministic, 1 DDPM's posterior variance.
+  double eta = -1.0;
+  int candidates = 0;               //!< 0: the planner's default; > 1 keeps the most feasible
+  bool first_segment_only = false;  //!< replanning: refine only the first window of each level
+  //! > 0: reach the goal in about this many steps (planners that size their plan, see
+  //! Planner::sizesPlan); 0: the start level's full span.
+  int budget_steps = 0;
+};
+
+//! One level of a plan (unnormalised states, one per row).
+struct PlanLevelResult {
+  int level = 1;
+  int stride = 1;
+  Eigen::MatrixXd states;
+};
+
+struct PlanResult {
+  std::vector<PlanLevelResult> levels;  //!< coarse -> fine; the last is dense
+  Eigen::MatrixXd dense;                //!< dense states, first = start, one row per step
+  Eigen::MatrixXd actions;              //!< (rows - 1) x action_dim, or empty without a head
+  int start_level = 1;
+  double feasibility = 1.0;  //!< share of dense steps the scene accepts (planFeasibility)
+  //! Every candidate's planFeasibility and planCost, in batch order: the kept plan is the most
+  //! feasible, the cheapest among equally feasible ones.
+  std::vector<double> candidate_feasibility;
+  std::vector<double> candidate_cost;
+  bool sized = false;  //!< from a planner that sizes its plans (route keeping applies)
+  double seconds = 0.0;
+};
+
+//! A request after validation, with the planner's defaults filled in.
+struct ValidatedRequest {
+  PlanRequest request;
+  Eigen::VectorXd goal;  //!< full observation (velocity 0 when only a position was given)
+  SamplerSettings settings;
+  int candidates = 1;
+};
+
+//! Diffuser, HD and HM-Diffuser behind one interface.
+class Planner {
+ public:
+  virtual ~Planner() = default;
+  virtual std::string kind() const = 0;
+  virtual int levels() const = 0;
+  //! Whether the planner honours PlanRequest::budget_steps (the others plan a fixed horizon).
+  virtual bool sizesPlan() const { return false; }
+  //! Validates, then samples without gradients from a generator seeded by the request, and
+  //! fills feasibility and timing. Throws std::invalid_argument naming the field for a bad
+  //! request (wrong dims, NaN, start or goal the scene refuses (Maze2D: in a wall or off the map; a
+  //! goal where the scene has none), level out of range, unknown sampler, a budget for a planner
+  //! that cannot size its plan).
+  PlanResult plan(const PlanRequest& request);
+  //! The scene family's adapter (validation, feasibility, evaluation episodes).
+  const hmd_sim::SceneAdapter& scene() const { return *scene_; }
+  const std::shared_ptr<const hmd_sim::SceneAdapter>& sceneAdapter() const { return scene_; }
+  //! What a request's empty sampler, steps 0, eta < 0 and candidates 0 resolve to.
+  const SamplerSettings& defaultSettings() const { return defaults_; }
+  int defaultCandidates() const { return candidates_; }
+  //! The sampler settings and candidate count a request runs with, its unset fields taking the
+  //! defaults above. Throws std::invalid_argument naming a bad sampler, steps, eta or candidates.
+  SamplerSettings resolveSettings(const PlanRequest& request) const;
+  int resolveCandidates(const PlanRequest& request) const;
+  int obsDim() const { return obs_dim_; }
+  int actionDim() const { return action_dim_; }
+
+ protected:
+  Planner(std::shared_ptr<const hmd_sim::SceneAdapter> scene, int obs_dim, int action_dim,
+          SamplerSettings defaults, int candidates);
+
+  //! Levels, dense states, actions and start level of the best of `candidates` samples.
+  virtual PlanResult sample(const ValidatedRequest& request, at::Generator& generator) = 0;
+  ValidatedRequest validate(const PlanRequest& request) const;
+  //! The scene's plan feasibility (Maze2D: share of segments clear of walls).
+  double feasibility(const Eigen::MatrixXd& dense) const { return scene_->planFeasibility(dense); }
+  //! Index of the best candidate: most feasible, then the scene's lowest plan cost (Maze2D: the
+  //! shortest); records every candidate's feasibility and cost in `result`.
+  int pickCandidate(const std::vector<Eigen::MatrixXd>& dense, PlanResult& result) const;
+
+  std::shared_ptr<const hmd_sim::SceneAdapter> scene_;
+  int obs_dim_;
+  int action_dim_;
+  SamplerSettings defaults_;
+  int candidates_;
+};
+
+//! Loads `<dir>/planner.yaml` (kind: diffuser | hd | hmd) and the model directories it names.
+//! Throws ModelError naming the file and field.
+std::unique_ptr<Planner> loadPlanner(const std::string& dir);
+
+//! Rows of a [N, D] tensor as an Eigen matrix.
+Eigen::MatrixXd toEigen(const torch::Tensor& states);
+//! An Eigen vector as a float tensor [D].
+torch::Tensor toTensor(const Eigen::VectorXd& v);
+
+}  // namespace hmd_planner

@@ -1,0 +1,99 @@
+#pragma once
+
+#include <optional>
+
+#include "hmd_planner/planning/planner.h"
+
+namespace hmd_planner {
+
+//! HM-Diffuser's level layout. Level l (1 = dense) emits states `strides[l-1]` steps apart;
+//! strides have integer ratios m_l = strides[l] / strides[l-1]. Every plan window holds
+//! `window` states. A top-level plan at level l puts the start at index 0 and the goal at index
+//! `top_intervals`, spanning top_intervals x strides[l-1] steps. Refining level l+1 into level l
+//! pins consecutive parent subgoals at indices 0, m, 2m, ... of a window, g = (window-1)/m
+//! parent segments per window, all windows of a level in one batched call; each refined segment
+//! starts and ends exactly on its parent subgoals and the dense plan is contiguous.
+struct LevelLayout {
+  std::vector<int> strides{1, 5, 15};
+  int top_intervals = 26;
+  int window = 28;
+
+  int levels() const { return static_cast<int>(strides.size()); }
+  int ratio(int level) const { return strides[level] / strides[level - 1]; }  // level >= 1
+  int segmentsPerWindow(int level) const { return (window - 1) / ratio(level); }
+  int span(int level) const { return top_intervals * strides[level - 1]; }
+  //! The lowest level whose full span covers `budget_steps` (the top level if none does).
+  int levelFor(int budget_steps) const;
+  //! Top-plan intervals at `level` for a budget: ceil(budget / stride), in [1, top_intervals].
+  int intervalsFor(int level, int budget_steps) const;
+  //! Throws std::invalid_argument unless strides start at 1, grow by integer ratios and every
+  //! level fits at least one parent segment per window.
+  void validate() const;
+};
+
+//! The recursive HM-Diffuser: ONE level-conditioned model for every level, an optional APP
+//! depth predictor choosing the start level, and an optional inverse-dynamics head for actions.
+class RecursivePlanner : public Planner {
+ public:
+  RecursivePlanner(std::shared_ptr<const hmd_sim::SceneAdapter> scene, DiffusionModel diffusion,
+                   std::optional<HeadModel> depth, std::optional<HeadModel> inverse_dynamics,
+                   LevelLayout layout, SamplerSettings defaults, int candidates);
+
+  std::string kind() const override { return "hmd"; }
+  int levels() const override { return layout_.levels(); }
+  //! A budget puts the goal at index intervalsFor(level, budget) of the top window instead of
+  //! top_intervals, at the forced level or else at levelFor(budget).
+  bool sizesPlan() const override { return true; }
+
+  const LevelLayout& layout() const { return layout_; }
+  //! The level APP picks for a start and goal position (the top level without a predictor).
+  int ponder(const Eigen::Vector2d& start, const Eigen::Vector2d& goal);
+
+ private:
+  PlanResult sample(const ValidatedRequest& request, at::Generator& generator) override;
+  //! Refines parent states [C, Np, D] (normalised) at `level`; first_only keeps one window.
+  torch::Tensor refine(const torch::Tensor& parent, int level, bool first_only,
+                       const SamplerSettings& settings, at::Generator& generator);
+
+  DiffusionModel model_;
+  std::optional<HeadModel> depth_;
+  std::optional<HeadModel> inverse_dynamics_;
+  LevelLayout layout_;
+};
+
+//! Hierarchical Diffuser: a jumpy high-level model (stride `jump`, top_intervals + 1 states) and
+//! a dense low-level model of jump + 1 states per subgoal pair, all segments in one call.
+class HierarchicalPlanner : public Planner {
+ public:
+  HierarchicalPlanner(std::shared_ptr<const hmd_sim::SceneAdapter> scene, DiffusionModel high,
+                      DiffusionModel low, std::optional<HeadModel> inverse_dynamics, int jump,
+                      int top_intervals, SamplerSettings defaults, int candidates);
+
+  std::string kind() const override { return "hd"; }
+  int levels() const override { return 2; }
+
+ private:
+  PlanResult sample(const ValidatedRequest& request, at::Generator& generator) override;
+  DiffusionModel high_;
+  DiffusionModel low_;
+  std::optional<HeadModel> inverse_dynamics_;
+  int jump_;
+  int top_intervals_;
+};
+
+//! Diffuser: one flat model over the whole horizon (states and actions), start and goal
+//! inpainted; the plan's own action channels are returned as its actions.
+class FlatPlanner : public Planner {
+ public:
+  FlatPlanner(std::shared_ptr<const hmd_sim::SceneAdapter> scene, DiffusionModel model,
+              SamplerSettings defaults, int candidates);
+
+  std::string kind() const override { return "diffuser"; }
+  int levels() const override { return 1; }
+
+ private:
+  PlanResult sample(const ValidatedRequest& request, at::Generator& generator) override;
+  DiffusionModel model_;
+};
+
+}  // namespace hmd_planner

@@ -1,0 +1,43 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hmd_planner/diffusion/gaussian_diffusion.h"
+#include "hmd_planner/diffusion/mlp_heads.h"
+#include "hmd_planner/diffusion/normalizer.h"
+#include "hmd_planner/training/training_objective.h"
+
+namespace hmd_planner {
+
+//! Fields every model directory's config.yaml carries.
+struct ModelHeader {
+  std::string dir;
+  std::string kind;
+  std::string scene;
+  int obs_dim = 0;
+  int action_dim = 0;
+  Normalizer normalizer;
+};
+
+//! A trained diffusion model directory, ready to sample (EMA weights, eval mode).
+struct DiffusionModel {
+  ModelHeader header;
+  ConditionMode condition = ConditionMode::kStartGoal;
+  std::vector<LevelWindow> levels;
+  std::unique_ptr<GaussianDiffusion> diffusion;
+};
+
+//! A trained MLP head directory (inverse dynamics or reward).
+struct HeadModel {
+  ModelHeader header;
+  Mlp mlp{nullptr};
+};
+
+//! Loads `<dir>/config.yaml` and its weights; every missing, mistyped or inconsistent field and
+//! every missing or mismatched weight file throws ModelError naming the file and the field.
+DiffusionModel loadDiffusionModel(const std::string& dir);
+HeadModel loadHeadModel(const std::string& dir, const std::string& expected_kind);
+
+}  // namespace hmd_planner

@@ -1,0 +1,65 @@
+#pragma once
+
+#include <actionlib/server/simple_action_server.h>
+#include <hmd_msgs/Action.h>
+#include <hmd_msgs/GetPlan.h>
+#include <hmd_msgs/GoToGoalAction.h>
+#include <hmd_msgs/Observation.h>
+#include <ros/ros.h>
+
+#include <condition_variable>
+#include <functional>
+#include <mutex>
+#include <optional>
+
+#include "hmd_planner/planning/planner.h"
+
+namespace hmd_planner {
+
+//! Drives the simulator along plans from planner_node through the `go_to_goal` action.
+//!
+//! Private parameters: ~free_radius (0.5, the paper's near-goal freedom of the PD rule),
+//! ~replan_every (0: plan once, as Diffuser's protocol; N: a new plan from the current state
+//! every N steps, in replanning mode, with ~replan_steps denoising steps, 0 = the model's; an
+//! HM-Diffuser plan keeps the first plan's route and aims at its state ~replan_lookahead (26)
+//! steps ahead with that budget, as RouteKeeper does in hmd_eval), ~use_plan_actions (false:
+//! Diffuser's PD rule on the dense states; true: the plan's inverse-dynamics actions),
+//! ~observation_timeout (2.0 s of wall time). Subscribes `observation`, publishes `action`, calls
+//! `get_plan` and `get_info`. Feedback: step, distance to the goal, the level the current plan
+//! started from, replans. A new goal preempts the running one.
+class ControllerNode {
+ public:
+  ControllerNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh);
+  bool init();
+
+ private:
+  void onObservation(const hmd_msgs::Observation::ConstPtr& msg);
+  void execute(const hmd_msgs::GoToGoalGoalConstPtr& goal);
+  //! Waits (wall time) until the latest observation is `usable`; empty on timeout.
+  std::optional<hmd_msgs::Observation> waitForObservation(
+      const std::function<bool(const hmd_msgs::Observation&)>& usable);
+  //! Plans through the get_plan service (the closed loop's PlanFunction); throws
+  //! std::runtime_error saying why when the service is missing or refuses.
+  PlanResult planOverRos(const PlanRequest& request);
+
+  ros::NodeHandle nh_;
+  ros::NodeHandle pnh_;
+  double free_radius_ = 0.5;
+  int replan_every_ = 0;
+  int replan_lookahead_ = 26;
+  int replan_steps_ = 0;
+  bool use_plan_actions_ = false;
+  double observation_timeout_ = 2.0;
+
+  ros::Subscriber observation_sub_;
+  ros::Publisher action_pub_;
+  ros::ServiceClient plan_client_;
+  ros::ServiceClient info_client_;
+  std::unique_ptr<actionlib::SimpleActionServer<hmd_msgs::GoToGoalAction>> server_;
+
+  std::mutex mutex_;
+  std::condition_variable observed_;
+  std::optional<hmd_msgs::Observation> latest_;
+};
+
+}  // namespace hmd_planner

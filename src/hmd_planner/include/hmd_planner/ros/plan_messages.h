@@ -1,0 +1,20 @@
+#pragma once
+
+#include <hmd_msgs/Plan.h>
+#include <nav_msgs/Path.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include "hmd_planner/planning/planner.h"
+
+namespace hmd_planner {
+
+//! Plan result -> hmd_msgs/Plan (levels coarse -> fine, dense states, actions).
+hmd_msgs::Plan toPlanMessage(const PlanResult& plan, const Planner& planner,
+                             const std::string& frame_id, const ros::Time& stamp);
+//! The dense plan as a nav_msgs/Path in the plane z = 0.
+nav_msgs::Path toPath(const hmd_msgs::Plan& plan);
+//! One namespace per level ("level_<k>"): a LINE_STRIP and a SPHERE_LIST of its states, coarser
+//! levels drawn larger and in distinct colours, preceded by a DELETEALL of the previous plan.
+visualization_msgs::MarkerArray toLevelMarkers(const hmd_msgs::Plan& plan);
+
+}  // namespace hmd_planner

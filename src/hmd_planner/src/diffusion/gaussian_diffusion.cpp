@@ -1,0 +1,119 @@
+#include "hmd_planner/diffusion/gaussian_diffusion.h"
+
+#include <ATen/CPUGeneratorImpl.h>
+
+#include <stdexcept>
+
+namespace hmd_planner {
+namespace {
+
+torch::Tensor stepTensor(int64_t t, int64_t batch) { return torch::full({batch}, t, torch::kLong); }
+
+// Picks entry t of a [T] buffer for every sample and shapes it to broadcast over [B, H, C].
+torch::Tensor extract(const torch::Tensor& buffer, const torch::Tensor& t) {
+  return buffer.index_select(0, t).view({-1, 1, 1});
+}
+
+}  // namespace
+
+at::Generator makeGenerator(uint64_t seed) { return at::detail::createCPUGenerator(seed); }
+
+GaussianDiffusion::GaussianDiffusion(TemporalUNet model, DiffusionConfig config)
+    : model_(std::move(model)), config_(config), schedule_(config.n_steps) {
+  if (config.action_dim < 0 || config.action_dim >= model_->config().transition_dim) {
+    throw std::invalid_argument("diffusion: action_dim must be in [0, transition_dim)");
+  }
+}
+
+torch::Tensor GaussianDiffusion::lossWeights(int64_t horizon, int64_t channels) const {
+  torch::Tensor w = torch::ones({horizon, channels});
+  if (config_.action_dim > 0) {
+    w.index_put_({0, torch::indexing::Slice(0, config_.action_dim)}, config_.action_weight);
+  }
+  return w;
+}
+
+torch::Tensor GaussianDiffusion::loss(const torch::Tensor& x0, const Inpainting& condition,
+                                      const torch::Tensor& level, at::Generator& generator) {
+  const int64_t batch = x0.size(0);
+  const torch::Tensor t = torch::randint(config_.n_steps, {batch}, generator, torch::kLong);
+  const torch::Tensor noise = torch::randn(x0.sizes(), generator, x0.options());
+  const torch::Tensor ac = extract(schedule_.alphas_cumprod, t);
+  torch::Tensor x_t = torch::sqrt(ac) * x0 + torch::sqrt(1 - ac) * noise;
+  x_t = condition.apply(x_t);
+  const torch::Tensor out = model_->forward(x_t, t, level);
+  torch::Tensor error = config_.predict_epsilon ? out - noise : condition.apply(out) - x0;
+  if (config_.predict_epsilon && condition.mask().defined()) {
+    error = error.masked_fill(condition.mask(), 0.0);
+  }
+  return (error.pow(2) * lossWeights(x0.size(1), x0.size(2))).mean();
+}
+
+torch::Tensor GaussianDiffusion::predictStart(const torch::Tensor& x_t, const torch::Tensor& t,
+                                              const torch::Tensor& level) {
+  torch::Tensor out = model_->forward(x_t, t, level);
+  if (config_.predict_epsilon) {
+    const torch::Tensor ac = extract(schedule_.alphas_cumprod, t);
+    out = torch::sqrt(1 / ac) * x_t - torch::sqrt(1 / ac - 1) * out;
+  }
+  return config_.clip_denoised ? out.clamp(-1, 1) : out;
+}
+
+torch::Tensor GaussianDiffusion::sampleDdpm(const Inpainting& condition, const torch::Tensor& level,
+                                            at::Generator& generator, const SampleGuide& guide) {
+  torch::NoGradGuard no_grad;
+  const auto sizes = condition.mask().sizes();
+  torch::Tensor x = condition.apply(torch::randn(sizes, generator, torch::kFloat32));
+  for (int64_t i = config_.n_steps - 1; i >= 0; --i) {
+    const torch::Tensor t = stepTensor(i, sizes[0]);
+    if (guide) x = condition.apply(guide(x, t, extract(schedule_.posterior_variance, t)));
+    const torch::Tensor x0 = predictStart(x, t, level);
+    const torch::Tensor mean = extract(schedule_.posterior_mean_coef1, t) * x0 +
+                               extract(schedule_.posterior_mean_coef2, t) * x;
+    const torch::Tensor z = torch::randn(sizes, generator, torch::kFloat32);
+    const double nonzero = i > 0 ? 1.0 : 0.0;
+    x = mean + nonzero * torch::exp(0.5 * extract(schedule_.posterior_log_variance_clipped, t)) * z;
+    x = condition.apply(x);
+  }
+  return x;
+}
+
+std::vector<int64_t> GaussianDiffusion::ddimTimesteps(int steps) const {
+  if (steps < 1 || steps > config_.n_steps) {
+    throw std::invalid_argument("ddim: steps must be in [1, " + std::to_string(config_.n_steps) +
+                                "], got " + std::to_string(steps));
+  }
+  std::vector<int64_t> out;
+  for (int i = steps - 1; i >= 0; --i) {
+    out.push_back(static_cast<int64_t>(i) * config_.n_steps / steps);
+  }
+  return out;
+}
+
+torch::Tensor GaussianDiffusion::sampleDdim(const Inpainting& condition, const torch::Tensor& level,
+                                            int steps, double eta, at::Generator& generator,
+                                            const SampleGuide& guide) {
+  torch::NoGradGuard no_grad;
+  const std::vector<int64_t> times = ddimTimesteps(steps);
+  const auto sizes = condition.mask().sizes();
+  torch::Tensor x = condition.apply(torch::randn(sizes, generator, torch::kFloat32));
+  const auto ac_all = schedule_.alphas_cumprod.accessor<float, 1>();
+  for (size_t k = 0; k < times.size(); ++k) {
+    const int64_t step = times[k];
+    const double ac = ac_all[step];
+    const double ac_prev = k + 1 < times.size() ? ac_all[times[k + 1]] : 1.0;
+    const torch::Tensor t = stepTensor(step, sizes[0]);
+    if (guide) x = condition.apply(guide(x, t, extract(schedule_.posterior_variance, t)));
+    const torch::Tensor x0 = predictStart(x, t, level);
+    const torch::Tensor eps = (x - std::sqrt(ac) * x0) / std::sqrt(1 - ac);
+    const double sigma =
+        eta * std::sqrt((1 - ac_prev) / (1 - ac)) * std::sqrt(std::max(0.0, 1 - ac / ac_prev));
+    const torch::Tensor z = torch::randn(sizes, generator, torch::kFloat32);
+    x = std::sqrt(ac_prev) * x0 + std::sqrt(std::max(0.0, 1 - ac_prev - sigma * sigma)) * eps +
+        sigma * z;
+    x = condition.apply(x);
+  }
+  return x;
+}
+
+}  // namespace hmd_planner

@@ -1,0 +1,190 @@
+#include "hmd_planner/evaluation/evaluation.h"
+
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <mutex>
+#include <optional>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "hmd_planner/control/closed_loop.h"
+
+namespace hmd_planner {
+
+namespace {
+
+EvalConfig resolveProtocol(const Planner& planner, const EvalConfig& config) {
+  PlanRequest request;
+  request.sampler = config.sampler;
+  request.steps = config.steps;
+  request.eta = config.eta;
+  request.candidates = config.candidates;
+  const SamplerSettings settings = planner.resolveSettings(request);
+  EvalConfig resolved = config;
+  resolved.sampler = settings.sampler;
+  resolved.steps = settings.steps;
+  resolved.eta = settings.eta;
+  resolved.candidates = planner.resolveCandidates(request);
+  if (resolved.replan_every > 0 && resolved.replan_steps == 0) {
+    resolved.replan_steps = resolved.steps;
+  }
+  return resolved;
+}
+
+EpisodeResult runEpisode(Planner& planner, const EvalConfig& config, uint64_t seed) {
+  const EpisodeSetup setup = planner.scene().evaluationEpisode(config.task, seed);
+  const std::unique_ptr<hmd_sim::MujocoEnv> scene_env = planner.scene().makeEnv();
+  hmd_sim::Env& env = *scene_env;
+  env.reset(hmd_sim::ResetRequest{seed, setup.start, setup.goal});
+  PlanRequest request;
+  request.start = setup.start;
+  request.goal = setup.goal;
+  request.seed = seed;
+  request.sampler = config.sampler;
+  request.steps = config.steps;
+  request.eta = config.eta;
+  request.candidates = config.candidates;
+  ReplanSchedule schedule{config.replan_every, config.replan_steps, config.replan_lookahead};
+  const Eigen::Vector2d goal = setup.goal.head<2>();
+  ClosedLoop loop([&planner](const PlanRequest& r) { return planner.plan(r); },
+                  planner.sceneAdapter(), schedule,
+                  std::make_unique<PdController>(goal, config.free_radius));
+  const PlanResult plan = loop.begin(request);
+  EpisodeResult result;
+  result.seed = seed;
+  result.start_level = plan.start_level;
+  result.plan_seconds = plan.seconds;
+  result.feasibility = plan.feasibility;
+  result.goal = goal;
+  result.executed.resize(env.episodeSteps() + 1, env.obsDim());
+  result.executed.row(0) = setup.start.transpose();
+  for (int t = 0; t < env.episodeSteps(); ++t) {
+    const hmd_sim::StepResult step = env.step(loop.act(env.observation()));
+    result.executed.row(t + 1) = step.observation.transpose();
+    const double reward = step.reward;
+    if (reward > 0 && result.first_arrival < 0) result.first_arrival = t + 1;
+    result.episode_return += reward;
+  }
+  result.replans = loop.replans();
+  result.replan_seconds = loop.replanSeconds();
+  if (result.replans > 0) result.replan_seconds /= result.replans;
+  result.score = planner.scene().referenceScores().normalize(result.episode_return);
+  result.plan = plan;
+  return result;
+}
+
+}  // namespace
+
+EvalSummary evaluate(Planner& planner, const EvalConfig& config,
+                     const std::function<void(int)>& progress) {
+  if (config.seeds < 1) throw std::invalid_argument("seeds: expected at least 1");
+  if (config.replan_every < 0 || config.replan_steps < 0) {
+    throw std::invalid_argument("replan_every and replan_steps: expected >= 0");
+  }
+  if (config.replan_lookahead < 1) throw std::invalid_argument("replan_lookahead: expected >= 1");
+  planner.scene().evaluationEpisode(config.task, config.first_seed);  // validates the task
+  EvalSummary summary;
+  summary.scene = planner.scene().scene();
+  summary.planner = planner.kind();
+  summary.task = config.task;
+  summary.protocol = resolveProtocol(planner, config);
+  summary.episodes.resize(static_cast<size_t>(config.seeds));
+  // Episodes run in parallel; each keeps LibTorch to one thread so they do not oversubscribe.
+  const int previous_threads = torch::get_num_threads();
+  const int workers = std::max(1, std::min(config.threads, config.seeds));
+  torch::set_num_threads(workers > 1 ? 1 : std::max(1, config.threads));
+  std::atomic<int> next{0};
+  std::atomic<int> done{0};
+  std::mutex mutex;
+  std::exception_ptr failure;
+  std::vector<std::thread> threads;
+  threads.reserve(static_cast<size_t>(workers));
+  for (int w = 0; w < workers; ++w) {
+    threads.emplace_back([&] {
+      try {
+        for (int i = next++; i < config.seeds; i = next++) {
+          summary.episodes[static_cast<size_t>(i)] =
+              runEpisode(planner, config, config.first_seed + static_cast<uint64_t>(i));
+          const int finished = ++done;
+          std::lock_guard<std::mutex> lock(mutex);
+          if (progress) progress(finished);
+        }
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!failure) failure = std::current_exception();
+        next = config.seeds;
+      }
+    });
+  }
+  for (auto& thread : threads) thread.join();
+  torch::set_num_threads(previous_threads);
+  if (failure) std::rethrow_exception(failure);
+  const double n = static_cast<double>(summary.episodes.size());
+  double successes = 0.0;
+  int replans = 0;
+  for (const auto& e : summary.episodes) {
+    summary.mean += e.score / n;
+    summary.mean_plan_seconds += e.plan_seconds / n;
+    successes += e.first_arrival >= 0 ? 1.0 : 0.0;
+    summary.mean_replan_seconds += e.replan_seconds * e.replans;
+    replans += e.replans;
+  }
+  if (replans > 0) summary.mean_replan_seconds /= replans;
+  summary.success_rate = successes / n;
+  if (summary.episodes.size() > 1) {
+    double var = 0.0;
+    for (const auto& e : summary.episodes) {
+      var += (e.score - summary.mean) * (e.score - summary.mean);
+    }
+    summary.stderr_ = std::sqrt(var / (n - 1) / n);
+  }
+  return summary;
+}
+
+std::string toJson(const EvalSummary& s) {
+  std::ostringstream out;
+  out.precision(10);
+  out << "{\n  \"scene\": \"" << s.scene << "\",\n  \"planner\": \"" << s.planner
+      << "\",\n  \"task\": \"" << s.task << "\",\n  \"seeds\": " << s.episodes.size()
+      << ",\n  \"mean\": " << s.mean << ",\n  \"stderr\": " << s.stderr_
+      << ",\n  \"success_rate\": " << s.success_rate
+      << ",\n  \"mean_plan_seconds\": " << s.mean_plan_seconds
+      << ",\n  \"mean_replan_seconds\": " << s.mean_replan_seconds;
+  const EvalConfig& p = s.protocol;
+  out << ",\n  \"protocol\": {\"first_seed\": " << p.first_seed << ", \"sampler\": \"" << p.sampler
+      << "\", \"steps\": " << p.steps << ", \"eta\": " << p.eta
+      << ", \"candidates\": " << p.candidates << ", \"free_radius\": " << p.free_radius
+      << ", \"replan_every\": " << p.replan_every << ", \"replan_steps\": " << p.replan_steps
+      << ", \"replan_lookahead\": " << p.replan_lookahead << "},\n  \"scores\": [";
+  for (size_t i = 0; i < s.episodes.size(); ++i) out << (i ? ", " : "") << s.episodes[i].score;
+  out << "],\n  \"episodes\": [\n";
+  for (size_t i = 0; i < s.episodes.size(); ++i) {
+    const auto& e = s.episodes[i];
+    out << "    {\"seed\": " << e.seed << ", \"return\": " << e.episode_return
+        << ", \"score\": " << e.score << ", \"start_level\": " << e.start_level
+        << ", \"plan_seconds\": " << e.plan_seconds << ", \"feasibility\": " << e.feasibility
+        << ", \"first_arrival\": " << e.first_arrival << "}"
+        << (i + 1 < s.episodes.size() ? "," : "") << "\n";
+  }
+  out << "  ]\n}\n";
+  return out.str();
+}
+
+}  // namespace hmd_planner
+
+namespace hmd_planner {
+
+void plotEpisode(const hmd_sim::SceneAdapter& scene, const EpisodeResult& episode,
+                 const std::string& title, const std::string& path) {
+  hmd_sim::EpisodePicture picture;
+  for (const auto& level : episode.plan.levels) picture.plan.push_back({level.level, level.states});
+  picture.executed = episode.executed;
+  if (scene.hasGoal()) picture.goal = episode.goal;
+  picture.title = title;
+  scene.plotEpisode(picture, path);
+}
+
+}  // namespace hmd_planner

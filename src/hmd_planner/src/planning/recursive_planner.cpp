@@ -1,0 +1,281 @@
+#include "hmd_planner/planning/recursive_planner.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace hmd_planner {
+namespace {
+
+using torch::indexing::Slice;
+
+// Normalised [D] observation of the obs columns (they follow the actions in the normaliser).
+torch::Tensor normalizeObs(const DiffusionModel& model, const Eigen::VectorXd& obs) {
+  return model.header.normalizer.normalizeColumns(toTensor(obs), model.header.action_dim);
+}
+
+torch::Tensor unnormalizeObs(const DiffusionModel& model, const torch::Tensor& obs) {
+  return model.header.normalizer.unnormalizeColumns(obs, model.header.action_dim);
+}
+
+// Actions between consecutive dense states from the inverse-dynamics head (empty without one).
+Eigen::MatrixXd inferActions(std::optional<HeadModel>& head, const Eigen::MatrixXd& dense) {
+  if (!head || dense.rows() < 2) return {};
+  torch::NoGradGuard no_grad;
+  const int da = head->header.action_dim;
+  const Normalizer& n = head->header.normalizer;
+  const torch::Tensor states =
+      n.normalizeColumns(torch::from_blob(const_cast<double*>(dense.data()),
+                                          {dense.cols(), dense.rows()}, torch::kFloat64)
+                             .t()
+                             .to(torch::kFloat32),
+                         da);
+  const torch::Tensor pairs = torch::cat({states.slice(0, 0, -1), states.slice(0, 1)}, 1);
+  return toEigen(n.unnormalizeColumns(head->mlp->forward(pairs), 0));
+}
+
+}  // namespace
+
+void LevelLayout::validate() const {
+  if (strides.empty() || strides.front() != 1) {
+    throw std::invalid_argument("levels: strides must start at 1 (the dense level)");
+  }
+  for (size_t i = 1; i < strides.size(); ++i) {
+    if (strides[i] <= strides[i - 1] || strides[i] % strides[i - 1] != 0) {
+      throw std::invalid_argument(
+          "levels: each stride must be an integer multiple of the one "
+          "below it");
+    }
+    if ((window - 1) / (strides[i] / strides[i - 1]) < 1) {
+      throw std::invalid_argument("levels: a window must hold at least one parent segment");
+    }
+  }
+  if (top_intervals < 1 || top_intervals >= window) {
+    throw std::invalid_argument("levels: top_intervals must be in [1, window)");
+  }
+}
+
+int LevelLayout::levelFor(int budget_steps) const {
+  for (int level = 1; level <= levels(); ++level) {
+    if (span(level) >= budget_steps) return level;
+  }
+  return levels();
+}
+
+int LevelLayout::intervalsFor(int level, int budget_steps) const {
+  const int stride = strides[static_cast<size_t>(level - 1)];
+  // Rounded up without forming budget + stride, which overflows for budgets near INT_MAX.
+  const int intervals = budget_steps / stride + (budget_steps % stride != 0 ? 1 : 0);
+  return std::clamp(intervals, 1, top_intervals);
+}
+
+RecursivePlanner::RecursivePlanner(std::shared_ptr<const hmd_sim::SceneAdapter> scene,
+                                   DiffusionModel diffusion, std::optional<HeadModel> depth,
+                                   std::optional<HeadModel> inverse_dynamics, LevelLayout layout,
+                                   SamplerSettings defaults, int candidates)
+    : Planner(std::move(scene), diffusion.header.obs_dim, diffusion.header.action_dim,
+              std::move(defaults), candidates),
+      model_(std::move(diffusion)),
+      depth_(std::move(depth)),
+      inverse_dynamics_(std::move(inverse_dynamics)),
+      layout_(std::move(layout)) {
+  layout_.validate();
+  const UNetConfig& unet = model_.diffusion->model()->config();
+  if (unet.num_levels != layout_.levels()) {
+    throw std::invalid_argument("hmd: the diffusion model conditions on " +
+                                std::to_string(unet.num_levels) + " levels, the planner has " +
+                                std::to_string(layout_.levels()));
+  }
+  model_.diffusion->model()->requireLength(layout_.window);
+  if (depth_ && depth_->mlp->config().output_dim != layout_.levels()) {
+    throw std::invalid_argument("hmd: the depth predictor scores " +
+                                std::to_string(depth_->mlp->config().output_dim) +
+                                " levels, the planner has " + std::to_string(layout_.levels()));
+  }
+}
+
+int RecursivePlanner::ponder(const Eigen::Vector2d& start, const Eigen::Vector2d& goal) {
+  if (!depth_) return layout_.levels();
+  torch::NoGradGuard no_grad;
+  const int da = depth_->header.action_dim;
+  const Normalizer& n = depth_->header.normalizer;
+  const torch::Tensor s = n.normalizeColumns(toTensor(start), da);
+  const torch::Tensor g = n.normalizeColumns(toTensor(goal), da);
+  const torch::Tensor logits = depth_->mlp->forward(torch::cat({s, g}).unsqueeze(0));
+  return static_cast<int>(logits.argmax(1).item<int64_t>()) + 1;
+}
+
+torch::Tensor RecursivePlanner::refine(const torch::Tensor& parent, int level, bool first_only,
+                                       const SamplerSettings& settings, at::Generator& generator) {
+  const int64_t candidates = parent.size(0);
+  const int64_t segments = parent.size(1) - 1;
+  const int m = layout_.ratio(level);
+  const int g = layout_.segmentsPerWindow(level);
+  const int64_t windows = first_only ? 1 : (segments + g - 1) / g;
+  const int64_t dim = parent.size(2);
+  Inpainting condition(candidates * windows, layout_.window, dim);
+  for (int64_t c = 0; c < candidates; ++c) {
+    for (int64_t w = 0; w < windows; ++w) {
+      const int64_t row = c * windows + w;
+      const int64_t first = w * g;
+      const int64_t count = std::min<int64_t>(g, segments - first);
+      for (int64_t k = 0; k <= count; ++k) condition.setSample(row, k * m, 0, parent[c][first + k]);
+    }
+  }
+  const torch::Tensor levels = torch::full({candidates * windows}, level, torch::kLong);
+  const torch::Tensor sampled =
+      sampleWith(*model_.diffusion, condition, levels, settings, generator)
+          .view({candidates, windows, layout_.window, dim});
+  std::vector<torch::Tensor> pieces;
+  for (int64_t w = 0; w < windows; ++w) {
+    const int64_t count = std::min<int64_t>(g, segments - w * g);
+    // Window w starts on the subgoal window w-1 ended on: keep that state once.
+    pieces.push_back(sampled.index({Slice(), w, Slice(w == 0 ? 0 : 1, count * m + 1)}));
+  }
+  return torch::cat(pieces, 1);
+}
+
+PlanResult RecursivePlanner::sample(const ValidatedRequest& validated, at::Generator& generator) {
+  const PlanRequest& request = validated.request;
+  const Eigen::VectorXd& goal = validated.goal;
+  const SamplerSettings& settings = validated.settings;
+  const int candidates = validated.candidates;
+  const int budget = request.budget_steps;
+  int top = request.level;
+  if (top <= 0) {
+    top = budget > 0 ? layout_.levelFor(budget) : ponder(request.start.head<2>(), goal.head<2>());
+  }
+  const int intervals = budget > 0 ? layout_.intervalsFor(top, budget) : layout_.top_intervals;
+  const int64_t dim = obs_dim_;
+  Inpainting condition(candidates, layout_.window, dim);
+  condition.set(0, 0, normalizeObs(model_, request.start));
+  condition.set(intervals, 0, normalizeObs(model_, goal));
+  const torch::Tensor top_levels = torch::full({candidates}, top, torch::kLong);
+  torch::Tensor states = sampleWith(*model_.diffusion, condition, top_levels, settings, generator)
+                             .slice(1, 0, intervals + 1);
+  std::vector<torch::Tensor> per_level{states};
+  for (int level = top - 1; level >= 1; --level) {
+    states = refine(states, level, request.first_segment_only, settings, generator);
+    per_level.push_back(states);
+  }
+  std::vector<Eigen::MatrixXd> dense;
+  dense.reserve(static_cast<size_t>(candidates));
+  for (int64_t c = 0; c < candidates; ++c) {
+    dense.push_back(toEigen(unnormalizeObs(model_, states[c])));
+  }
+  PlanResult result;
+  const int best = pickCandidate(dense, result);
+  result.start_level = top;
+  for (size_t i = 0; i < per_level.size(); ++i) {
+    const int level = top - static_cast<int>(i);
+    result.levels.push_back({level, layout_.strides[static_cast<size_t>(level - 1)],
+                             toEigen(unnormalizeObs(model_, per_level[i][best]))});
+  }
+  result.dense = dense[static_cast<size_t>(best)];
+  result.actions = inferActions(inverse_dynamics_, result.dense);
+  return result;
+}
+
+HierarchicalPlanner::HierarchicalPlanner(std::shared_ptr<const hmd_sim::SceneAdapter> scene,
+                                         DiffusionModel high, DiffusionModel low,
+                                         std::optional<HeadModel> inverse_dynamics, int jump,
+                                         int top_intervals, SamplerSettings defaults,
+                                         int candidates)
+    : Planner(std::move(scene), high.header.obs_dim, high.header.action_dim, std::move(defaults),
+              candidates),
+      high_(std::move(high)),
+      low_(std::move(low)),
+      inverse_dynamics_(std::move(inverse_dynamics)),
+      jump_(jump),
+      top_intervals_(top_intervals) {
+  const int high_window = high_.levels.front().window.horizon;
+  const int low_window = low_.levels.front().window.horizon;
+  if (jump_ < 2 || top_intervals_ < 1 || top_intervals_ >= high_window || low_window < jump_ + 1) {
+    throw std::invalid_argument("hd: expected jump >= 2, top_intervals < the high window (" +
+                                std::to_string(high_window) +
+                                ") and a low window of at least "
+                                "jump + 1 states");
+  }
+}
+
+PlanResult HierarchicalPlanner::sample(const ValidatedRequest& validated,
+                                       at::Generator& generator) {
+  const PlanRequest& request = validated.request;
+  const Eigen::VectorXd& goal = validated.goal;
+  const SamplerSettings& settings = validated.settings;
+  const int candidates = validated.candidates;
+  const int high_window = high_.levels.front().window.horizon;
+  const int low_window = low_.levels.front().window.horizon;
+  Inpainting high_condition(candidates, high_window, obs_dim_);
+  high_condition.set(0, 0, normalizeObs(high_, request.start));
+  high_condition.set(top_intervals_, 0, normalizeObs(high_, goal));
+  const torch::Tensor subgoals =
+      sampleWith(*high_.diffusion, high_condition, {}, settings, generator)
+          .slice(1, 0, top_intervals_ + 1);
+  // Both models normalise with their own statistics: hand the subgoals over unnormalised.
+  const torch::Tensor raw = unnormalizeObs(high_, subgoals);
+  const torch::Tensor low_subgoals =
+      low_.header.normalizer.normalizeColumns(raw, low_.header.action_dim);
+  const int64_t segments = top_intervals_;
+  Inpainting low_condition(candidates * segments, low_window, obs_dim_);
+  for (int64_t c = 0; c < candidates; ++c) {
+    for (int64_t k = 0; k < segments; ++k) {
+      low_condition.setSample(c * segments + k, 0, 0, low_subgoals[c][k]);
+      low_condition.setSample(c * segments + k, jump_, 0, low_subgoals[c][k + 1]);
+    }
+  }
+  const torch::Tensor low = sampleWith(*low_.diffusion, low_condition, {}, settings, generator)
+                                .view({candidates, segments, low_window, obs_dim_});
+  std::vector<torch::Tensor> pieces{low.index({Slice(), 0, Slice(0, 1)})};
+  for (int64_t k = 0; k < segments; ++k) {
+    pieces.push_back(low.index({Slice(), k, Slice(1, jump_ + 1)}));
+  }
+  const torch::Tensor dense_n = torch::cat(pieces, 1);
+  std::vector<Eigen::MatrixXd> dense;
+  dense.reserve(static_cast<size_t>(candidates));
+  for (int64_t c = 0; c < candidates; ++c) {
+    dense.push_back(toEigen(unnormalizeObs(low_, dense_n[c])));
+  }
+  PlanResult result;
+  const int best = pickCandidate(dense, result);
+  result.start_level = 2;
+  result.levels.push_back({2, jump_, toEigen(raw[best])});
+  result.levels.push_back({1, 1, dense[static_cast<size_t>(best)]});
+  result.dense = dense[static_cast<size_t>(best)];
+  result.actions = inferActions(inverse_dynamics_, result.dense);
+  return result;
+}
+
+FlatPlanner::FlatPlanner(std::shared_ptr<const hmd_sim::SceneAdapter> scene, DiffusionModel model,
+                         SamplerSettings defaults, int candidates)
+    : Planner(std::move(scene), model.header.obs_dim, model.header.action_dim, std::move(defaults),
+              candidates),
+      model_(std::move(model)) {
+  if (!model_.levels.front().window.include_actions) {
+    throw std::invalid_argument("diffuser: the model must plan states and actions");
+  }
+}
+
+PlanResult FlatPlanner::sample(const ValidatedRequest& validated, at::Generator& generator) {
+  const PlanRequest& request = validated.request;
+  const Eigen::VectorXd& goal = validated.goal;
+  const SamplerSettings& settings = validated.settings;
+  const int candidates = validated.candidates;
+  const int horizon = model_.levels.front().window.horizon;
+  const int da = action_dim_;
+  Inpainting condition(candidates, horizon, da + obs_dim_);
+  condition.set(0, da, normalizeObs(model_, request.start));
+  condition.set(horizon - 1, da, normalizeObs(model_, goal));
+  const torch::Tensor x = sampleWith(*model_.diffusion, condition, {}, settings, generator);
+  const torch::Tensor plan = model_.header.normalizer.unnormalize(x);
+  std::vector<Eigen::MatrixXd> dense;
+  for (int64_t c = 0; c < candidates; ++c) dense.push_back(toEigen(plan[c].slice(1, da)));
+  PlanResult result;
+  const int best = pickCandidate(dense, result);
+  result.start_level = 1;
+  result.levels.push_back({1, 1, dense[static_cast<size_t>(best)]});
+  result.dense = dense[static_cast<size_t>(best)];
+  result.actions = toEigen(plan[best].slice(1, 0, da).slice(0, 0, horizon - 1));
+  return result;
+}
+
+}  // namespace hmd_planner

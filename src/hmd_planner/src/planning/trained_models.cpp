@@ -1,0 +1,115 @@
+#include "hmd_planner/planning/trained_models.h"
+
+#include "hmd_planner/planning/model_files.h"
+
+namespace hmd_planner {
+namespace {
+
+ModelHeader loadHeader(const std::string& dir, const YAML::Node& root, const std::string& file,
+                       const std::string& expected_kind) {
+  ModelHeader h;
+  h.dir = dir;
+  const std::string format = requireField<std::string>(root, "format", file);
+  if (format != "hmd_model/1") {
+    throw ModelError(file + ": field 'format' is '" + format + "', expected 'hmd_model/1'");
+  }
+  h.kind = requireField<std::string>(root, "kind", file);
+  if (h.kind != expected_kind) {
+    throw ModelError(file + ": field 'kind' is '" + h.kind + "', expected '" + expected_kind + "'");
+  }
+  h.scene = requireField<std::string>(root, "scene", file);
+  h.obs_dim = requireField<int>(root, "obs_dim", file);
+  h.action_dim = requireField<int>(root, "action_dim", file);
+  if (h.obs_dim <= 0 || h.action_dim <= 0) {
+    throw ModelError(file + ": fields 'obs_dim' and 'action_dim' must be positive");
+  }
+  try {
+    h.normalizer = Normalizer::load(root["normalizer"], file);
+  } catch (const std::invalid_argument& e) {
+    throw ModelError(e.what());
+  }
+  if (h.normalizer.dim() != h.obs_dim + h.action_dim) {
+    throw ModelError(
+        file + ": field 'normalizer' covers " + std::to_string(h.normalizer.dim()) +
+        " columns, expected action_dim + obs_dim = " + std::to_string(h.obs_dim + h.action_dim));
+  }
+  return h;
+}
+
+YAML::Node requireMap(const YAML::Node& node, const std::string& field, const std::string& file) {
+  const YAML::Node child = node[field];
+  if (!child || !child.IsMap()) throw ModelError(file + ": missing map '" + field + "'");
+  return child;
+}
+
+}  // namespace
+
+DiffusionModel loadDiffusionModel(const std::string& dir) {
+  const std::string file = dir + "/config.yaml";
+  const YAML::Node root = loadYamlFile(file);
+  DiffusionModel model;
+  model.header = loadHeader(dir, root, file, "diffusion");
+  const YAML::Node network = requireMap(root, "network", file);
+  const UNetConfig unet =
+      parseUNetConfig(requireMap(network, "unet", file), file + ": network.unet");
+  const DiffusionConfig diffusion =
+      parseDiffusionConfig(requireMap(network, "diffusion", file), file + ": network.diffusion");
+  try {
+    model.condition = parseConditionMode(requireField<std::string>(network, "condition", file));
+  } catch (const std::invalid_argument& e) {
+    throw ModelError(file + ": network.condition: " + e.what());
+  }
+  const YAML::Node levels = network["levels"];
+  if (!levels || !levels.IsSequence() || levels.size() == 0) {
+    throw ModelError(file + ": field 'network.levels' must be a non-empty list");
+  }
+  for (size_t i = 0; i < levels.size(); ++i) {
+    const std::string where = file + ": network.levels[" + std::to_string(i) + "]";
+    LevelWindow level;
+    level.level = requireField<int>(levels[i], "level", where);
+    level.window = parseWindowSpec(levels[i]["window"], where + ".window");
+    level.conditions =
+        optionalField<std::vector<std::vector<int>>>(levels[i], "conditions", {}, where);
+    try {
+      requireConditionIndices(level);
+    } catch (const std::invalid_argument& e) {
+      throw ModelError(where + ": " + e.what());
+    }
+    const int channels = level.window.channels(model.header.action_dim, model.header.obs_dim);
+    if (channels != unet.transition_dim) {
+      throw ModelError(where + ": windows have " + std::to_string(channels) +
+                       " channels but network.unet.transition_dim is " +
+                       std::to_string(unet.transition_dim));
+    }
+    if (level.level < 0 || level.level > unet.num_levels ||
+        (level.level == 0) != (unet.num_levels == 0)) {
+      throw ModelError(where +
+                       ": field 'level' must be in [1, num_levels] for a level-conditioned "
+                       "network and 0 otherwise");
+    }
+    model.levels.push_back(level);
+  }
+  TemporalUNet net(unet);
+  loadWeights(*net, dir + "/" + requireField<std::string>(root, "weights", file));
+  net->eval();
+  try {
+    model.diffusion = std::make_unique<GaussianDiffusion>(net, diffusion);
+  } catch (const std::invalid_argument& e) {
+    throw ModelError(file + ": " + e.what());
+  }
+  return model;
+}
+
+HeadModel loadHeadModel(const std::string& dir, const std::string& expected_kind) {
+  const std::string file = dir + "/config.yaml";
+  const YAML::Node root = loadYamlFile(file);
+  HeadModel model;
+  model.header = loadHeader(dir, root, file, expected_kind);
+  const YAML::Node network = requireMap(root, "network", file);
+  model.mlp = Mlp(parseMlpConfig(requireMap(network, "mlp", file), file + ": network.mlp"));
+  loadWeights(*model.mlp, dir + "/" + requireField<std::string>(root, "weights", file));
+  model.mlp->eval();
+  return model;
+}
+
+}  // namespace hmd_planner

@@ -1,0 +1,111 @@
+#include "hmd_planner/ros/plan_messages.h"
+
+#include <algorithm>
+
+namespace hmd_planner {
+namespace {
+
+std::vector<float> flatten(const Eigen::MatrixXd& m) {
+  std::vector<float> out;
+  out.reserve(static_cast<size_t>(m.size()));
+  for (Eigen::Index r = 0; r < m.rows(); ++r) {
+    for (Eigen::Index c = 0; c < m.cols(); ++c) out.push_back(static_cast<float>(m(r, c)));
+  }
+  return out;
+}
+
+// Distinct colours per level, from the dense level (orange) up to the coarsest (blue).
+std_msgs::ColorRGBA levelColour(uint32_t level) {
+  static const float kColours[][3] = {{1.0F, 0.55F, 0.0F}, {0.2F, 0.75F, 0.3F}, {0.2F, 0.45F, 1.0F},
+                                      {0.7F, 0.3F, 0.9F},  {0.9F, 0.2F, 0.4F},  {0.4F, 0.8F, 0.9F}};
+  const auto& c = kColours[(level - 1) % 6];
+  std_msgs::ColorRGBA colour;
+  colour.r = c[0];
+  colour.g = c[1];
+  colour.b = c[2];
+  colour.a = 0.9F;
+  return colour;
+}
+
+}  // namespace
+
+hmd_msgs::Plan toPlanMessage(const PlanResult& plan, const Planner& planner,
+                             const std::string& frame_id, const ros::Time& stamp) {
+  hmd_msgs::Plan msg;
+  msg.header.frame_id = frame_id;
+  msg.header.stamp = stamp;
+  msg.scene = planner.scene().scene();
+  msg.planner = planner.kind();
+  msg.state_dim = static_cast<uint32_t>(planner.obsDim());
+  msg.action_dim = static_cast<uint32_t>(planner.actionDim());
+  for (const auto& level : plan.levels) {
+    hmd_msgs::PlanLevel l;
+    l.level = static_cast<uint32_t>(level.level);
+    l.stride = static_cast<uint32_t>(level.stride);
+    l.length = static_cast<uint32_t>(level.states.rows());
+    l.state_dim = static_cast<uint32_t>(level.states.cols());
+    l.states = flatten(level.states);
+    msg.levels.push_back(l);
+  }
+  msg.dense_length = static_cast<uint32_t>(plan.dense.rows());
+  msg.dense_states = flatten(plan.dense);
+  msg.actions = flatten(plan.actions);
+  msg.planning_time = plan.seconds;
+  return msg;
+}
+
+nav_msgs::Path toPath(const hmd_msgs::Plan& plan) {
+  nav_msgs::Path path;
+  path.header = plan.header;
+  for (uint32_t t = 0; t < plan.dense_length; ++t) {
+    geometry_msgs::PoseStamped pose;
+    pose.header = plan.header;
+    const size_t row = static_cast<size_t>(t) * plan.state_dim;
+    pose.pose.position.x = plan.dense_states[row];
+    pose.pose.position.y = plan.dense_states[row + 1];
+    pose.pose.orientation.w = 1.0;
+    path.poses.push_back(pose);
+  }
+  return path;
+}
+
+visualization_msgs::MarkerArray toLevelMarkers(const hmd_msgs::Plan& plan) {
+  visualization_msgs::MarkerArray array;
+  visualization_msgs::Marker clear;
+  clear.header.frame_id = plan.header.frame_id;
+  clear.action = visualization_msgs::Marker::DELETEALL;
+  array.markers.push_back(clear);
+  uint32_t top = 1;
+  for (const auto& level : plan.levels) top = std::max(top, level.level);
+  for (const auto& level : plan.levels) {
+    const double size = 0.04 + 0.04 * (level.level - 1);  // coarser levels larger
+    const double z = 0.05 * level.level;                  // and drawn above finer ones
+    for (int kind :
+         {visualization_msgs::Marker::LINE_STRIP, visualization_msgs::Marker::SPHERE_LIST}) {
+      visualization_msgs::Marker m;
+      m.header.frame_id = plan.header.frame_id;  // stamp 0: draw with the latest transform
+      m.ns = "level_" + std::to_string(level.level);
+      m.id = kind == visualization_msgs::Marker::LINE_STRIP ? 0 : 1;
+      m.type = kind;
+      m.action = visualization_msgs::Marker::ADD;
+      m.pose.orientation.w = 1.0;
+      m.scale.x = kind == visualization_msgs::Marker::LINE_STRIP ? size * 0.5 : size * 2.0;
+      m.scale.y = m.scale.z = size * 2.0;
+      m.color = levelColour(level.level);
+      for (uint32_t i = 0; i < level.length; ++i) {
+        geometry_msgs::Point p;
+        const size_t row = static_cast<size_t>(i) * level.state_dim;
+        p.x = level.states[row];
+        p.y = level.states[row + 1];
+        p.z = z;
+        m.points.push_back(p);
+      }
+      // The dense level has hundreds of states: its line says enough.
+      if (kind == visualization_msgs::Marker::SPHERE_LIST && level.level == 1 && top > 1) continue;
+      array.markers.push_back(m);
+    }
+  }
+  return array;
+}
+
+}  // namespace hmd_planner

@@ -1,0 +1,124 @@
+#include "hmd_planner/training/training_recipe.h"
+
+#include "hmd_planner/planning/model_files.h"
+
+namespace hmd_planner {
+
+TrainingRecipe loadTrainingRecipe(const std::string& path) {
+  const YAML::Node root = loadYamlFile(path);
+  TrainingRecipe recipe;
+  recipe.kind = requireField<std::string>(root, "kind", path);
+  if (recipe.kind != "diffusion" && recipe.kind != "inverse_dynamics" && recipe.kind != "reward" &&
+      recipe.kind != "depth") {
+    throw ModelError(path + ": field 'kind' is '" + recipe.kind +
+                     "', expected diffusion, inverse_dynamics, reward or depth");
+  }
+  recipe.out = requireField<std::string>(root, "out", path);
+  recipe.datasets = requireField<std::vector<std::string>>(root, "datasets", path);
+  if (recipe.datasets.empty()) throw ModelError(path + ": field 'datasets' is empty");
+  try {
+    recipe.normalizer =
+        Normalizer::parseKind(optionalField<std::string>(root, "normalizer", "limits", path));
+  } catch (const std::invalid_argument& e) {
+    throw ModelError(path + ": field 'normalizer': " + e.what());
+  }
+  const auto trajectories = optionalField<std::string>(root, "trajectories", "as_recorded", path);
+  if (trajectories != "as_recorded" && trajectories != "joined") {
+    throw ModelError(path + ": field 'trajectories' is '" + trajectories +
+                     "', expected as_recorded or joined (legs that continue one another as one)");
+  }
+  recipe.join_trajectories = trajectories == "joined";
+  recipe.network = root["network"] ? root["network"] : YAML::Node(YAML::NodeType::Map);
+  recipe.trainer = parseTrainerConfig(root["trainer"], path + ": trainer");
+  if (const YAML::Node v = root["validity"]) {
+    if (recipe.kind != "diffusion") {
+      throw ModelError(path + ": field 'validity' applies to kind diffusion only");
+    }
+    const std::string at = path + ": validity";
+    PlanValidityConfig c;
+    c.layout.strides = requireField<std::vector<int>>(v, "strides", at);
+    c.layout.top_intervals = requireField<int>(v, "top_intervals", at);
+    c.layout.window = requireField<int>(v, "window", at);
+    c.pairs = optionalField<int>(v, "pairs", c.pairs, at);
+    c.seed = optionalField<uint64_t>(v, "seed", c.seed, at);
+    c.steps = optionalField<int>(v, "steps", c.steps, at);
+    try {
+      c.validate();
+    } catch (const std::invalid_argument& e) {
+      throw ModelError(at + ": " + e.what());
+    }
+    recipe.validity = c;
+  }
+  return recipe;
+}
+
+std::unique_ptr<TrainingObjective> makeObjective(const TrainingRecipe& recipe,
+                                                 const TrajectoryDataset& dataset,
+                                                 const std::string& where) {
+  const YAML::Node& network = recipe.network;
+  if (recipe.kind == "depth") {
+    const auto hidden =
+        optionalField<std::vector<int>>(network, "hidden", std::vector<int>{256, 256}, where);
+    try {
+      return std::make_unique<DepthObjective>(
+          dataset, requireField<std::vector<int>>(network, "level_spans", where), hidden,
+          recipe.trainer.seed);
+    } catch (const std::invalid_argument& e) {
+      throw ModelError(where + ": " + e.what());
+    }
+  }
+  if (recipe.kind != "diffusion") {
+    const auto hidden =
+        optionalField<std::vector<int>>(network, "hidden", std::vector<int>{256, 256}, where);
+    const auto head = recipe.kind == "reward" ? HeadObjective::Head::kReward
+                                              : HeadObjective::Head::kInverseDynamics;
+    return std::make_unique<HeadObjective>(dataset, head, hidden, recipe.trainer.seed);
+  }
+  const YAML::Node levels = network["levels"];
+  if (!levels || !levels.IsSequence() || levels.size() == 0) {
+    throw ModelError(where + ": field 'network.levels' must be a non-empty list");
+  }
+  std::vector<LevelWindow> windows;
+  for (size_t i = 0; i < levels.size(); ++i) {
+    const std::string at = where + ": network.levels[" + std::to_string(i) + "]";
+    windows.push_back(
+        {optionalField<int>(levels[i], "level", 0, at),
+         parseWindowSpec(levels[i]["window"], at + ".window"),
+         optionalField<std::vector<std::vector<int>>>(levels[i], "conditions", {}, at)});
+  }
+  const WindowSpec& first = windows.front().window;
+  YAML::Node unet_node = network["unet"] ? YAML::Clone(network["unet"]) : YAML::Node();
+  if (!unet_node["transition_dim"]) {
+    unet_node["transition_dim"] = first.channels(dataset.actionDim(), dataset.obsDim());
+  }
+  YAML::Node diffusion_node =
+      network["diffusion"] ? YAML::Clone(network["diffusion"]) : YAML::Node();
+  if (!diffusion_node["action_dim"]) {
+    diffusion_node["action_dim"] = first.include_actions ? dataset.actionDim() : 0;
+  }
+  if (!diffusion_node["n_steps"]) diffusion_node["n_steps"] = 256;
+  const UNetConfig unet = parseUNetConfig(unet_node, where + ": network.unet");
+  const DiffusionConfig diffusion =
+      parseDiffusionConfig(diffusion_node, where + ": network.diffusion");
+  ConditionMode condition = ConditionMode::kStartGoal;
+  try {
+    condition =
+        parseConditionMode(optionalField<std::string>(network, "condition", "start_goal", where));
+  } catch (const std::invalid_argument& e) {
+    throw ModelError(where + ": field 'network.condition': " + e.what());
+  }
+  const auto level_batches = optionalField<std::string>(network, "level_batches", "single", where);
+  if (level_batches != "single" && level_batches != "mixed") {
+    throw ModelError(where + ": field 'network.level_batches' is '" + level_batches +
+                     "', expected single (one level per batch) or mixed (every level in every "
+                     "batch)");
+  }
+  try {
+    return std::make_unique<DiffusionObjective>(dataset, unet, diffusion, windows, condition,
+                                                recipe.trainer.seed, level_batches == "mixed");
+  } catch (const std::invalid_argument& e) {
+    throw ModelError(where + ": " + e.what());
+  }
+}
+
+}  // namespace hmd_planner
