@@ -1,25 +1,12 @@
 #include "hmd_pte/bridge_check.h"
 
 #include <algorithm>
-#include <cmath>
 #include <stdexcept>
 #include <utility>
 
+#include "hmd_sim/reach_distance.h"
+
 namespace hmd_pte {
-namespace {
-
-// Two dimensions keep std::hypot, which Maze2D's results were produced with.
-double stepLength(const float* from, const float* to, const std::vector<int>& dims) {
-  if (dims.size() == 2) {
-    return std::hypot(to[dims[0]] - from[dims[0]], to[dims[1]] - from[dims[1]]);
-  }
-  float squared = 0.0F;
-  for (const int d : dims) squared += (to[d] - from[d]) * (to[d] - from[d]);
-  return std::sqrt(squared);
-}
-
-}  // namespace
-
 BridgeCheck::BridgeCheck(std::shared_ptr<const hmd_sim::SceneAdapter> scene, double max_step)
     : scene_(std::move(scene)), max_step_(max_step) {
   if (!scene_) throw std::invalid_argument("bridge check: no scene");
@@ -37,7 +24,7 @@ BridgeVerdict BridgeCheck::check(const float* states, int obs_dim, int first, in
     const float* s = states + static_cast<size_t>(t) * static_cast<size_t>(obs_dim);
     for (int d = 0; d < obs_dim; ++d) state[d] = s[d];
     if (!scene_->stateFits(state)) return BridgeVerdict::kWall;
-    if (t > first && stepLength(s - obs_dim, s, reach_dims_) > max_step_) {
+    if (t > first && hmd_sim::reachDistance(s - obs_dim, s, reach_dims_) > max_step_) {
       return BridgeVerdict::kStep;
     }
   }
@@ -49,8 +36,9 @@ double BridgeCheck::largestStep(const std::vector<hmd_sim::TrajectoryRecord>& re
   double largest = 0.0;
   for (const auto& r : records) {
     for (int t = 1; t < r.length(); ++t) {
-      largest =
-          std::max(largest, stepLength(r.observationAt(t - 1), r.observationAt(t), reach_dims));
+      const float step =
+          hmd_sim::reachDistance(r.observationAt(t - 1), r.observationAt(t), reach_dims);
+      largest = std::max(largest, static_cast<double>(step));
     }
   }
   return largest;

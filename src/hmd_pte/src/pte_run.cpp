@@ -145,23 +145,21 @@ std::vector<RoundStats> runPte(const PteRunSpec& spec, const PteRunEvents& event
   torch::set_num_threads(config.threads);
   Stitcher stitcher(std::move(models), scene, config.stitch, max_step);
 
-  std::vector<RoundStats> all;
-  const std::string base_stats = roundStatsPath(spec.out_dir, 0);
-  if (fs::exists(base_stats)) {
-    all.push_back(loadRoundStats(base_stats));
-    all.back().union_coverage = all.back().dataset.coverage;
-  } else {
-    const auto coverage = scene->makeDatasetCoverage();
-    all.push_back({0, hmd_sim::computeDatasetStats(base, coverage.get()), {}});
-    all.back().union_coverage = all.back().dataset.coverage;
-    saveRoundStats(all.back(), base_stats);
-  }
-  // Recomputed from the bags on a resume too, so a run's union never depends on which rounds
-  // were written by an earlier invocation.
+  // `coverage` measures each round alone; `rounds_union` accumulates rounds 1..r, recomputed from
+  // the bags on a resume too, so a run's union never depends on which rounds were written by an
+  // earlier invocation. Scenes without coverage report -1 (unknown).
+  const std::unique_ptr<const hmd_sim::DatasetCoverage> coverage = scene->makeDatasetCoverage();
   const std::unique_ptr<hmd_sim::DatasetCoverage> rounds_union = scene->makeDatasetCoverage();
   auto add_to_union = [&](const std::vector<hmd_sim::TrajectoryRecord>& records) {
     return rounds_union ? rounds_union->add(records) : -1.0;
   };
+  std::vector<RoundStats> all;
+  const std::string base_stats = roundStatsPath(spec.out_dir, 0);
+  const bool base_known = fs::exists(base_stats);
+  all.push_back(base_known ? loadRoundStats(base_stats)
+                           : RoundStats{0, hmd_sim::computeDatasetStats(base, coverage.get()), {}});
+  all.back().union_coverage = coverage ? all.back().dataset.coverage : -1.0;
+  if (!base_known) saveRoundStats(all.back(), base_stats);
   const TargetIndex base_index(base, config.stitch.max_prefix, config.stitch.delta,
                                scene->reachDims());
   std::vector<hmd_sim::TrajectoryRecord> previous = base;
@@ -187,7 +185,6 @@ std::vector<RoundStats> runPte(const PteRunSpec& spec, const PteRunEvents& event
         runStitchRound(stitcher, previous, targets, linear ? base_index : *round_index, r, config,
                        events.progress);
     hmd_sim::writeDatasetBag(bag, result.trajectories);
-    const auto coverage = scene->makeDatasetCoverage();
     all.push_back(
         {r, hmd_sim::computeDatasetStats(result.trajectories, coverage.get()), result.counts});
     all.back().union_coverage = add_to_union(result.trajectories);

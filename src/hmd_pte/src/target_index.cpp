@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <stdexcept>
 #include <unordered_map>
+
+#include "hmd_sim/reach_distance.h"
 
 namespace hmd_pte {
 
@@ -19,7 +22,9 @@ TargetIndex::TargetIndex(const std::vector<hmd_sim::TrajectoryRecord>& targets, 
     throw std::invalid_argument("target index: reach dimensions must be >= 0");
   }
   const int widest = *std::max_element(dims_.begin(), dims_.end());
-  const bool planar = dims_.size() >= 2;
+  const size_t width = dims_.size();
+  packed_dims_.resize(width);
+  std::iota(packed_dims_.begin(), packed_dims_.end(), 0);
   std::vector<Entry> raw;
   std::vector<float> raw_coords;
   float max_x = std::numeric_limits<float>::lowest();
@@ -35,10 +40,10 @@ TargetIndex::TargetIndex(const std::vector<hmd_sim::TrajectoryRecord>& targets, 
     const int head = std::min(max_prefix + 1, t.length());
     for (int k = 0; k < head; ++k) {
       const float* s = t.observationAt(k);
-      const float x = s[dims_[0]];
-      const float y = planar ? s[dims_[1]] : 0.0F;
-      raw.push_back({x, y, static_cast<int32_t>(i), k});
+      raw.push_back({static_cast<int32_t>(i), k});
       for (const int d : dims_) raw_coords.push_back(s[d]);
+      const float x = s[dims_[0]];
+      const float y = width >= 2 ? s[dims_[1]] : 0.0F;
       min_x_ = std::min(min_x_, x);
       min_y_ = std::min(min_y_, y);
       max_x = std::max(max_x, x);
@@ -51,15 +56,13 @@ TargetIndex::TargetIndex(const std::vector<hmd_sim::TrajectoryRecord>& targets, 
   std::vector<int64_t> key(raw.size());
   cell_start_.assign(static_cast<size_t>(cols_ * rows_ + 1), 0);
   for (size_t i = 0; i < raw.size(); ++i) {
-    const auto ix = static_cast<int64_t>(std::floor((raw[i].x - min_x_) / delta_));
-    const auto iy = static_cast<int64_t>(std::floor((raw[i].y - min_y_) / delta_));
+    const auto [ix, iy] = cellOf(raw_coords.data() + i * width);
     key[i] = cellKey(ix, iy);
     ++cell_start_[static_cast<size_t>(key[i] + 1)];
   }
   for (size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
   entries_.resize(raw.size());
   coords_.resize(raw_coords.size());
-  const size_t width = dims_.size();
   std::vector<int64_t> fill(cell_start_.begin(), cell_start_.end() - 1);
   for (size_t i = 0; i < raw.size(); ++i) {
     const auto slot = static_cast<size_t>(fill[static_cast<size_t>(key[i])]++);
@@ -69,14 +72,10 @@ TargetIndex::TargetIndex(const std::vector<hmd_sim::TrajectoryRecord>& targets, 
   }
 }
 
-float TargetIndex::distance(size_t e, const float* point) const {
-  const size_t width = dims_.size();
-  const float* entry = coords_.data() + e * width;
-  // Two dimensions keep std::hypot, which Maze2D's results were produced with.
-  if (width == 2) return std::hypot(entry[0] - point[0], entry[1] - point[1]);
-  float squared = 0.0F;
-  for (size_t d = 0; d < width; ++d) squared += (entry[d] - point[d]) * (entry[d] - point[d]);
-  return std::sqrt(squared);
+std::pair<int64_t, int64_t> TargetIndex::cellOf(const float* coords) const {
+  const float y = dims_.size() >= 2 ? coords[1] : 0.0F;
+  return {static_cast<int64_t>(std::floor((coords[0] - min_x_) / delta_)),
+          static_cast<int64_t>(std::floor((y - min_y_) / delta_))};
 }
 
 std::vector<TargetHit> TargetIndex::reachable(const float* bridge, int horizon, int obs_dim,
@@ -92,17 +91,15 @@ std::vector<TargetHit> TargetIndex::reachable(const float* bridge, int horizon, 
   for (int j = std::max(0, min_index); j < horizon; ++j) {
     const float* state = bridge + static_cast<size_t>(j) * static_cast<size_t>(obs_dim);
     for (size_t d = 0; d < dims_.size(); ++d) point[d] = state[dims_[d]];
-    const float x = point[0];
-    const float y = dims_.size() >= 2 ? point[1] : 0.0F;
-    const auto cx = static_cast<int64_t>(std::floor((x - min_x_) / delta_));
-    const auto cy = static_cast<int64_t>(std::floor((y - min_y_) / delta_));
+    const auto [cx, cy] = cellOf(point.data());
     for (int64_t ix = std::max<int64_t>(0, cx - 1); ix <= std::min(cols_ - 1, cx + 1); ++ix) {
       for (int64_t iy = std::max<int64_t>(0, cy - 1); iy <= std::min(rows_ - 1, cy + 1); ++iy) {
         const int64_t c = cellKey(ix, iy);
         for (int64_t e = cell_start_[static_cast<size_t>(c)];
              e < cell_start_[static_cast<size_t>(c + 1)]; ++e) {
           const Entry& entry = entries_[static_cast<size_t>(e)];
-          const float d = distance(static_cast<size_t>(e), point.data());
+          const float d = hmd_sim::reachDistance(
+              coords_.data() + static_cast<size_t>(e) * dims_.size(), point.data(), packed_dims_);
           if (d > limit) continue;
           auto [it, inserted] =
               best.try_emplace(entry.target, TargetHit{entry.target, entry.k, j, d});

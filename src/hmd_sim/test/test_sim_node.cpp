@@ -19,6 +19,8 @@
 #include <thread>
 #include <vector>
 
+#include "sim_node_client.h"
+
 namespace {
 
 using namespace std::chrono_literals;
@@ -62,59 +64,19 @@ SceneFile readSceneFile(const std::string& path) {
 
 //! The test's side of every topic and service of the node, shared by all tests so that
 //! connections are made once.
-class SimLink {
+class SimLink : public SimNodeClient {
  public:
   SimLink() {
     ros::TransportHints no_delay = ros::TransportHints().tcpNoDelay();
     observation_sub_ = nh_.subscribe("observation", 1000, &SimLink::onObservation, this, no_delay);
     clock_sub_ = nh_.subscribe("/clock", 1000, &SimLink::onClock, this, no_delay);
-    action_pub_ = nh_.advertise<hmd_msgs::Action>("action", 100);
-    reset_ = nh_.serviceClient<hmd_msgs::Reset>("reset");
-    set_state_ = nh_.serviceClient<hmd_msgs::SetState>("set_state");
-    get_info_ = nh_.serviceClient<hmd_msgs::GetInfo>("get_info");
   }
 
   //! Waits for the services and for both directions of the topics.
   bool connect() {
-    for (const char* service : {"reset", "set_state", "get_info"}) {
-      if (!ros::service::waitForService(service, ros::Duration(30.0))) return false;
-    }
-    const auto deadline = std::chrono::steady_clock::now() + 30s;
-    while (action_pub_.getNumSubscribers() == 0 || observation_sub_.getNumPublishers() == 0 ||
-           clock_sub_.getNumPublishers() == 0) {
-      if (std::chrono::steady_clock::now() > deadline) return false;
-      std::this_thread::sleep_for(10ms);
-    }
-    return true;
-  }
-
-  void publishAction(const std::vector<float>& data) {
-    hmd_msgs::Action action;
-    action.data = data;
-    action_pub_.publish(action);
-  }
-
-  hmd_msgs::Reset::Response reset(const std::vector<float>& start,
-                                  const std::vector<float>& goal = {}, uint64_t seed = 0) {
-    hmd_msgs::Reset srv;
-    srv.request.seed = seed;
-    srv.request.start = start;
-    srv.request.goal = goal;
-    EXPECT_TRUE(reset_.call(srv));
-    return srv.response;
-  }
-
-  hmd_msgs::SetState::Response setState(const std::vector<float>& state) {
-    hmd_msgs::SetState srv;
-    srv.request.state = state;
-    EXPECT_TRUE(set_state_.call(srv));
-    return srv.response;
-  }
-
-  hmd_msgs::GetInfo::Response info() {
-    hmd_msgs::GetInfo srv;
-    EXPECT_TRUE(get_info_.call(srv));
-    return srv.response;
+    return SimNodeClient::connect([this] {
+      return observation_sub_.getNumPublishers() > 0 && clock_sub_.getNumPublishers() > 0;
+    });
   }
 
   //! Resets to `start` and waits for the reset's own observation, so that every later
@@ -184,13 +146,8 @@ class SimLink {
     cv_.notify_all();
   }
 
-  ros::NodeHandle nh_;
   ros::Subscriber observation_sub_;
   ros::Subscriber clock_sub_;
-  ros::Publisher action_pub_;
-  ros::ServiceClient reset_;
-  ros::ServiceClient set_state_;
-  ros::ServiceClient get_info_;
   std::mutex mutex_;
   std::condition_variable cv_;
   std::vector<hmd_msgs::Observation> observations_;
@@ -241,7 +198,7 @@ TEST_F(SimNodeTest, ValidActionStepsExactlyOnce) {
   const hmd_msgs::Observation start = link.resetAndSettle({1.0f, 1.0f});
   const hmd_msgs::GetInfo::Response before = link.info();
 
-  link.publishAction({1.0f, 0.5f});
+  link.act({1.0f, 0.5f});
   ASSERT_TRUE(link.waitForObservations(1));
   std::this_thread::sleep_for(kSilence);
   const std::vector<hmd_msgs::Observation> observations = link.observations();
@@ -259,7 +216,7 @@ TEST_F(SimNodeTest, ValidActionStepsExactlyOnce) {
   EXPECT_EQ(after.total_steps, before.total_steps + 1);
 
   link.clearObservations();
-  link.publishAction({1.0f, 0.5f});
+  link.act({1.0f, 0.5f});
   ASSERT_TRUE(link.waitForObservations(1));
   EXPECT_EQ(link.observations()[0].step, start.step + 2);
   EXPECT_GT(link.observations()[0].state[0], o.state[0]);
@@ -301,7 +258,7 @@ TEST_F(SimNodeTest, ClockAdvancesByDtAndNeverGoesBack) {
   ros::Time previous = start.header.stamp;
   for (int i = 0; i < 3; ++i) {
     link.clearObservations();
-    link.publishAction({0.5f, 0.0f});
+    link.act({0.5f, 0.0f});
     ASSERT_TRUE(link.waitForObservations(1));
     const ros::Time stamp = link.observations()[0].header.stamp;
     EXPECT_EQ(stamp.toNSec() - previous.toNSec(), kDtNs);
@@ -328,7 +285,7 @@ TEST_F(SimNodeTest, BadActionsAreRefusedAndChangeNothing) {
       {1.0f, 0.0f, 0.0f}, {0.5f}, {}, {kNan, 0.0f}, {0.0f, kInf}, {-kInf, kNan}};
   for (size_t i = 0; i < bad_actions.size(); ++i) {
     SCOPED_TRACE("bad action " + std::to_string(i));
-    link.publishAction(bad_actions[i]);
+    link.act(bad_actions[i]);
     // Wait until the node has handled the action (the count moves), however slow the machine.
     hmd_msgs::GetInfo::Response now = link.info();
     const auto deadline = std::chrono::steady_clock::now() + 10s;
@@ -346,7 +303,7 @@ TEST_F(SimNodeTest, BadActionsAreRefusedAndChangeNothing) {
   }
 
   // Had any refused action pushed the agent, a zero action would not leave it at rest.
-  link.publishAction({0.0f, 0.0f});
+  link.act({0.0f, 0.0f});
   ASSERT_TRUE(link.waitForObservations(1));
   const hmd_msgs::Observation o = link.observations()[0];
   EXPECT_EQ(o.step, before.step + 1);
@@ -408,7 +365,7 @@ TEST_F(SimNodeTest, BadRequestsFailWithReasonAndChangeNothing) {
   EXPECT_EQ(after.goal, before.goal);
 
   // The state is still the one before the bad requests and the node still serves.
-  link.publishAction({0.0f, 0.0f});
+  link.act({0.0f, 0.0f});
   ASSERT_TRUE(link.waitForObservations(1));
   const hmd_msgs::Observation stepped = link.observations()[0];
   EXPECT_EQ(stepped.step, start.step + 1);
@@ -417,7 +374,7 @@ TEST_F(SimNodeTest, BadRequestsFailWithReasonAndChangeNothing) {
 
   const hmd_msgs::Observation again = link.resetAndSettle({3.0f, 1.0f}, {3.0f, 3.0f});
   EXPECT_EQ(again.episode, start.episode + 1);
-  link.publishAction({0.0f, 1.0f});
+  link.act({0.0f, 1.0f});
   ASSERT_TRUE(link.waitForObservations(1));
   EXPECT_EQ(link.observations()[0].step, 1u);
   EXPECT_GT(link.observations()[0].state[1], 1.0f);
@@ -425,7 +382,7 @@ TEST_F(SimNodeTest, BadRequestsFailWithReasonAndChangeNothing) {
 
 TEST_F(SimNodeTest, SetStateKeepsEpisodeAndStep) {
   const hmd_msgs::Observation start = link.resetAndSettle({1.0f, 1.0f});
-  link.publishAction({1.0f, 0.0f});
+  link.act({1.0f, 0.0f});
   ASSERT_TRUE(link.waitForObservations(1));
   link.clearObservations();
 

@@ -24,6 +24,8 @@
 #include <thread>
 #include <vector>
 
+#include "sim_node_client.h"
+
 namespace {
 
 using namespace std::chrono_literals;
@@ -44,7 +46,7 @@ struct Expected {
 Expected g_expected;
 
 //! The test's side of the node's topics and services.
-class Link {
+class Link : public SimNodeClient {
  public:
   Link() {
     const auto no_delay = ros::TransportHints().tcpNoDelay();
@@ -52,57 +54,18 @@ class Link {
     joint_sub_ = nh_.subscribe("joint_states", 5000, &Link::onJoints, this, no_delay);
     tf_sub_ = nh_.subscribe("/tf", 5000, &Link::onTf, this, no_delay);
     markers_sub_ = nh_.subscribe("scene_markers", 1, &Link::onMarkers, this);
-    action_pub_ = nh_.advertise<hmd_msgs::Action>("action", 100);
-    reset_ = nh_.serviceClient<hmd_msgs::Reset>("reset");
-    set_state_ = nh_.serviceClient<hmd_msgs::SetState>("set_state");
-    get_info_ = nh_.serviceClient<hmd_msgs::GetInfo>("get_info");
   }
 
   bool connect() {
-    for (const char* service : {"reset", "set_state", "get_info"}) {
-      if (!ros::service::waitForService(service, ros::Duration(30.0))) return false;
-    }
-    const auto deadline = std::chrono::steady_clock::now() + 30s;
-    while (action_pub_.getNumSubscribers() == 0 || observation_sub_.getNumPublishers() == 0 ||
-           joint_sub_.getNumPublishers() == 0 || tf_sub_.getNumPublishers() == 0) {
-      if (std::chrono::steady_clock::now() > deadline) return false;
-      std::this_thread::sleep_for(10ms);
-    }
-    return true;
-  }
-
-  void act(const std::vector<float>& data) {
-    hmd_msgs::Action action;
-    action.data = data;
-    action_pub_.publish(action);
-  }
-
-  hmd_msgs::Reset::Response reset(const std::vector<float>& start = {}, uint64_t seed = 0,
-                                  const std::vector<float>& goal = {}) {
-    hmd_msgs::Reset srv;
-    srv.request.seed = seed;
-    srv.request.start = start;
-    srv.request.goal = goal;
-    EXPECT_TRUE(reset_.call(srv));
-    return srv.response;
-  }
-
-  hmd_msgs::SetState::Response setState(const std::vector<float>& state) {
-    hmd_msgs::SetState srv;
-    srv.request.state = state;
-    EXPECT_TRUE(set_state_.call(srv));
-    return srv.response;
-  }
-
-  hmd_msgs::GetInfo::Response info() {
-    hmd_msgs::GetInfo srv;
-    EXPECT_TRUE(get_info_.call(srv));
-    return srv.response;
+    return SimNodeClient::connect([this] {
+      return observation_sub_.getNumPublishers() > 0 && joint_sub_.getNumPublishers() > 0 &&
+             tf_sub_.getNumPublishers() > 0;
+    });
   }
 
   //! Resets and waits for the reset's own observation, then forgets everything received so far.
   hmd_msgs::Observation resetAndSettle(uint64_t seed) {
-    const hmd_msgs::Reset::Response res = reset({}, seed);
+    const hmd_msgs::Reset::Response res = reset({}, {}, seed);
     EXPECT_TRUE(res.success) << res.message;
     EXPECT_TRUE(waitFor([&] {
       for (const auto& o : observations_) {
@@ -188,10 +151,7 @@ class Link {
     markers_ = *msg;
   }
 
-  ros::NodeHandle nh_;
   ros::Subscriber observation_sub_, joint_sub_, tf_sub_, markers_sub_;
-  ros::Publisher action_pub_;
-  ros::ServiceClient reset_, set_state_, get_info_;
   std::mutex mutex_;
   std::condition_variable cv_;
   std::vector<hmd_msgs::Observation> observations_;
@@ -347,7 +307,7 @@ TEST_F(LocomotionSimNodeTest, BadInputIsRefusedNamingTheFieldAndChangesNothing) 
   hmd_msgs::Reset::Response reset = link.reset({1.0F, 2.0F});
   EXPECT_FALSE(reset.success);
   EXPECT_NE(reset.message.find("start"), std::string::npos) << reset.message;
-  reset = link.reset({}, 0, {1.0F, 1.0F});
+  reset = link.reset({}, {1.0F, 1.0F});
   EXPECT_FALSE(reset.success);
   EXPECT_NE(reset.message.find("has no goal"), std::string::npos) << reset.message;
   std::vector<float> state(static_cast<size_t>(g_expected.state_dim), 0.0F);

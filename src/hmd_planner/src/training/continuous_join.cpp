@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "hmd_sim/reach_distance.h"
+
 namespace hmd_planner {
 namespace {
 
@@ -15,9 +17,7 @@ bool continues(const hmd_sim::TrajectoryRecord& before, const hmd_sim::Trajector
   }
   const float* last = before.observationAt(before.length() - 1);
   const float* first = after.observationAt(0);
-  double squared = 0.0;
-  for (const int d : dims) squared += (first[d] - last[d]) * (first[d] - last[d]);
-  return std::sqrt(squared) <= max_gap;
+  return hmd_sim::reachDistance(first, last, dims) <= max_gap;
 }
 
 void append(hmd_sim::TrajectoryRecord* into, const hmd_sim::TrajectoryRecord& next) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "hmd_sim/trajectory_record.h"
@@ -39,17 +40,16 @@ class TargetIndex {
 
  private:
   struct Entry {
-    float x;  // the first two reach dimensions (y = 0 with one)
-    float y;
     int32_t target;
     int32_t k;
   };
   int64_t cellKey(int64_t ix, int64_t iy) const { return ix * rows_ + iy; }
-  //! Reach-space distance between entry e and a state (its reach coordinates in `point`).
-  float distance(size_t e, const float* point) const;
+  //! The grid cell (ix, iy) of reach coordinates: the first two, y = 0 with one dimension.
+  std::pair<int64_t, int64_t> cellOf(const float* coords) const;
 
   double delta_;
   std::vector<int> dims_;
+  std::vector<int> packed_dims_;  // 0 .. dims_.size() - 1: coordinates as coords_ holds them
   int64_t targets_;
   float min_x_ = 0.0F;
   float min_y_ = 0.0F;
@@ -57,7 +57,7 @@ class TargetIndex {
   int64_t rows_ = 0;                 // cells along y
   std::vector<int64_t> cell_start_;  // CSR: entries of cell c are [cell_start_[c], [c + 1])
   std::vector<Entry> entries_;
-  std::vector<float> coords_;  // entries_.size() x dims_.size(), in entries_' order
+  std::vector<float> coords_;  // entries_.size() x dims_.size() reach coordinates, entries_' order
 };
 
 }  // namespace hmd_pte
