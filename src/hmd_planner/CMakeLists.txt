@@ -26,6 +26,7 @@ add_library(hmd_diffusion
   src/diffusion/gaussian_diffusion.cpp
   src/diffusion/normalizer.cpp
   src/diffusion/mlp_heads.cpp
+  src/diffusion/precision.cpp
   src/training/trajectory_dataset.cpp
   src/training/training_objective.cpp
   src/training/trainer.cpp

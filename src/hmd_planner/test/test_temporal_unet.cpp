@@ -5,6 +5,7 @@
 
 using hmd_planner::TemporalUNet;
 using hmd_planner::UNetConfig;
+using namespace hmd_planner;
 
 TEST(TemporalUNet, KeepsShapeForEveryAcceptedLength) {
   torch::manual_seed(0);
@@ -59,4 +60,51 @@ TEST(MlpHeads, DepthPredictorHasThreeLayersOf256) {
   }
   EXPECT_EQ(linear, 3);
   EXPECT_THROW(depth->forward(torch::randn({5, 3})), std::invalid_argument);
+}
+
+// bf16 arithmetic stays within bfloat16's ~3 significant digits of the float32 forward (the
+// transposed convolutions included: LibTorch 1.13's own bf16 conv_transpose1d gets the shape
+// wrong), and its gradients reach the float32 weights.
+TEST(TemporalUNet, Bf16ForwardFollowsFp32AndTrainsFloat32Weights) {
+  torch::manual_seed(0);
+  TemporalUNet net(UNetConfig{4, 32, {1, 2, 4}, 5, 3});
+  const torch::Tensor x = torch::randn({8, 28, 4});
+  const torch::Tensor t = torch::randint(0, 256, {8}, torch::kLong);
+  const torch::Tensor level = torch::randint(1, 4, {8}, torch::kLong);
+  const torch::Tensor reference = net->forward(x, t, level);
+  net->setPrecision(Precision::kBFloat16);
+  EXPECT_EQ(net->precision(), Precision::kBFloat16);
+  const torch::Tensor mixed = net->forward(x, t, level);
+  ASSERT_EQ(mixed.sizes(), reference.sizes());
+  EXPECT_EQ(mixed.scalar_type(), torch::kFloat32);
+  const double relative = ((mixed - reference).norm() / reference.norm()).item<double>();
+  EXPECT_LT(relative, 0.02);
+  EXPECT_GT(relative, 0.0) << "bf16 changed nothing: the casts are not in the path";
+  mixed.square().mean().backward();
+  for (const auto& p : net->parameters()) {
+    ASSERT_TRUE(p.grad().defined());
+    EXPECT_EQ(p.grad().scalar_type(), torch::kFloat32);
+  }
+}
+
+TEST(Precision, ParsesItsTwoNamesAndRejectsOthersByName) {
+  EXPECT_EQ(parsePrecision("fp32", "x"), Precision::kFloat32);
+  EXPECT_EQ(parsePrecision("bf16", "x"), Precision::kBFloat16);
+  EXPECT_STREQ(precisionName(Precision::kBFloat16), "bf16");
+  try {
+    parsePrecision("half", "planner.yaml");
+    ADD_FAILURE() << "accepted half";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "planner.yaml: expected precision fp32 or bf16, got 'half'");
+  }
+}
+
+TEST(MlpHeads, Bf16LinearLayersFollowFp32) {
+  torch::manual_seed(0);
+  Mlp mlp(inverseDynamicsConfig(4, 2));
+  const torch::Tensor x = torch::randn({32, 8});
+  const torch::Tensor reference = mlp->forward(x);
+  mlp->setPrecision(Precision::kBFloat16);
+  const torch::Tensor mixed = mlp->forward(x);
+  EXPECT_LT(((mixed - reference).norm() / reference.norm()).item<double>(), 0.02);
 }

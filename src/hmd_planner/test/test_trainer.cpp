@@ -283,3 +283,53 @@ TEST_F(TrainerTest, RecipeFieldsForTrajectoriesAndLevelBatchesAreCheckedByName) 
         << e.what();
   }
 }
+
+// Mixed precision must train as well as float32: same seed, same batches, the last 40 steps'
+// mean loss within 15% of each other and both well below where they started.
+TEST_F(TrainerTest, Bf16TrainsATinyModelIntoTheSameLossBandAsFp32) {
+  const TrajectoryDataset dataset(records_, Normalizer::Kind::kLimits);
+  auto mean_loss = [](const std::vector<TrainLogRow>& log, size_t from, size_t to) {
+    double sum = 0.0;
+    for (size_t i = from; i < to; ++i) sum += log[i].loss;
+    return sum / static_cast<double>(to - from);
+  };
+  std::vector<double> first;
+  std::vector<double> last;
+  for (const Precision precision : {Precision::kFloat32, Precision::kBFloat16}) {
+    TrainerConfig c = config(200);
+    c.batch = 16;
+    c.checkpoint_every = 200;
+    c.precision = precision;
+    auto trained = objective(dataset);
+    Trainer trainer(*trained, dataset.normalizer(), c, provenance(),
+                    (dir_ / precisionName(precision)).string());
+    trainer.run(false);
+    ASSERT_EQ(trainer.log().size(), 200u);
+    first.push_back(mean_loss(trainer.log(), 0, 20));
+    last.push_back(mean_loss(trainer.log(), 160, 200));
+  }
+  EXPECT_LT(last[0], 0.5 * first[0]);
+  EXPECT_LT(last[1], 0.5 * first[1]);
+  EXPECT_NEAR(last[1], last[0], 0.15 * last[0]) << "fp32 " << last[0] << ", bf16 " << last[1];
+}
+
+TEST_F(TrainerTest, PrecisionFieldIsCheckedByNameAndWrittenBack) {
+  EXPECT_EQ(parseTrainerConfig(YAML::Load("{precision: bf16}"), "r.yaml: trainer").precision,
+            Precision::kBFloat16);
+  EXPECT_EQ(parseTrainerConfig(YAML::Load("{steps: 3}"), "r.yaml: trainer").precision,
+            Precision::kFloat32);
+  try {
+    parseTrainerConfig(YAML::Load("{precision: fp16}"), "r.yaml: trainer");
+    ADD_FAILURE() << "accepted precision: fp16";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find(
+                  "r.yaml: trainer: field 'precision' is 'fp16', expected fp32 or bf16"),
+              std::string::npos)
+        << e.what();
+  }
+  TrainerConfig c;
+  c.precision = Precision::kBFloat16;
+  YAML::Emitter out;
+  emitConfig(out, c);
+  EXPECT_EQ(parseTrainerConfig(YAML::Load(out.c_str()), "emitted").precision, Precision::kBFloat16);
+}

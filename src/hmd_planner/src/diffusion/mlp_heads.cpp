@@ -25,7 +25,16 @@ torch::Tensor MlpImpl::forward(const torch::Tensor& x) {
                                 std::to_string(config_.input_dim) + ", got " +
                                 std::to_string(x.size(-1)));
   }
-  return layers_->forward(x);
+  if (precision_ == Precision::kFloat32) return layers_->forward(x);
+  torch::Tensor h = x;
+  for (const auto& layer : layers_->children()) {
+    if (auto* linear = layer->as<torch::nn::LinearImpl>()) {
+      h = applyLinear(*linear, h, precision_);
+    } else {
+      h = torch::relu(h);
+    }
+  }
+  return h;
 }
 
 }  // namespace hmd_planner

@@ -45,8 +45,8 @@ Conv1dBlockImpl::Conv1dBlockImpl(int in_channels, int out_channels, int kernel_s
               nn::Conv1dOptions(in_channels, out_channels, kernel_size).padding(kernel_size / 2)))),
       norm_(register_module("norm", nn::GroupNorm(nn::GroupNormOptions(8, out_channels)))) {}
 
-torch::Tensor Conv1dBlockImpl::forward(const torch::Tensor& x) {
-  return torch::mish(norm_(conv_(x)));
+torch::Tensor Conv1dBlockImpl::forward(const torch::Tensor& x, Precision precision) {
+  return torch::mish(norm_(applyConv1d(*conv_, x, precision)));
 }
 
 ResidualTemporalBlockImpl::ResidualTemporalBlockImpl(int in_channels, int out_channels,
@@ -61,10 +61,12 @@ ResidualTemporalBlockImpl::ResidualTemporalBlockImpl(int in_channels, int out_ch
 }
 
 torch::Tensor ResidualTemporalBlockImpl::forward(const torch::Tensor& x,
-                                                 const torch::Tensor& embedding) {
-  torch::Tensor out = block1_(x) + embed_(torch::mish(embedding)).unsqueeze(-1);
-  out = block2_(out);
-  return out + (residual_ ? residual_(x) : x);
+                                                 const torch::Tensor& embedding,
+                                                 Precision precision) {
+  // The embedding's linear layer stays float32: [B, embed] x [embed, C] is too small to gain.
+  torch::Tensor out = block1_(x, precision) + embed_(torch::mish(embedding)).unsqueeze(-1);
+  out = block2_(out, precision);
+  return out + (residual_ ? applyConv1d(*residual_, x, precision) : x);
 }
 
 TemporalUNetImpl::TemporalUNetImpl(const UNetConfig& config) : config_(config) {
@@ -156,21 +158,21 @@ torch::Tensor TemporalUNetImpl::forward(const torch::Tensor& x, const torch::Ten
   std::vector<torch::Tensor> skips;
   for (const auto& module : *downs_) {
     auto level_module = std::dynamic_pointer_cast<PathLevelImpl>(module);
-    h = level_module->first(h, embedding);
-    h = level_module->second(h, embedding);
+    h = level_module->first(h, embedding, precision_);
+    h = level_module->second(h, embedding, precision_);
     skips.push_back(h);
-    if (level_module->down) h = level_module->down(h);
+    if (level_module->down) h = applyConv1d(*level_module->down, h, precision_);
   }
-  h = mid2_(mid1_(h, embedding), embedding);
+  h = mid2_(mid1_(h, embedding, precision_), embedding, precision_);
   for (const auto& module : *ups_) {
     auto level_module = std::dynamic_pointer_cast<PathLevelImpl>(module);
     h = torch::cat({h, skips.back()}, 1);
     skips.pop_back();
-    h = level_module->first(h, embedding);
-    h = level_module->second(h, embedding);
-    h = level_module->upsample(h);
+    h = level_module->first(h, embedding, precision_);
+    h = level_module->second(h, embedding, precision_);
+    h = applyConvTranspose1d(*level_module->upsample, h, precision_);
   }
-  return final_conv_(final_block_(h)).transpose(1, 2);
+  return applyConv1d(*final_conv_, final_block_(h, precision_), precision_).transpose(1, 2);
 }
 
 }  // namespace hmd_planner

@@ -56,6 +56,15 @@ TrainerConfig parseTrainerConfig(const YAML::Node& node, const std::string& wher
   c.checkpoint_every = optionalField<int64_t>(node, "checkpoint_every", c.checkpoint_every, where);
   c.seed = optionalField<uint64_t>(node, "seed", c.seed, where);
   c.threads = optionalField<int>(node, "threads", c.threads, where);
+  if (node["precision"]) {
+    const std::string text =
+        optionalField<std::string>(node, "precision", std::string("fp32"), where);
+    try {
+      c.precision = parsePrecision(text, where);
+    } catch (const std::invalid_argument&) {
+      throw ModelError(where + ": field 'precision' is '" + text + "', expected fp32 or bf16");
+    }
+  }
   auto require = [&](bool ok, const char* field, const char* expected) {
     if (!ok) throw ModelError(where + ": field '" + field + "' must be " + expected);
   };
@@ -80,7 +89,8 @@ void emitConfig(YAML::Emitter& out, const TrainerConfig& c) {
       << YAML::Key << "grad_clip" << YAML::Value << c.grad_clip << YAML::Key << "log_every"
       << YAML::Value << c.log_every << YAML::Key << "checkpoint_every" << YAML::Value
       << c.checkpoint_every << YAML::Key << "seed" << YAML::Value << c.seed << YAML::Key
-      << "threads" << YAML::Value << c.threads << YAML::EndMap;
+      << "threads" << YAML::Value << c.threads << YAML::Key << "precision" << YAML::Value
+      << precisionName(c.precision) << YAML::EndMap;
 }
 
 Trainer::Trainer(TrainingObjective& objective, const Normalizer& normalizer, TrainerConfig config,
@@ -96,6 +106,7 @@ Trainer::Trainer(TrainingObjective& objective, const Normalizer& normalizer, Tra
       generator_(makeGenerator(config.seed + static_cast<uint64_t>(parallel.rank))) {
   torch::set_num_threads(config_.threads);
   torch::manual_seed(config_.seed);
+  objective_.setPrecision(config_.precision);
   {
     torch::NoGradGuard no_grad;
     for (auto& p : model_->parameters()) averager_.averageTensor(p);

@@ -4,6 +4,8 @@
 
 #include <vector>
 
+#include "hmd_planner/diffusion/precision.h"
+
 namespace hmd_planner {
 
 //! Linear layers with ReLU between them: input -> hidden... -> output.
@@ -18,9 +20,12 @@ class MlpImpl : public torch::nn::Module {
   explicit MlpImpl(const MlpConfig& config);
   torch::Tensor forward(const torch::Tensor& x);
   const MlpConfig& config() const { return config_; }
+  //! Precision of the linear layers from the next forward on.
+  void setPrecision(Precision precision) { precision_ = precision; }
 
  private:
   MlpConfig config_;
+  Precision precision_ = Precision::kFloat32;
   torch::nn::Sequential layers_{nullptr};
 };
 TORCH_MODULE(Mlp);

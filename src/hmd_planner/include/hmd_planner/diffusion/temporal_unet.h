@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "hmd_planner/diffusion/precision.h"
+
 namespace hmd_planner {
 
 //! Shape of Diffuser's temporal U-Net (docs/diffusion-core.md).
@@ -20,7 +22,7 @@ struct UNetConfig {
 class Conv1dBlockImpl : public torch::nn::Module {
  public:
   Conv1dBlockImpl(int in_channels, int out_channels, int kernel_size);
-  torch::Tensor forward(const torch::Tensor& x);
+  torch::Tensor forward(const torch::Tensor& x, Precision precision = Precision::kFloat32);
 
  private:
   torch::nn::Conv1d conv_{nullptr};
@@ -32,7 +34,8 @@ TORCH_MODULE(Conv1dBlock);
 class ResidualTemporalBlockImpl : public torch::nn::Module {
  public:
   ResidualTemporalBlockImpl(int in_channels, int out_channels, int embed_dim, int kernel_size);
-  torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& embedding);
+  torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& embedding,
+                        Precision precision = Precision::kFloat32);
 
  private:
   Conv1dBlock block1_{nullptr};
@@ -58,10 +61,15 @@ class TemporalUNetImpl : public torch::nn::Module {
   void requireLength(int64_t length) const;
   int64_t parameterCount() const;
 
+  //! Precision of the convolutions from the next forward on (training and inference alike).
+  void setPrecision(Precision precision) { precision_ = precision; }
+  Precision precision() const { return precision_; }
+
  private:
   torch::Tensor timeEmbedding(const torch::Tensor& t) const;
 
   UNetConfig config_;
+  Precision precision_ = Precision::kFloat32;
   torch::nn::Sequential time_mlp_{nullptr};
   torch::nn::Sequential level_mlp_{nullptr};
   torch::nn::ModuleList downs_;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "hmd_planner/diffusion/normalizer.h"
+#include "hmd_planner/diffusion/precision.h"
 #include "hmd_planner/training/data_parallel.h"
 #include "hmd_planner/training/training_objective.h"
 
@@ -24,6 +25,9 @@ struct TrainerConfig {
   int64_t checkpoint_every = 1000;
   uint64_t seed = 0;
   int threads = 2;
+  //! Arithmetic of the trained network's convolutions and linear layers (precision.h); the
+  //! master weights, Adam's state, the EMA copy and the loss are float32 either way.
+  Precision precision = Precision::kFloat32;
 };
 
 TrainerConfig parseTrainerConfig(const YAML::Node& node, const std::string& where);

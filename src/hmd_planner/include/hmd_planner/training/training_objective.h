@@ -11,6 +11,7 @@
 
 #include "hmd_planner/diffusion/gaussian_diffusion.h"
 #include "hmd_planner/diffusion/mlp_heads.h"
+#include "hmd_planner/diffusion/precision.h"
 #include "hmd_planner/training/trajectory_dataset.h"
 
 namespace hmd_planner {
@@ -29,6 +30,8 @@ class TrainingObjective {
   virtual void describe(YAML::Emitter& out) const = 0;
   virtual std::string samplerState() const = 0;
   virtual void setSamplerState(const std::string& state) = 0;
+  //! Arithmetic of the trained module's layers (its EMA twin and saved weights stay float32).
+  virtual void setPrecision(Precision precision) = 0;
 };
 
 //! How training windows are conditioned (inpainted observations).
@@ -71,6 +74,7 @@ class DiffusionObjective : public TrainingObjective {
   void describe(YAML::Emitter& out) const override;
   std::string samplerState() const override;
   void setSamplerState(const std::string& state) override;
+  void setPrecision(Precision precision) override { diffusion_.model()->setPrecision(precision); }
 
   GaussianDiffusion& diffusion() { return diffusion_; }
 
@@ -101,6 +105,7 @@ class HeadObjective : public TrainingObjective {
   void describe(YAML::Emitter& out) const override;
   std::string samplerState() const override { return sampler_.rngState(); }
   void setSamplerState(const std::string& state) override { sampler_.setRngState(state); }
+  void setPrecision(Precision precision) override { mlp_->setPrecision(precision); }
 
  private:
   Head head_;
@@ -125,6 +130,7 @@ class DepthObjective : public TrainingObjective {
   void describe(YAML::Emitter& out) const override;
   std::string samplerState() const override;
   void setSamplerState(const std::string& state) override;
+  void setPrecision(Precision precision) override { mlp_->setPrecision(precision); }
 
   //! Label for a distance in steps (1-based level).
   int levelFor(int distance) const;

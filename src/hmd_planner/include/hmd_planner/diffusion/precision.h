@@ -1,0 +1,27 @@
+#pragma once
+
+#include <torch/torch.h>
+
+#include <string>
+
+namespace hmd_planner {
+
+//! Arithmetic precision of a network's convolutions and linear layers. Weights, optimizer state,
+//! normalisation, activations and losses stay float32 in both: kBFloat16 casts a layer's input
+//! and weights to bfloat16 just around the matrix product (oneDNN's AVX-512 BF16 kernels) and
+//! its output back. LibTorch 1.13's CPU autocast cannot do this for us: it fails on group_norm
+//! with mixed dtypes and has no bfloat16 mish kernel.
+enum class Precision { kFloat32, kBFloat16 };
+
+//! "fp32" or "bf16"; throws std::invalid_argument naming `where` and the accepted values.
+Precision parsePrecision(const std::string& text, const std::string& where);
+const char* precisionName(Precision precision);
+
+//! The layer applied at `precision`; the result is float32 either way.
+torch::Tensor applyConv1d(torch::nn::Conv1dImpl& conv, const torch::Tensor& x, Precision precision);
+torch::Tensor applyConvTranspose1d(torch::nn::ConvTranspose1dImpl& conv, const torch::Tensor& x,
+                                   Precision precision);
+torch::Tensor applyLinear(torch::nn::LinearImpl& linear, const torch::Tensor& x,
+                          Precision precision);
+
+}  // namespace hmd_planner
