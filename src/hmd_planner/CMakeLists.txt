@@ -12,6 +12,8 @@ find_package(catkin REQUIRED COMPONENTS
   hmd_msgs hmd_sim roscpp nav_msgs visualization_msgs geometry_msgs actionlib actionlib_msgs)
 find_package(Torch REQUIRED)
 find_package(yaml-cpp REQUIRED)
+# cblas_sgemm for the lean U-Net forward: libblas.so.3 is OpenBLAS (scripts/install-deps).
+find_package(BLAS REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -27,6 +29,7 @@ add_library(hmd_diffusion
   src/diffusion/normalizer.cpp
   src/diffusion/mlp_heads.cpp
   src/diffusion/precision.cpp
+  src/diffusion/lean_unet.cpp
   src/training/trajectory_dataset.cpp
   src/training/training_objective.cpp
   src/training/trainer.cpp
@@ -49,7 +52,9 @@ add_library(hmd_diffusion
   src/rl/sac_trainer.cpp
   src/rl/policy_collector.cpp)
 target_include_directories(hmd_diffusion PUBLIC include ${catkin_INCLUDE_DIRS})
-target_link_libraries(hmd_diffusion PUBLIC ${TORCH_LIBRARIES} yaml-cpp ${catkin_LIBRARIES})
+target_link_libraries(hmd_diffusion PUBLIC ${TORCH_LIBRARIES} yaml-cpp ${catkin_LIBRARIES}
+  PRIVATE ${BLAS_LIBRARIES})
+
 add_dependencies(hmd_diffusion ${catkin_EXPORTED_TARGETS})
 
 add_executable(hmd_train tools/hmd_train.cpp)
@@ -86,6 +91,7 @@ endif()
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_hmd_diffusion
     test/test_temporal_unet.cpp
+    test/test_lean_unet.cpp
     test/test_gaussian_diffusion.cpp
     test/test_normalizer_dataset.cpp
     test/test_trainer.cpp
@@ -95,6 +101,8 @@ if(CATKIN_ENABLE_TESTING)
     test/test_sac.cpp
     test/test_policy_collector.cpp)
   target_link_libraries(test_hmd_diffusion hmd_diffusion GTest::gtest_main)
+  # test_lean_unet.cpp checks every model shipped under src/.
+  target_compile_definitions(test_hmd_diffusion PRIVATE HMD_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   # Runs scripts/train-planner, which trains with the hmd_train built beside it.
   catkin_add_gtest(test_train_planner test/test_train_planner.cpp)
   target_link_libraries(test_train_planner hmd_diffusion GTest::gtest_main)

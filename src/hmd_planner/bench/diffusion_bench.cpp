@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdio>
 
+#include "hmd_planner/diffusion/lean_unet.h"
 #include "hmd_planner/training/training_objective.h"
 #include "hmd_sim/scene_registry.h"
 
@@ -141,11 +142,76 @@ void printPipelineOverhead() {
       data_s / model_s, 1e3 * data_s / reps, 1e3 * model_s / reps);
 }
 
+// Seconds per forward, the best of five runs of `reps` calls (a quiet-machine estimate).
+template <typename Forward>
+double secondsPerForward(Forward&& forward, int reps) {
+  double best = 1e9;
+  for (int run = 0; run < 5; ++run) {
+    const auto start = std::chrono::steady_clock::now();
+    for (int i = 0; i < reps; ++i) forward();
+    best = std::min(
+        best,
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / reps);
+  }
+  return best;
+}
+
+// Lean path vs LibTorch eager (1 and 2 threads) on the same weights and inputs, for Diffuser's
+// 3.68M U-Net at batch 1 x 16 states (the reference point) and the shipped HM-Diffuser
+// layout (1.0M, 4 channels, 28 states) over the batch sizes its planners use.
+void printLeanSpeedup() {
+  torch::NoGradGuard no_grad;
+  struct Case {
+    const char* name;
+    UNetConfig config;
+    int64_t batch;
+    int64_t length;
+  };
+  const Case cases[] = {
+      {"diffuser_3.7M", {6, 32, {1, 4, 8}, 5, 0}, 1, 16},
+      {"hmd_1.0M", {4, 32, {1, 2, 4}, 5, 3}, 1, 28},
+      {"hmd_1.0M", {4, 32, {1, 2, 4}, 5, 3}, 3, 28},
+      {"hmd_1.0M", {4, 32, {1, 2, 4}, 5, 3}, 8, 28},
+      {"hmd_1.0M", {4, 32, {1, 2, 4}, 5, 3}, 26, 28},
+      {"stitcher_1.0M", {4, 32, {1, 2, 4}, 5, 0}, 1, 80},
+  };
+  for (const Case& c : cases) {
+    torch::manual_seed(0);
+    TemporalUNet net(c.config);
+    net->eval();
+    LeanUNet lean(*net);
+    const torch::Tensor x = torch::randn({c.batch, c.length, c.config.transition_dim});
+    const torch::Tensor t = torch::full({c.batch}, 100, torch::kLong);
+    const torch::Tensor level =
+        c.config.num_levels > 0 ? torch::ones({c.batch}, torch::kLong) : torch::Tensor();
+    const int reps = c.batch * c.length > 200 ? 20 : 100;
+    double eager = 1e9;
+    int eager_threads = 1;
+    for (int threads : {1, 2}) {
+      torch::set_num_threads(threads);
+      const double s = secondsPerForward([&] { net->forward(x, t, level); }, reps);
+      if (s < eager) {
+        eager = s;
+        eager_threads = threads;
+      }
+    }
+    torch::set_num_threads(1);
+    const double fast = secondsPerForward([&] { lean.forward(x, t, level); }, reps);
+    std::printf(
+        "unet_forward %-13s batch %2ld x %3ld: eager %.3f ms (best of 1/2 threads: %d), lean "
+        "%.3f ms (1 thread), lean_speedup %.2f\n",
+        c.name, static_cast<long>(c.batch), static_cast<long>(c.length), 1e3 * eager, eager_threads,
+        1e3 * fast, eager / fast);
+    if (&c == &cases[0]) std::printf("unet_batch1_speedup: %.2f\n", eager / fast);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
+  printLeanSpeedup();
   printPipelineOverhead();
   printTrainingThroughput(1);
   printTrainingThroughput(2);

@@ -4,8 +4,10 @@
 // at the full step count and at `--replan-steps` DDIM steps per level (the closed-loop setting;
 // its scores come from `hmd_eval --replan-every N --replan-steps K`, docs/results-maze2d-large.md,
 // Measurements). Networks are untrained with the shipped shapes: speed does not depend on the
-// weights. `hmd_planner_bench [--repeats N] [--steps 10] [--eta 1] [--replan-steps 2] [--threads
-// 1]`; prints `speedup_vs_diffuser: <x>` and `replan_hz: <y>`.
+// weights. Every planner runs twice, on LibTorch's eager forward and on the shipped default
+// (auto: the lean U-Net forward for small batches). `hmd_planner_bench [--repeats N] [--steps 10]
+// [--eta 1] [--replan-steps 2] [--threads 1]`; prints `speedup_vs_diffuser: <x>` and `replan_hz:
+// <y>`.
 #include <chrono>
 #include <cstdio>
 
@@ -18,7 +20,8 @@ namespace {
 using namespace hmd_planner;
 
 DiffusionModel untrained(const UNetConfig& unet, const DiffusionConfig& diffusion,
-                         const WindowSpec& window, int obs_dim, int action_dim) {
+                         const WindowSpec& window, int obs_dim, int action_dim,
+                         InferencePath path) {
   DiffusionModel model;
   model.header = {
       "memory",
@@ -32,6 +35,7 @@ DiffusionModel untrained(const UNetConfig& unet, const DiffusionConfig& diffusio
   TemporalUNet net(unet);
   net->eval();
   model.diffusion = std::make_unique<GaussianDiffusion>(net, diffusion);
+  model.diffusion->setInferencePath(path);
   return model;
 }
 
@@ -62,42 +66,63 @@ int main(int argc, char** argv) {
     request.start = Eigen::Vector4d(1.0, 1.0, 0.0, 0.0);
     request.goal = Eigen::Vector2d(7.0, 9.0);
 
-    FlatPlanner diffuser(
-        scene,
-        untrained({6, 32, {1, 4, 8}, 5, 0}, {256, false, true, 2, 1.0}, {384, 1, true}, 4, 2),
-        {"ddpm", 256, 0.0}, 1);
-    HierarchicalPlanner hd(
-        scene,
-        untrained({4, 32, {1, 4, 8}, 5, 0}, {256, false, true, 0, 1.0}, {28, 15, false}, 4, 2),
-        untrained({4, 32, {1, 4, 8}, 5, 0}, {256, false, true, 0, 1.0}, {16, 1, false}, 4, 2),
-        std::nullopt, 15, 26, ddim, 1);
-    RecursivePlanner hmd(
-        scene,
-        untrained({4, 32, {1, 2, 4}, 5, 3}, {256, false, true, 0, 1.0}, {28, 1, false}, 4, 2),
-        std::nullopt, std::nullopt, LevelLayout{{1, 5, 15}, 26, 28}, ddim, 1);
-
-    const double t_diffuser = secondsPerPlan(diffuser, request, 1);
-    const double t_hd = secondsPerPlan(hd, request, repeats);
-    PlanRequest top = request;
-    top.level = 3;
-    const double t_hmd = secondsPerPlan(hmd, top, repeats);
-    PlanRequest replan = top;
-    replan.first_segment_only = true;
-    const double t_replan_full = secondsPerPlan(hmd, replan, repeats);
-    replan.steps = replan_steps;
-    const double t_replan = secondsPerPlan(hmd, replan, repeats * 10);
-    std::printf("dense maze2d-large plan, %d threads (DDIM %d steps for HD and HMD):\n",
+    struct Times {
+      double diffuser, hd, hmd, replan_full, replan;
+    };
+    // Every planner on one U-Net forward: LibTorch eager, or the shipped default (auto: the
+    // lean path for small batches, gaussian_diffusion.h).
+    auto measure = [&](InferencePath path) {
+      FlatPlanner diffuser(scene,
+                           untrained({6, 32, {1, 4, 8}, 5, 0}, {256, false, true, 2, 1.0},
+                                     {384, 1, true}, 4, 2, path),
+                           {"ddpm", 256, 0.0}, 1);
+      HierarchicalPlanner hd(scene,
+                             untrained({4, 32, {1, 4, 8}, 5, 0}, {256, false, true, 0, 1.0},
+                                       {28, 15, false}, 4, 2, path),
+                             untrained({4, 32, {1, 4, 8}, 5, 0}, {256, false, true, 0, 1.0},
+                                       {16, 1, false}, 4, 2, path),
+                             std::nullopt, 15, 26, ddim, 1);
+      RecursivePlanner hmd(scene,
+                           untrained({4, 32, {1, 2, 4}, 5, 3}, {256, false, true, 0, 1.0},
+                                     {28, 1, false}, 4, 2, path),
+                           std::nullopt, std::nullopt, LevelLayout{{1, 5, 15}, 26, 28}, ddim, 1);
+      Times times{};
+      times.diffuser = secondsPerPlan(diffuser, request, 1);
+      times.hd = secondsPerPlan(hd, request, repeats);
+      PlanRequest top = request;
+      top.level = 3;
+      times.hmd = secondsPerPlan(hmd, top, repeats);
+      PlanRequest replan = top;
+      replan.first_segment_only = true;
+      times.replan_full = secondsPerPlan(hmd, replan, repeats);
+      replan.steps = replan_steps;
+      times.replan = secondsPerPlan(hmd, replan, repeats * 10);
+      return times;
+    };
+    const Times eager = measure(InferencePath::kEager);
+    const Times lean = measure(InferencePath::kAuto);
+    std::printf("dense maze2d-large plan, %d threads (DDIM %d steps for HD and HMD), seconds:\n",
                 torch::get_num_threads(), steps);
-    std::printf("  diffuser (H 384, 256 DDPM steps, 3.68M params): %8.3f s\n", t_diffuser);
-    std::printf("  hd (jump 15, two 3.68M-param U-Nets):          %8.3f s\n", t_hd);
-    std::printf("  hmd (levels 1/5/15, one 1.0M-param U-Net):     %8.3f s\n", t_hmd);
-    std::printf("  hmd replanning decision (first window/level):  %8.3f s\n", t_replan_full);
-    std::printf("  the same with DDIM %d steps per level:          %8.4f s\n", replan_steps,
-                t_replan);
-    std::printf("speedup_vs_diffuser: %.1f\n", t_diffuser / t_hmd);
-    std::printf("speedup_hd_vs_diffuser: %.1f\n", t_diffuser / t_hd);
-    std::printf("replan_hz_full_steps: %.1f\n", 1.0 / t_replan_full);
-    std::printf("replan_hz: %.1f\n", 1.0 / t_replan);
+    std::printf("                                                   eager      auto (lean)\n");
+    auto row = [](const char* name, double e, double l) {
+      std::printf("  %-48s %8.4f  %8.4f\n", name, e, l);
+    };
+    row("diffuser (H 384, 256 DDPM steps, 3.68M params)", eager.diffuser, lean.diffuser);
+    row("hd (jump 15, two 3.68M-param U-Nets)", eager.hd, lean.hd);
+    row("hmd (levels 1/5/15, one 1.0M-param U-Net)", eager.hmd, lean.hmd);
+    row("hmd replanning decision (first window/level)", eager.replan_full, lean.replan_full);
+    std::printf("  %-48s %8.4f  %8.4f\n",
+                ("the same with DDIM " + std::to_string(replan_steps) + " steps per level").c_str(),
+                eager.replan, lean.replan);
+    // The headline ratios: the shipped HM-Diffuser (auto) against Diffuser's protocol as its
+    // reference implementation runs it (LibTorch eager), then both on the lean path.
+    std::printf("speedup_vs_diffuser: %.1f\n", eager.diffuser / lean.hmd);
+    std::printf("speedup_vs_diffuser_both_lean: %.1f\n", lean.diffuser / lean.hmd);
+    std::printf("speedup_vs_diffuser_both_eager: %.1f\n", eager.diffuser / eager.hmd);
+    std::printf("speedup_hd_vs_diffuser: %.1f\n", eager.diffuser / eager.hd);
+    std::printf("replan_hz_full_steps: %.1f\n", 1.0 / lean.replan_full);
+    std::printf("replan_hz: %.1f\n", 1.0 / lean.replan);
+    std::printf("replan_hz_eager: %.1f\n", 1.0 / eager.replan);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "hmd_planner_bench: %s\n", e.what());

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <sstream>
 
 #include "hmd_planner/control/closed_loop.h"
 #include "hmd_planner/evaluation/evaluation.h"
@@ -501,4 +502,40 @@ TEST_F(PlannerTest, TheClosedLoopReplansOnItsScheduleWithDerivedSeedsAlongTheFir
                           planner->sceneAdapter(), ReplanSchedule{-1, 0, 26},
                           std::make_unique<PdController>(setup.goal.head<2>(), 0.5)),
                std::invalid_argument);
+}
+
+// The lean U-Net forward is the same function as LibTorch's: forcing either gives the same plan
+// for a seed (to float rounding), and planner.yaml's inference field is checked by name.
+TEST_F(PlannerTest, LeanAndEagerInferenceGiveTheSamePlanAndTheFieldIsChecked) {
+  auto r = request({3.0, 1.0, 0.0, 0.0}, {1.0, 1.0});
+  r.level = 3;
+  const PlanResult eager = loadPlanner((root_ / "hmd").string(), InferencePath::kEager)->plan(r);
+  const PlanResult lean = loadPlanner((root_ / "hmd").string(), InferencePath::kLean)->plan(r);
+  ASSERT_EQ(lean.dense.rows(), eager.dense.rows());
+  EXPECT_LT((lean.dense - eager.dense).cwiseAbs().maxCoeff(), 1e-3);
+  EXPECT_GT(eager.dense.rows(), 1);
+
+  const fs::path dir = root_ / "inference";
+  fs::create_directories(dir);
+  std::ifstream in(root_ / "hmd" / "planner.yaml");
+  std::stringstream yaml;
+  yaml << in.rdbuf();
+  const std::string text = yaml.str();
+  for (const auto& entry : fs::directory_iterator(root_ / "hmd")) {
+    if (entry.is_directory() && !fs::exists(dir / entry.path().filename())) {
+      fs::create_directory_symlink(entry.path(), dir / entry.path().filename());
+    }
+  }
+  write(dir / "planner.yaml", text + "inference: fastest\n");
+  try {
+    loadPlanner(dir.string());
+    FAIL() << "accepted inference: fastest";
+  } catch (const ModelError& e) {
+    EXPECT_NE(
+        std::string(e.what()).find("field 'inference' is 'fastest', expected auto, eager or lean"),
+        std::string::npos)
+        << e.what();
+  }
+  write(dir / "planner.yaml", text + "inference: lean\n");
+  EXPECT_LT((loadPlanner(dir.string())->plan(r).dense - eager.dense).cwiseAbs().maxCoeff(), 1e-3);
 }

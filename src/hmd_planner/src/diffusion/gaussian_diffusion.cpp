@@ -49,9 +49,34 @@ torch::Tensor GaussianDiffusion::loss(const torch::Tensor& x0, const Inpainting&
   return (error.pow(2) * lossWeights(x0.size(1), x0.size(2))).mean();
 }
 
+InferencePath parseInferencePath(const std::string& text, const std::string& where) {
+  if (text == "auto") return InferencePath::kAuto;
+  if (text == "eager") return InferencePath::kEager;
+  if (text == "lean") return InferencePath::kLean;
+  throw std::invalid_argument(where + ": expected inference auto, eager or lean, got '" + text +
+                              "'");
+}
+
+void GaussianDiffusion::setInferencePath(InferencePath path) {
+  path_ = path;
+  lean_.reset();
+  if (path != InferencePath::kEager) lean_ = std::make_shared<const LeanUNet>(*model_);
+}
+
+torch::Tensor GaussianDiffusion::denoise(const torch::Tensor& x_t, const torch::Tensor& t,
+                                         const torch::Tensor& level) {
+  const bool lean =
+      path_ == InferencePath::kLean || (path_ == InferencePath::kAuto && x_t.dim() == 3 &&
+                                        lean_->fasterThanEager(x_t.size(0), x_t.size(1)));
+  if (!lean || torch::GradMode::is_enabled() || model_->precision() != Precision::kFloat32) {
+    return model_->forward(x_t, t, level);
+  }
+  return lean_->forward(x_t, t, level);
+}
+
 torch::Tensor GaussianDiffusion::predictStart(const torch::Tensor& x_t, const torch::Tensor& t,
                                               const torch::Tensor& level) {
-  torch::Tensor out = model_->forward(x_t, t, level);
+  torch::Tensor out = denoise(x_t, t, level);
   if (config_.predict_epsilon) {
     const torch::Tensor ac = extract(schedule_.alphas_cumprod, t);
     out = torch::sqrt(1 / ac) * x_t - torch::sqrt(1 / ac - 1) * out;

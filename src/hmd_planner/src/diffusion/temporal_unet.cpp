@@ -133,24 +133,30 @@ torch::Tensor TemporalUNetImpl::timeEmbedding(const torch::Tensor& t) const {
   return torch::cat({torch::sin(args), torch::cos(args)}, 1);
 }
 
-torch::Tensor TemporalUNetImpl::forward(const torch::Tensor& x, const torch::Tensor& t,
-                                        const torch::Tensor& level) {
+void TemporalUNetImpl::checkInput(const torch::Tensor& x, const torch::Tensor& level) const {
   if (x.dim() != 3 || x.size(2) != config_.transition_dim) {
     throw std::invalid_argument("unet: expected input [B, H, " +
                                 std::to_string(config_.transition_dim) + "], got " +
                                 std::to_string(x.dim()) + "-d input");
   }
   requireLength(x.size(1));
+  if (config_.num_levels == 0) return;
+  if (!level.defined() || level.numel() != x.size(0)) {
+    throw std::invalid_argument("unet: a level-conditioned model needs one level per sample");
+  }
+  const torch::Tensor index = level.to(torch::kLong);
+  if (index.min().item<int64_t>() < 1 || index.max().item<int64_t>() > config_.num_levels) {
+    throw std::invalid_argument("unet: level out of range [1, " +
+                                std::to_string(config_.num_levels) + "]");
+  }
+}
+
+torch::Tensor TemporalUNetImpl::forward(const torch::Tensor& x, const torch::Tensor& t,
+                                        const torch::Tensor& level) {
+  checkInput(x, level);
   torch::Tensor embedding = time_mlp_->forward(timeEmbedding(t));
   if (level_mlp_) {
-    if (!level.defined() || level.numel() != x.size(0)) {
-      throw std::invalid_argument("unet: a level-conditioned model needs one level per sample");
-    }
     const torch::Tensor index = level.to(torch::kLong) - 1;
-    if (index.min().item<int64_t>() < 0 || index.max().item<int64_t>() >= config_.num_levels) {
-      throw std::invalid_argument("unet: level out of range [1, " +
-                                  std::to_string(config_.num_levels) + "]");
-    }
     embedding = embedding +
                 level_mlp_->forward(torch::one_hot(index, config_.num_levels).to(torch::kFloat32));
   }

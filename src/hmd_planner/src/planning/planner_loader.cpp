@@ -24,7 +24,8 @@ void requireScene(const ModelHeader& header, const std::string& scene, const std
 
 }  // namespace
 
-std::unique_ptr<Planner> loadPlanner(const std::string& dir) {
+std::unique_ptr<Planner> loadPlanner(const std::string& dir,
+                                     std::optional<InferencePath> inference) {
   const std::string file = dir + "/planner.yaml";
   const YAML::Node root = loadYamlFile(file);
   const std::string format = requireField<std::string>(root, "format", file);
@@ -53,9 +54,20 @@ std::unique_ptr<Planner> loadPlanner(const std::string& dir) {
   if (candidates < 1 || candidates > 256) {
     throw ModelError(file + ": field 'candidates' must be in [1, 256]");
   }
+  if (!inference) {
+    const std::string text =
+        optionalField<std::string>(root, "inference", std::string("auto"), file);
+    try {
+      inference = parseInferencePath(text, file);
+    } catch (const std::invalid_argument&) {
+      throw ModelError(file + ": field 'inference' is '" + text +
+                       "', expected auto, eager or lean");
+    }
+  }
   auto model = [&](const std::string& field) {
     DiffusionModel m = loadDiffusionModel(dir + "/" + requireField<std::string>(root, field, file));
     requireScene(m.header, scene_name, file);
+    m.diffusion->setInferencePath(*inference);
     return m;
   };
   try {

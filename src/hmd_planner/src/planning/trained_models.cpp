@@ -94,6 +94,8 @@ DiffusionModel loadDiffusionModel(const std::string& dir) {
   net->eval();
   try {
     model.diffusion = std::make_unique<GaussianDiffusion>(net, diffusion);
+    // Weights fixed from here on: small batches take the lean forward.
+    model.diffusion->setInferencePath(InferencePath::kAuto);
   } catch (const std::invalid_argument& e) {
     throw ModelError(file + ": " + e.what());
   }

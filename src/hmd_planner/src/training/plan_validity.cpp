@@ -30,6 +30,7 @@ double PlanValidityProbe::measure(const std::shared_ptr<torch::nn::Module>& netw
   model.header = header_;
   model.levels = {{1, WindowSpec{config_.layout.window, 1, false}, {}}};
   model.diffusion = std::make_unique<GaussianDiffusion>(TemporalUNet(unet), diffusion_);
+  model.diffusion->setInferencePath(InferencePath::kAuto);  // this checkpoint's weights
   RecursivePlanner planner(scene_, std::move(model), std::nullopt, std::nullopt, config_.layout,
                            SamplerSettings{"ddim", config_.steps, 0.0}, 1);
   int valid = 0;

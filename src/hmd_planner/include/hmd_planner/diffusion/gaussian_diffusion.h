@@ -4,9 +4,12 @@
 #include <torch/torch.h>
 
 #include <functional>
+#include <memory>
+#include <string>
 
 #include "hmd_planner/diffusion/diffusion_schedule.h"
 #include "hmd_planner/diffusion/inpainting.h"
+#include "hmd_planner/diffusion/lean_unet.h"
 #include "hmd_planner/diffusion/temporal_unet.h"
 
 namespace hmd_planner {
@@ -31,6 +34,13 @@ at::Generator makeGenerator(uint64_t seed);
 using SampleGuide = std::function<torch::Tensor(const torch::Tensor& x_t, const torch::Tensor& t,
                                                 const torch::Tensor& posterior_variance)>;
 
+//! Which U-Net forward the samplers call. kAuto: the lean path (lean_unet.h) for the inputs
+//! where it measured faster than LibTorch (LeanUNet::fasterThanEager), LibTorch for the rest;
+//! kEager and kLean force one. Training, gradients and bf16 networks always take LibTorch's.
+enum class InferencePath { kAuto, kEager, kLean };
+//! "auto", "eager" or "lean"; throws std::invalid_argument naming `where` otherwise.
+InferencePath parseInferencePath(const std::string& text, const std::string& where);
+
 //! Diffuser's Gaussian diffusion over trajectories [B, H, C] with inpainting conditioning, the
 //! DDPM ancestral sampler and a DDIM sampler with any number of steps.
 class GaussianDiffusion {
@@ -40,6 +50,12 @@ class GaussianDiffusion {
   const DiffusionConfig& config() const { return config_; }
   const DiffusionSchedule& schedule() const { return schedule_; }
   TemporalUNet& model() { return model_; }
+
+  //! The samplers' forward (default kEager: a training objective's weights keep changing).
+  //! kAuto and kLean copy the weights into the lean path here: set it again after changing
+  //! them.
+  void setInferencePath(InferencePath path);
+  InferencePath inferencePath() const { return path_; }
 
   //! Weighted L2 loss at uniformly drawn steps; conditioned entries contribute no error.
   torch::Tensor loss(const torch::Tensor& x0, const Inpainting& condition,
@@ -62,8 +78,12 @@ class GaussianDiffusion {
 
  private:
   torch::Tensor lossWeights(int64_t horizon, int64_t channels) const;
+  torch::Tensor denoise(const torch::Tensor& x_t, const torch::Tensor& t,
+                        const torch::Tensor& level);
 
   TemporalUNet model_;
+  InferencePath path_ = InferencePath::kEager;
+  std::shared_ptr<const LeanUNet> lean_;  // the weights' copy for kAuto and kLean
   DiffusionConfig config_;
   DiffusionSchedule schedule_;
 };

@@ -59,6 +59,9 @@ class TemporalUNetImpl : public torch::nn::Module {
   int lengthMultiple() const;
   //! Throws std::invalid_argument naming the nearest accepted lengths unless `length` is one.
   void requireLength(int64_t length) const;
+  //! Throws std::invalid_argument unless x is [B, H, transition_dim] with an accepted H and, for
+  //! a level-conditioned network, level holds one level in [1, num_levels] per sample.
+  void checkInput(const torch::Tensor& x, const torch::Tensor& level) const;
   int64_t parameterCount() const;
 
   //! Precision of the convolutions from the next forward on (training and inference alike).

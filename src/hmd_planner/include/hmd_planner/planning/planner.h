@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -120,8 +121,10 @@ class Planner {
 };
 
 //! Loads `<dir>/planner.yaml` (kind: diffuser | hd | hmd) and the model directories it names.
-//! Throws ModelError naming the file and field.
-std::unique_ptr<Planner> loadPlanner(const std::string& dir);
+//! Throws ModelError naming the file and field. `inference` overrides the file's optional
+//! `inference: auto | eager | lean` (the U-Net forward its samplers call; default auto).
+std::unique_ptr<Planner> loadPlanner(const std::string& dir,
+                                     std::optional<InferencePath> inference = std::nullopt);
 
 //! Rows of a [N, D] tensor as an Eigen matrix.
 Eigen::MatrixXd toEigen(const torch::Tensor& states);

@@ -1,0 +1,111 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "hmd_planner/diffusion/lean_unet.h"
+#include "hmd_planner/planning/trained_models.h"
+
+namespace fs = std::filesystem;
+using namespace hmd_planner;
+
+namespace {
+
+// Largest |lean - eager| over random inputs at every level, several batch sizes and lengths.
+double maxDifference(TemporalUNet& net, const std::vector<int64_t>& lengths) {
+  torch::NoGradGuard no_grad;
+  LeanUNet lean(*net);
+  const UNetConfig& c = net->config();
+  double worst = 0.0;
+  for (int64_t batch : {1, 3, 8}) {
+    for (int64_t length : lengths) {
+      const torch::Tensor x = torch::randn({batch, length, c.transition_dim});
+      const torch::Tensor t = torch::randint(0, 256, {batch}, torch::kLong);
+      const torch::Tensor level = c.num_levels > 0
+                                      ? torch::randint(1, c.num_levels + 1, {batch}, torch::kLong)
+                                      : torch::Tensor();
+      const torch::Tensor eager = net->forward(x, t, level);
+      const torch::Tensor fast = lean.forward(x, t, level);
+      EXPECT_EQ(fast.sizes(), eager.sizes());
+      worst = std::max(worst, (fast - eager).abs().max().item<double>());
+    }
+  }
+  return worst;
+}
+
+// Every diffusion model the repository ships (planners, PTE stitchers, test fixtures).
+std::vector<fs::path> shippedDiffusionModels() {
+  std::vector<fs::path> dirs;
+  const fs::path src = fs::canonical(HMD_SOURCE_DIR).parent_path();
+  for (const auto& entry : fs::recursive_directory_iterator(src)) {
+    if (entry.path().filename() != "config.yaml") continue;
+    std::ifstream in(entry.path());
+    std::string line;
+    while (std::getline(in, line)) {
+      if (line == "kind: diffusion") {
+        dirs.push_back(entry.path().parent_path());
+        break;
+      }
+    }
+  }
+  return dirs;
+}
+
+}  // namespace
+
+TEST(LeanUNet, MatchesTheEagerForwardForEveryShippedModel) {
+  const auto dirs = shippedDiffusionModels();
+  ASSERT_GE(dirs.size(), 4u) << "expected the Large planner, two stitchers and the test fixture";
+  torch::manual_seed(0);
+  for (const auto& dir : dirs) {
+    DiffusionModel model = loadDiffusionModel(dir.string());
+    TemporalUNet& net = model.diffusion->model();
+    std::vector<int64_t> lengths;
+    for (const auto& level : model.levels) lengths.push_back(level.window.horizon);
+    lengths.push_back(net->lengthMultiple());
+    const double worst = maxDifference(net, lengths);
+    EXPECT_LT(worst, 1e-4) << dir;
+    std::printf("lean vs eager, %s: max |difference| %.2e\n", dir.string().c_str(), worst);
+  }
+}
+
+TEST(LeanUNet, MatchesTheEagerForwardAtDiffusersWidthAndOddAcceptedLengths) {
+  torch::manual_seed(1);
+  // Diffuser's Maze2D network (3.68M parameters, three downsamplings' worth of channels) and a
+  // two-level one with a 3-tap kernel, at lengths that are multiples of the downsampling only.
+  TemporalUNet diffuser(UNetConfig{6, 32, {1, 4, 8}, 5, 0});
+  diffuser->eval();
+  EXPECT_LT(maxDifference(diffuser, {4, 12, 20, 36}), 1e-4);
+  TemporalUNet small(UNetConfig{3, 16, {1, 2}, 3, 2});
+  small->eval();
+  EXPECT_LT(maxDifference(small, {2, 6, 10, 14}), 1e-4);
+}
+
+TEST(LeanUNet, RefusesWhatTheEagerPathRefusesWithTheSameMessage) {
+  TemporalUNet net(UNetConfig{4, 16, {1, 2, 4}, 5, 3});
+  LeanUNet lean(*net);
+  auto message = [](auto&& call) {
+    try {
+      call();
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const torch::Tensor t = torch::zeros({2}, torch::kLong);
+  const torch::Tensor level = torch::ones({2}, torch::kLong);
+  const std::vector<std::pair<torch::Tensor, torch::Tensor>> bad{
+      {torch::zeros({2, 10, 4}), level},                              // length not a multiple of 4
+      {torch::zeros({2, 12, 5}), level},                              // wrong transition dim
+      {torch::zeros({12, 4}), level},                                 // 2-d input
+      {torch::zeros({2, 12, 4}), torch::Tensor()},                    // level missing
+      {torch::zeros({2, 12, 4}), torch::full({2}, 4, torch::kLong)},  // level out of range
+  };
+  for (const auto& [x, l] : bad) {
+    const std::string eager = message([&] { net->forward(x, t, l); });
+    EXPECT_NE(eager, "no error");
+    EXPECT_EQ(message([&] { lean.forward(x, t, l); }), eager);
+  }
+}
