@@ -2,9 +2,11 @@
 // [--out FILE.json] [--threads 2] [--candidates 1] [--sampler ddim] [--steps 20] [--eta E]
 // [--replan-every N --replan-steps K [--replan-lookahead S]]` (closed loop: a new first-window
 // plan every N steps; HM-Diffuser keeps its first route and replans to its state S steps ahead).
+// `--inference auto|eager|lean` overrides the planner.yaml's U-Net forward.
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include "hmd_planner/evaluation/evaluation.h"
 #include "hmd_sim/cli_args.h"
@@ -13,11 +15,15 @@
 int main(int argc, char** argv) {
   using namespace hmd_planner;
   try {
-    const hmd_sim::CliArgs args(
-        argc, argv,
-        {"planner", "seeds", "task", "out", "threads", "first-seed", "candidates", "sampler",
-         "steps", "eta", "free-radius", "png", "replan-every", "replan-steps", "replan-lookahead"});
-    auto planner = loadPlanner(args.requiredText("planner"));
+    const hmd_sim::CliArgs args(argc, argv,
+                                {"planner", "seeds", "task", "out", "threads", "first-seed",
+                                 "candidates", "sampler", "steps", "eta", "free-radius", "png",
+                                 "replan-every", "replan-steps", "replan-lookahead", "inference"});
+    std::optional<InferencePath> inference;
+    if (args.has("inference")) {
+      inference = parseInferencePath(args.text("inference", ""), "--inference");
+    }
+    auto planner = loadPlanner(args.requiredText("planner"), inference);
     EvalConfig config;
     config.task = args.text("task", config.task);
     config.seeds = static_cast<int>(args.integer("seeds", config.seeds, 1, 100000));
