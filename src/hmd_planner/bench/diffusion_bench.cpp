@@ -72,6 +72,7 @@ double trainStepsPerSecond(const RecipeShape& recipe, Precision precision, int s
   const WindowSpec window{recipe.horizon, 1, recipe.include_actions};
   std::vector<LevelWindow> levels;
   const int n_levels = std::max(1, recipe.num_levels);
+  levels.reserve(static_cast<size_t>(n_levels));
   for (int l = 0; l < n_levels; ++l) {
     levels.push_back({recipe.num_levels > 0 ? l + 1 : 0, window, {{0, recipe.horizon - 2}}});
   }
@@ -209,12 +210,17 @@ void printLeanSpeedup() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  printLeanSpeedup();
-  printPipelineOverhead();
-  printTrainingThroughput(1);
-  printTrainingThroughput(2);
-  benchmark::Shutdown();
-  return 0;
+  try {
+    benchmark::Initialize(&argc, argv);
+    benchmark::RunSpecifiedBenchmarks();
+    printLeanSpeedup();
+    printPipelineOverhead();
+    printTrainingThroughput(1);
+    printTrainingThroughput(2);
+    benchmark::Shutdown();
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hmd_diffusion_bench: %s\n", e.what());
+    return 1;
+  }
 }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -116,8 +117,8 @@ constexpr int kStreamingColumns = 48;
 // vectorises without reassociating. Cloned per instruction set and picked at load time (ifunc),
 // so one binary runs AVX-512 here and stays portable.
 __attribute__((target_clones("avx512f", "avx2", "default"))) void streamProduct(
-    const float* w, const float* x, float* y, int rows, int columns, int depth, int y_stride,
-    int y_step) {
+    const float* w, const float* x, float* y, int rows, int columns, int depth, ptrdiff_t y_stride,
+    ptrdiff_t y_step) {
   constexpr int kLanes = 16;
   const int vector_depth = depth / kLanes * kLanes;
   for (int o = 0; o < rows; ++o) {
@@ -180,7 +181,7 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void streamProduct(
 // y += W x^T: W [rows][depth], x [columns][depth] (one row per column of y), y [rows][columns]
 // with row stride y_stride and column step y_step.
 void product(const std::vector<float>& w, const float* x, float* y, int rows, int columns,
-             int depth, int y_stride, int y_step) {
+             int depth, ptrdiff_t y_stride, ptrdiff_t y_step) {
   if (columns <= kStreamingColumns) {
     streamProduct(w.data(), x, y, rows, columns, depth, y_stride, y_step);
   } else if (y_step == 1) {
@@ -194,7 +195,9 @@ void product(const std::vector<float>& w, const float* x, float* y, int rows, in
 
 // y = W x + b for every sample: W [out][in], x [batch][in], y [batch][out].
 void applyDense(const LeanUNet::Dense& d, const float* x, int batch, float* y) {
-  for (int b = 0; b < batch; ++b) std::copy(d.bias.begin(), d.bias.end(), y + b * d.out);
+  for (int b = 0; b < batch; ++b) {
+    std::copy(d.bias.begin(), d.bias.end(), y + static_cast<ptrdiff_t>(b) * d.out);
+  }
   product(d.weight, x, y, d.out, batch, d.in, 1, d.out);
 }
 
@@ -274,7 +277,7 @@ void LeanUNet::conv(const Conv& c, const Activation& in, Activation& out, Worksp
           if (scaled >= 0 && scaled % c.stride == 0) at = scaled / c.stride;
         }
         if (at < 0 || at >= length) continue;
-        const float* src = in.data.data() + b * length + at;
+        const float* src = in.data.data() + static_cast<ptrdiff_t>(b) * length + at;
         const size_t channel_stride = static_cast<size_t>(batch) * length;
         for (int i = 0; i < c.in; ++i) col[i * c.kernel + j] = src[i * channel_stride];
       }
@@ -296,7 +299,7 @@ void LeanUNet::block(const Block& b, const Activation& in, Activation& out, Work
       double sum = 0.0;
       double square = 0.0;
       for (int c = g * per_group; c < (g + 1) * per_group; ++c) {
-        const float* v = out.row(c) + s * length;
+        const float* v = out.sample(c, s);
         for (int l = 0; l < length; ++l) {
           sum += v[l];
           square += static_cast<double>(v[l]) * v[l];
@@ -308,7 +311,7 @@ void LeanUNet::block(const Block& b, const Activation& in, Activation& out, Work
       for (int c = g * per_group; c < (g + 1) * per_group; ++c) {
         const float scale = b.gamma[c] * inv_std;
         const float shift = b.beta[c] - static_cast<float>(mean) * scale;
-        affineMish(out.row(c) + s * length, length, scale, shift);
+        affineMish(out.sample(c, s), length, scale, shift);
       }
     }
   }
@@ -324,7 +327,7 @@ void LeanUNet::residual(const Residual& r, const Activation& in, Activation& out
   for (int c = 0; c < w.a.channels; ++c) {
     for (int s = 0; s < batch; ++s) {
       const float add = w.shift[s * r.embed.out + c];
-      float* v = w.a.row(c) + s * length;
+      float* v = w.a.sample(c, s);
       for (int l = 0; l < length; ++l) v[l] += add;
     }
   }
@@ -363,7 +366,8 @@ void LeanUNet::embed(const torch::Tensor& t, const torch::Tensor& level, int bat
     const torch::Tensor levels = level.to(torch::kLong).contiguous();
     std::vector<float> one_hot(static_cast<size_t>(batch) * config_.num_levels, 0.0f);
     for (int s = 0; s < batch; ++s) {
-      one_hot[s * config_.num_levels + levels.data_ptr<int64_t>()[s] - 1] = 1.0f;
+      one_hot[static_cast<size_t>(s) * config_.num_levels + levels.data_ptr<int64_t>()[s] - 1] =
+          1.0f;
     }
     applyDense(level1_, one_hot.data(), batch, w.hidden.data());
     affineMish(w.hidden.data(), static_cast<int>(w.hidden.size()), 1.0f, 0.0f);

@@ -44,6 +44,8 @@ class LeanUNet {
     std::vector<float> data;
     float* row(int c) { return data.data() + static_cast<size_t>(c) * batch * length; }
     const float* row(int c) const { return data.data() + static_cast<size_t>(c) * batch * length; }
+    //! Sample s's positions of channel c.
+    float* sample(int c, int s) { return row(c) + static_cast<size_t>(s) * length; }
     void resize(int c, int b, int l);
   };
 
