@@ -103,7 +103,9 @@ TEST(LeanUNet, RefusesWhatTheEagerPathRefusesWithTheSameMessage) {
       {torch::zeros({2, 12, 4}), torch::Tensor()},                    // level missing
       {torch::zeros({2, 12, 4}), torch::full({2}, 4, torch::kLong)},  // level out of range
   };
-  for (const auto& [x, l] : bad) {
+  for (const auto& input : bad) {
+    const torch::Tensor& x = input.first;
+    const torch::Tensor& l = input.second;
     const std::string eager = message([&] { net->forward(x, t, l); });
     EXPECT_NE(eager, "no error");
     EXPECT_EQ(message([&] { lean.forward(x, t, l); }), eager);
