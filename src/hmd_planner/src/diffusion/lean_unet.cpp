@@ -32,31 +32,18 @@ LeanUNet::Dense loadDense(const Parameters& p, const std::string& name) {
 }
 
 // Conv1d weights are [out, in, k]: row-major they already are the [out][in * k] matrix.
-LeanUNet::Conv loadConv(const Parameters& p, const std::string& name, int stride, int padding) {
+// ConvTranspose1d weights are [in, out, k]; the gather form wants [out][in * k] too.
+LeanUNet::Conv loadConv(const Parameters& p, const std::string& name, int stride, int padding,
+                        bool transposed = false) {
   const torch::Tensor& w = find(p, name + ".weight");
   LeanUNet::Conv c;
-  c.out = static_cast<int>(w.size(0));
-  c.in = static_cast<int>(w.size(1));
+  c.out = static_cast<int>(w.size(transposed ? 1 : 0));
+  c.in = static_cast<int>(w.size(transposed ? 0 : 1));
   c.kernel = static_cast<int>(w.size(2));
   c.stride = stride;
   c.padding = padding;
-  c.weight = copyOf(w);
-  c.bias = copyOf(find(p, name + ".bias"));
-  return c;
-}
-
-// ConvTranspose1d weights are [in, out, k]; the gather form wants [out][in * k].
-LeanUNet::Conv loadTransposedConv(const Parameters& p, const std::string& name, int stride,
-                                  int padding) {
-  const torch::Tensor& w = find(p, name + ".weight");
-  LeanUNet::Conv c;
-  c.in = static_cast<int>(w.size(0));
-  c.out = static_cast<int>(w.size(1));
-  c.kernel = static_cast<int>(w.size(2));
-  c.stride = stride;
-  c.padding = padding;
-  c.transposed = true;
-  c.weight = copyOf(w.permute({1, 0, 2}));
+  c.transposed = transposed;
+  c.weight = copyOf(transposed ? w.permute({1, 0, 2}) : w);
   c.bias = copyOf(find(p, name + ".bias"));
   return c;
 }
@@ -247,7 +234,7 @@ LeanUNet::LeanUNet(TemporalUNetImpl& net) : config_(net.config()), net_(net) {
   for (size_t i = 0; i + 1 < levels; ++i) {
     const std::string name = "ups." + std::to_string(i);
     ups_.push_back({loadResidual(p, name + ".first", k), loadResidual(p, name + ".second", k), true,
-                    loadTransposedConv(p, name + ".up", 2, 1)});
+                    loadConv(p, name + ".up", 2, 1, /*transposed=*/true)});
   }
   final_block_ = loadBlock(p, "final_block", k);
   final_conv_ = loadConv(p, "final_conv", 1, 0);
@@ -288,9 +275,9 @@ void LeanUNet::conv(const Conv& c, const Activation& in, Activation& out, Worksp
 
 void LeanUNet::block(const Block& b, const Activation& in, Activation& out, Workspace& w) const {
   conv(b.conv, in, out, w);
-  // GroupNorm(8) over (channels of the group x positions) of each sample, its affine, then
+  // GroupNorm over (channels of the group x positions) of each sample, its affine, then
   // Mish, in one pass over the data after the statistics.
-  const int groups = 8;
+  const int groups = kGroupNormGroups;
   const int per_group = out.channels / groups;
   const int length = out.length;
   const double count = static_cast<double>(per_group) * length;

@@ -43,7 +43,8 @@ Conv1dBlockImpl::Conv1dBlockImpl(int in_channels, int out_channels, int kernel_s
           "conv",
           nn::Conv1d(
               nn::Conv1dOptions(in_channels, out_channels, kernel_size).padding(kernel_size / 2)))),
-      norm_(register_module("norm", nn::GroupNorm(nn::GroupNormOptions(8, out_channels)))) {}
+      norm_(register_module("norm",
+                            nn::GroupNorm(nn::GroupNormOptions(kGroupNormGroups, out_channels)))) {}
 
 torch::Tensor Conv1dBlockImpl::forward(const torch::Tensor& x, Precision precision) {
   return torch::mish(norm_(applyConv1d(*conv_, x, precision)));
@@ -70,8 +71,9 @@ torch::Tensor ResidualTemporalBlockImpl::forward(const torch::Tensor& x,
 }
 
 TemporalUNetImpl::TemporalUNetImpl(const UNetConfig& config) : config_(config) {
-  if (config.transition_dim <= 0 || config.base_dim <= 0 || config.base_dim % 8 != 0 ||
-      config.dim_mults.empty() || config.kernel_size % 2 != 1) {
+  if (config.transition_dim <= 0 || config.base_dim <= 0 ||
+      config.base_dim % kGroupNormGroups != 0 || config.dim_mults.empty() ||
+      config.kernel_size % 2 != 1) {
     throw std::invalid_argument(
         "unet: expected transition_dim > 0, base_dim a positive multiple of 8 (GroupNorm(8)), "
         "at least one dim_mult and an odd kernel_size");

@@ -65,9 +65,9 @@ std::unique_ptr<Planner> loadPlanner(const std::string& dir,
     }
   }
   auto model = [&](const std::string& field) {
-    DiffusionModel m = loadDiffusionModel(dir + "/" + requireField<std::string>(root, field, file));
+    DiffusionModel m =
+        loadDiffusionModel(dir + "/" + requireField<std::string>(root, field, file), *inference);
     requireScene(m.header, scene_name, file);
-    m.diffusion->setInferencePath(*inference);
     return m;
   };
   try {

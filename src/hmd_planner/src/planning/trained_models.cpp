@@ -44,7 +44,7 @@ YAML::Node requireMap(const YAML::Node& node, const std::string& field, const st
 
 }  // namespace
 
-DiffusionModel loadDiffusionModel(const std::string& dir) {
+DiffusionModel loadDiffusionModel(const std::string& dir, InferencePath inference) {
   const std::string file = dir + "/config.yaml";
   const YAML::Node root = loadYamlFile(file);
   DiffusionModel model;
@@ -94,8 +94,7 @@ DiffusionModel loadDiffusionModel(const std::string& dir) {
   net->eval();
   try {
     model.diffusion = std::make_unique<GaussianDiffusion>(net, diffusion);
-    // Weights fixed from here on: small batches take the lean forward.
-    model.diffusion->setInferencePath(InferencePath::kAuto);
+    model.diffusion->setInferencePath(inference);
   } catch (const std::invalid_argument& e) {
     throw ModelError(file + ": " + e.what());
   }

@@ -56,14 +56,12 @@ TrainerConfig parseTrainerConfig(const YAML::Node& node, const std::string& wher
   c.checkpoint_every = optionalField<int64_t>(node, "checkpoint_every", c.checkpoint_every, where);
   c.seed = optionalField<uint64_t>(node, "seed", c.seed, where);
   c.threads = optionalField<int>(node, "threads", c.threads, where);
-  if (node["precision"]) {
-    const std::string text =
-        optionalField<std::string>(node, "precision", std::string("fp32"), where);
-    try {
-      c.precision = parsePrecision(text, where);
-    } catch (const std::invalid_argument&) {
-      throw ModelError(where + ": field 'precision' is '" + text + "', expected fp32 or bf16");
-    }
+  const std::string precision =
+      optionalField<std::string>(node, "precision", precisionName(c.precision), where);
+  try {
+    c.precision = parsePrecision(precision, where);
+  } catch (const std::invalid_argument&) {
+    throw ModelError(where + ": field 'precision' is '" + precision + "', expected fp32 or bf16");
   }
   auto require = [&](bool ok, const char* field, const char* expected) {
     if (!ok) throw ModelError(where + ": field '" + field + "' must be " + expected);

@@ -9,6 +9,9 @@
 
 namespace hmd_planner {
 
+//! Every Conv1d block normalises with GroupNorm over this many groups, as Diffuser.
+constexpr int kGroupNormGroups = 8;
+
 //! Shape of Diffuser's temporal U-Net (docs/diffusion-core.md).
 struct UNetConfig {
   int transition_dim = 6;               //!< channels of one time step (actions first, then obs)

@@ -37,7 +37,9 @@ struct HeadModel {
 
 //! Loads `<dir>/config.yaml` and its weights; every missing, mistyped or inconsistent field and
 //! every missing or mismatched weight file throws ModelError naming the file and the field.
-DiffusionModel loadDiffusionModel(const std::string& dir);
+//! The model's samplers use `inference` (weights are fixed once loaded, so auto by default).
+DiffusionModel loadDiffusionModel(const std::string& dir,
+                                  InferencePath inference = InferencePath::kAuto);
 HeadModel loadHeadModel(const std::string& dir, const std::string& expected_kind);
 
 }  // namespace hmd_planner
