@@ -19,7 +19,7 @@ PTE_MODELS ?= $(ROOT)/src/hmd_pte/models/$(SCENE)-pte
 OUT_GIVEN = $(filter command line,$(origin OUT))
 PTE_OUT = $(if $(OUT_GIVEN),$(OUT),$(ROOT)/data/$(SCENE)-pte-$(STRATEGY))
 
-.PHONY: deps build test demo train eval bench collect stats reference-scores docs clean pte reproduce \
+.PHONY: deps build test demo train eval bench collect stats reference-scores docs clean pte reproduce reproduce-status \
 	rviz-snapshot lint policy
 
 deps:
@@ -108,9 +108,15 @@ pte: build
 	  --base $(BASE) --models $(PTE_MODELS) --out $(PTE_OUT) \
 	  $(if $(STITCHES),--stitches $(STITCHES)) $(if $(TRANSITIONS),--transitions $(TRANSITIONS))
 
-# The paper's extendable pipeline for one scene, resumable step by step (see scripts/reproduce).
+# The seed's extendable Maze2D table for one scene, in stages of at most about an hour on one core
+# whose models are committed (scripts/reproduce): make reproduce SCENE=maze2d-large|maze2d-giant|
+#   maze2d-xxlarge [ROW=diffuser|diffuser-x|hd-x|hmd-x] [STAGES=n] [COMMIT=1]; run two ROWs side
+#   by side to use both cores. make reproduce-status SCENE=... lists the stages and the budget left.
 reproduce: build
-	@bash $(ROOT)/scripts/reproduce $(SCENE)
+	@ROW=$(ROW) STAGES=$(STAGES) COMMIT=$(COMMIT) bash $(ROOT)/scripts/reproduce $(SCENE)
+
+reproduce-status:
+	@bash $(ROOT)/scripts/reproduce $(SCENE) status
 
 clean:
 	rm -rf $(ROOT)/catkin_ws/build $(ROOT)/catkin_ws/devel

@@ -66,6 +66,8 @@ add_executable(hmd_collect_policy tools/hmd_collect_policy.cpp)
 target_compile_definitions(hmd_collect_policy PRIVATE
   HMD_POLICY_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models/policies")
 target_link_libraries(hmd_collect_policy hmd_diffusion)
+add_executable(hmd_pack_model tools/hmd_pack_model.cpp)
+target_link_libraries(hmd_pack_model hmd_diffusion)
 add_executable(hmd_eval tools/hmd_eval.cpp)
 target_link_libraries(hmd_eval hmd_diffusion)
 add_executable(hmd_planner_bench bench/planner_bench.cpp)

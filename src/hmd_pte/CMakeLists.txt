@@ -47,6 +47,11 @@ target_link_libraries(pte_node hmd_pte_ros)
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_hmd_pte test/test_pte.cpp test/test_target_index.cpp)
   target_link_libraries(test_hmd_pte hmd_pte GTest::gtest_main)
+  # Runs scripts/reproduce at a tiny scale with the tools built beside it.
+  catkin_add_gtest(test_reproduce test/test_reproduce.cpp)
+  target_link_libraries(test_reproduce hmd_pte GTest::gtest_main)
+  target_compile_definitions(test_reproduce PRIVATE HMD_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  add_dependencies(test_reproduce hmd_pte_cli hmd_train hmd_pack_model hmd_eval hmd_collect)
 
   find_package(rostest REQUIRED)
   add_rostest_gtest(test_pte_node test/pte_node.test test/test_pte_node.cpp)

@@ -129,6 +129,84 @@ TEST_F(TrainerTest, ResumeWithoutCheckpointFailsClearly) {
   }
 }
 
+// A stage of training continues a committed model (float16 weights, no checkpoint): the step
+// count, logs and weights carry over, Adam starts again, and the provenance says where.
+TEST_F(TrainerTest, StartFromModelContinuesAStoredModelAndRecordsTheRestart) {
+  const TrajectoryDataset dataset(records_, Normalizer::Kind::kLimits);
+  auto first_objective = objective(dataset);
+  Trainer first(*first_objective, dataset.normalizer(), config(10), provenance(),
+                (dir_ / "stage1").string());
+  first.run(false);
+  // The committed copy: float16 parameters, config and log, no checkpoint.
+  fs::create_directories(dir_ / "committed");
+  for (const char* file : {"config.yaml", "train_log.csv"}) {
+    fs::copy_file(dir_ / "stage1" / file, dir_ / "committed" / file);
+  }
+  const DiffusionModel stored = loadDiffusionModel((dir_ / "stage1").string());
+  TemporalUNet half = stored.diffusion->model();
+  for (auto& p : half->parameters()) p.set_data(p.to(torch::kFloat16));
+  saveWeights(*half, (dir_ / "committed" / "weights.pt").string());
+  for (auto& p : half->parameters()) p.set_data(p.to(torch::kFloat32));
+
+  auto second_objective = objective(dataset);
+  Trainer second(*second_objective, dataset.normalizer(), config(20), provenance(),
+                 (dir_ / "stage2").string());
+  second.startFromModel((dir_ / "committed").string());
+  EXPECT_EQ(second.step(), 10);
+  ASSERT_EQ(second.log().size(), first.log().size());
+  EXPECT_NEAR(second.log().back().loss, first.log().back().loss, 1e-5);  // train_log.csv's digits
+  second.exportModel();
+  const DiffusionModel restarted = loadDiffusionModel((dir_ / "stage2").string());
+  const auto a = stored.diffusion->model()->parameters();
+  const auto b = restarted.diffusion->model()->parameters();
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_TRUE(torch::allclose(a[i], b[i], 1e-3, 1e-4)) << "parameter " << i;
+  }
+  second.run(false);
+  EXPECT_EQ(second.step(), 20);
+  EXPECT_EQ(second.log().size(), 20U);
+  auto restarts = [&](const std::string& name) {
+    const YAML::Node config = YAML::LoadFile((dir_ / name / "config.yaml").string());
+    return config["provenance"]["restarted_from_weights_at"].as<std::vector<int64_t>>();
+  };
+  EXPECT_EQ(restarts("stage2"), std::vector<int64_t>{10});
+  // Resuming the restarted run's checkpoint keeps the record.
+  auto third_objective = objective(dataset);
+  Trainer third(*third_objective, dataset.normalizer(), config(25), provenance(),
+                (dir_ / "stage2").string());
+  third.run(true);
+  EXPECT_EQ(restarts("stage2"), std::vector<int64_t>{10});
+}
+
+TEST_F(TrainerTest, StartFromModelRefusesAnotherKindOrAModelAlreadyAtTheRunsSteps) {
+  const TrajectoryDataset dataset(records_, Normalizer::Kind::kLimits);
+  auto first_objective = objective(dataset);
+  Trainer first(*first_objective, dataset.normalizer(), config(10), provenance(),
+                (dir_ / "done").string());
+  first.run(false);
+  auto expect_refusal = [&](const TrainerConfig& c, const std::string& kind_in_file,
+                            const std::string& expected) {
+    const YAML::Node config = YAML::LoadFile((dir_ / "done" / "config.yaml").string());
+    YAML::Node edited = YAML::Clone(config);
+    edited["kind"] = kind_in_file;
+    fs::create_directories(dir_ / "edited");
+    std::ofstream(dir_ / "edited" / "config.yaml") << edited;
+    fs::copy_file(dir_ / "done" / "weights.pt", dir_ / "edited" / "weights.pt",
+                  fs::copy_options::overwrite_existing);
+    auto obj = objective(dataset);
+    Trainer trainer(*obj, dataset.normalizer(), c, provenance(), (dir_ / "next").string());
+    try {
+      trainer.startFromModel((dir_ / "edited").string());
+      FAIL() << "expected a refusal naming " << expected;
+    } catch (const ModelError& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
+  };
+  expect_refusal(config(20), "inverse_dynamics", "field 'kind' is 'inverse_dynamics'");
+  expect_refusal(config(10), "diffusion", "provenance.steps is 10");
+}
+
 TEST_F(TrainerTest, InverseDynamicsHeadLearnsTheExpertsActions) {
   const TrajectoryDataset dataset(records_, Normalizer::Kind::kLimits);
   HeadObjective head(dataset, HeadObjective::Head::kInverseDynamics, {64, 64}, 0);

@@ -1,5 +1,8 @@
-// Trains one network from a recipe: `hmd_train --config FILE.yaml [--resume] [--steps N]`.
-// Prints a progress line (step rate, loss, ETA) and writes the model directory named by `out`.
+// Trains one network from a recipe:
+//   hmd_train --config FILE.yaml [--resume | --from-model DIR] [--steps N] [--out DIR]
+// --resume continues out's checkpoint exactly; --from-model continues a trained model directory
+// (e.g. committed float16 weights of an earlier stage) with a fresh optimiser. Prints a
+// progress line (step rate, loss, ETA) and writes the model directory named by `out`.
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -32,12 +35,18 @@ std::string gitCommit() {
 int main(int argc, char** argv) {
   using namespace hmd_planner;
   try {
-    const hmd_sim::CliArgs args(argc, argv, {"config", "steps", "out"}, {"resume"});
+    const hmd_sim::CliArgs args(argc, argv, {"config", "steps", "out", "from-model"}, {"resume"});
     const std::string config_path = args.requiredText("config");
     TrainingRecipe recipe = loadTrainingRecipe(config_path);
     recipe.out = args.text("out", recipe.out);
     recipe.trainer.steps = args.integer("steps", recipe.trainer.steps, 1, int64_t{1} << 40);
     const bool resume = args.isSet("resume");
+    const std::string from_model = args.text("from-model", "");
+    if (resume && !from_model.empty()) {
+      throw std::invalid_argument(
+          "--resume and --from-model both given: expected one (--resume continues out's "
+          "checkpoint, --from-model a trained model directory)");
+    }
     if (!resume && std::filesystem::exists(recipe.out + "/checkpoint")) {
       throw std::invalid_argument(recipe.out +
                                   " already holds a checkpoint: pass --resume to continue it, "
@@ -83,6 +92,11 @@ int main(int argc, char** argv) {
                     diffusion->diffusion().config());
       trainer.setProbe(
           [&](const std::shared_ptr<torch::nn::Module>& ema) { return probe->measure(ema); });
+    }
+    if (!from_model.empty()) {
+      trainer.startFromModel(from_model);
+      std::cout << "continuing " << from_model << " from step " << trainer.step()
+                << " with a fresh optimiser\n";
     }
     trainer.run(resume, [&](const TrainLogRow& row) {
       const double eta =

@@ -171,6 +171,7 @@ void Trainer::run(bool resume, const std::function<void(const TrainLogRow&)>& on
 }
 
 void Trainer::exportModel() const {
+  fs::create_directories(dir_);
   saveWeights(*ema_, dir_ + "/weights.pt");
   YAML::Emitter out;
   out << YAML::BeginMap;
@@ -191,6 +192,10 @@ void Trainer::exportModel() const {
   out << YAML::Key << "steps" << YAML::Value << step_;
   out << YAML::Key << "seed" << YAML::Value << config_.seed;
   out << YAML::Key << "git_commit" << YAML::Value << provenance_.git_commit;
+  if (!provenance_.restarts.empty()) {
+    out << YAML::Key << "restarted_from_weights_at" << YAML::Value << YAML::Flow
+        << provenance_.restarts;
+  }
   out << YAML::Key << "train_seconds" << YAML::Value << seconds_;
   out << YAML::Key << "written" << YAML::Value << utcNow();
   out << YAML::EndMap << YAML::EndMap;
@@ -252,6 +257,9 @@ void Trainer::saveCheckpoint() const {
   if (!validity_.empty()) {
     state << YAML::Key << "validity" << YAML::Value << YAML::Literal << validity.str();
   }
+  if (!provenance_.restarts.empty()) {
+    state << YAML::Key << "restarts" << YAML::Value << YAML::Flow << provenance_.restarts;
+  }
   state << YAML::EndMap;
   writeTextAtomically((tmp_dir / "state.yaml").string(), std::string(state.c_str()) + "\n");
   fs::remove_all(old_dir);
@@ -289,6 +297,62 @@ void Trainer::loadCheckpoint() {
   std::istringstream validity(optionalField<std::string>(state, "validity", "", state_file));
   ValidityRow point;
   while (validity >> point.step >> point.valid_share >> point.seconds) validity_.push_back(point);
+  provenance_.restarts =
+      optionalField<std::vector<int64_t>>(state, "restarts", provenance_.restarts, state_file);
+}
+
+void Trainer::startFromModel(const std::string& model_dir) {
+  const std::string file = model_dir + "/config.yaml";
+  const YAML::Node root = loadYamlFile(file);
+  const std::string kind = requireField<std::string>(root, "kind", file);
+  if (kind != objective_.kind()) {
+    throw ModelError(file + ": field 'kind' is '" + kind + "', the recipe trains '" +
+                     objective_.kind() + "'");
+  }
+  const YAML::Node provenance = root["provenance"];
+  if (!provenance || !provenance.IsMap()) throw ModelError(file + ": missing map 'provenance'");
+  const int64_t steps = requireField<int64_t>(provenance, "steps", file + ": provenance");
+  if (steps < 1 || steps >= config_.steps) {
+    throw ModelError(file + ": provenance.steps is " + std::to_string(steps) +
+                     ", expected at least 1 and below the run's steps (" +
+                     std::to_string(config_.steps) + ")");
+  }
+  // The stored weights are the EMA network; the raw network starts from them too, which a
+  // restart (Adam's moments gone) cannot avoid, and the provenance records it.
+  loadWeights(*ema_, model_dir + "/" + requireField<std::string>(root, "weights", file));
+  copyModuleState(*ema_, *model_);
+  step_ = steps;
+  seconds_ = optionalField<double>(provenance, "train_seconds", 0.0, file + ": provenance");
+  provenance_.restarts = optionalField<std::vector<int64_t>>(
+      provenance, "restarted_from_weights_at", {}, file + ": provenance");
+  provenance_.restarts.push_back(steps);
+  // Seeded by the step: the batches after the restart are not the first ones replayed.
+  generator_ = makeGenerator(config_.seed + static_cast<uint64_t>(averager_.config().rank) +
+                             0x9E3779B97F4A7C15ULL * static_cast<uint64_t>(steps));
+  log_.clear();
+  std::ifstream log_csv(model_dir + "/train_log.csv");
+  std::string line;
+  std::getline(log_csv, line);  // header
+  while (std::getline(log_csv, line)) {
+    TrainLogRow row;
+    char comma = 0;
+    std::istringstream fields(line);
+    if (fields >> row.step >> comma >> row.loss >> comma >> row.steps_per_second >> comma >>
+        row.seconds) {
+      log_.push_back(row);
+    }
+  }
+  validity_.clear();
+  std::ifstream validity_csv(model_dir + "/plan_validity.csv");
+  std::getline(validity_csv, line);
+  while (std::getline(validity_csv, line)) {
+    ValidityRow point;
+    char comma = 0;
+    std::istringstream fields(line);
+    if (fields >> point.step >> comma >> point.valid_share >> comma >> point.seconds) {
+      validity_.push_back(point);
+    }
+  }
 }
 
 }  // namespace hmd_planner

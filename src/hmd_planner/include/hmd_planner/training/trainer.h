@@ -40,6 +40,9 @@ struct Provenance {
   int action_dim = 0;
   std::vector<std::string> datasets;
   std::string git_commit;
+  //! Steps at which the run restarted from stored weights with a fresh optimiser
+  //! (Trainer::startFromModel), so a model trained in stages says where Adam began again.
+  std::vector<int64_t> restarts;
 };
 
 //! One row of the training log.
@@ -77,6 +80,14 @@ class Trainer {
   //! Trains up to config.steps. With resume, continues from checkpoint/ (fails if absent).
   //! `on_log` sees every logged row (for progress lines).
   void run(bool resume, const std::function<void(const TrainLogRow&)>& on_log = {});
+
+  //! Before run(false): continues a model directory written by exportModel (its weights.pt,
+  //! float32 or float16, into both the network and its EMA copy; its step count, seconds and
+  //! logs) with a fresh Adam and a batch stream seeded by the step, so a stage of training can
+  //! resume on a machine that has only the committed model and not the checkpoint. The restart
+  //! step is recorded in the provenance. ModelError when the directory is not a model of this
+  //! kind or its step count is not below config.steps.
+  void startFromModel(const std::string& model_dir);
 
   //! Runs `probe` on the EMA network at every checkpoint (rank 0 only); it must not touch the
   //! trainer's generator, so a probed run trains exactly as an unprobed one.

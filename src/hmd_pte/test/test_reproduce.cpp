@@ -1,0 +1,129 @@
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "hmd_planner/planning/planner.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// `make reproduce SCENE=maze2d-large` end to end at a tiny scale (20k D0 transitions, three PTE
+// rounds of 15k with the committed stitcher, every step count x 0.0005, 2 seeds): the check is
+// the staging — every stage leaves its record and float16 model, a rerun runs nothing, and a
+// machine without the local checkpoints goes on from the committed weights.
+class ReproduceScript : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    root_ = fs::temp_directory_path() / ("hmd_reproduce_" + std::to_string(::getpid()));
+    fs::remove_all(root_);
+    fs::create_directories(root_ / "docs");
+  }
+  static void TearDownTestSuite() { fs::remove_all(root_); }
+
+  // Runs scripts/reproduce with `env` before the tiny-scale knobs; returns the exit status and
+  // the output in `log`.
+  static int reproduce(const std::string& env, const std::string& args, std::string* log) {
+    const fs::path script =
+        fs::canonical(HMD_SOURCE_DIR).parent_path().parent_path() / "scripts" / "reproduce";
+    const fs::path log_file = root_ / "reproduce.log";
+    const std::string command =
+        env + " WORK=" + (root_ / "work").string() + " MODELS=" + (root_ / "models").string() +
+        " DOCS=" + (root_ / "docs").string() +
+        " D0_TRANSITIONS=20000 PTE_TRANSITIONS=15000 ROUNDS=3 STEP_SCALE=0.0005 SEEDS=2"
+        " THREADS=1 bash " +
+        script.string() + " " + args + " > " + log_file.string() + " 2>&1";
+    const int status = std::system(command.c_str());
+    std::ifstream in(log_file);
+    std::stringstream text;
+    text << in.rdbuf();
+    *log = text.str();
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+
+  static YAML::Node config(const std::string& row, const std::string& net) {
+    return YAML::LoadFile((root_ / "models" / row / net / "config.yaml").string());
+  }
+
+  static fs::path root_;
+};
+fs::path ReproduceScript::root_;
+
+const char* const kStages[] = {"diffuser-diffusion-1",
+                               "diffuser-diffusion-2",
+                               "diffuser-heads",
+                               "diffuser-eval",
+                               "diffuser-x-diffusion-1",
+                               "diffuser-x-diffusion-2",
+                               "diffuser-x-heads",
+                               "diffuser-x-eval",
+                               "hd-x-high-1",
+                               "hd-x-low-1",
+                               "hd-x-heads",
+                               "hd-x-eval",
+                               "hmd-x-diffusion-1",
+                               "hmd-x-diffusion-2",
+                               "hmd-x-heads",
+                               "hmd-x-eval"};
+
+}  // namespace
+
+TEST_F(ReproduceScript, RunsEveryStageAndGoesOnFromTheCommittedModelsOnAFreshMachine) {
+  std::string log;
+  // One machine runs HM-Diffuser-X's first stage and is gone; the next has only the repository.
+  ASSERT_EQ(reproduce("ROW=hmd-x STAGES=1", "maze2d-large", &log), 0) << log;
+  EXPECT_NE(log.find("1 stage(s) run"), std::string::npos) << log;
+  const auto first_stage_steps =
+      YAML::LoadFile((root_ / "models" / "stages" / "hmd-x-diffusion-1.yaml").string())["steps"]
+          .as<int64_t>();
+  fs::remove_all(root_ / "work");
+  ASSERT_EQ(reproduce("", "maze2d-large", &log), 0) << log;
+  EXPECT_NE(log.find("with a fresh optimiser"), std::string::npos) << log;
+  for (const char* stage : kStages) {
+    EXPECT_TRUE(fs::exists(root_ / "models" / "stages" / (std::string(stage) + ".yaml")))
+        << stage << "\n"
+        << log;
+  }
+  const YAML::Node provenance = config("hmd-x", "diffusion")["provenance"];
+  EXPECT_EQ(provenance["restarted_from_weights_at"].as<std::vector<int64_t>>(),
+            std::vector<int64_t>{first_stage_steps});
+  EXPECT_EQ(config("hmd-x", "diffusion")["weights_dtype"].as<std::string>(), "fp16");
+  EXPECT_GT(config("hmd-x", "diffusion")["parameters"].as<int64_t>(), 100000);
+  EXPECT_EQ(config("hd-x", "high")["weights_dtype"].as<std::string>(), "fp16");
+  EXPECT_FALSE(fs::exists(root_ / "models" / "hmd-x" / "diffusion" / "checkpoint"));
+  for (const char* row : {"diffuser", "diffuser-x", "hd-x", "hmd-x"}) {
+    auto planner = hmd_planner::loadPlanner((root_ / "models" / row).string());
+    hmd_planner::PlanRequest request;
+    request.start = Eigen::Vector4d(1.0, 1.0, 0.0, 0.0);
+    request.goal = Eigen::Vector2d(7.0, 10.0);
+    EXPECT_GT(planner->plan(request).dense.rows(), 1) << row;
+    EXPECT_TRUE(fs::exists(root_ / "work" / ("eval-" + std::string(row) + "-single-2.json")));
+  }
+  // Large's HM-Diffuser-X spans 38 x 15 = 570 steps, past its longest expert path (520).
+  EXPECT_EQ(hmd_planner::loadPlanner((root_ / "models" / "hmd-x").string())->levels(), 3);
+
+  ASSERT_EQ(reproduce("", "maze2d-large status", &log), 0) << log;
+  EXPECT_NE(log.find("budget left: 0 core-hours"), std::string::npos) << log;
+  ASSERT_EQ(reproduce("", "maze2d-large", &log), 0) << log;
+  EXPECT_NE(log.find("0 stage(s) run"), std::string::npos) << log;
+}
+
+TEST_F(ReproduceScript, BadArgumentsNameWhatIsWrong) {
+  std::string log;
+  EXPECT_EQ(reproduce("", "maze2d-umaze", &log), 2);
+  EXPECT_NE(log.find("expected maze2d-large, maze2d-giant or maze2d-xxlarge"), std::string::npos)
+      << log;
+  EXPECT_EQ(reproduce("ROW=flat", "maze2d-large", &log), 2);
+  EXPECT_NE(log.find("ROW is 'flat'"), std::string::npos) << log;
+  EXPECT_EQ(reproduce("", "maze2d-large statuss", &log), 2);
+  EXPECT_NE(log.find("expected status"), std::string::npos) << log;
+  EXPECT_EQ(reproduce("BUDGET_CORE_HOURS=two", "maze2d-large status", &log), 2);
+  EXPECT_NE(log.find("BUDGET_CORE_HOURS is 'two'"), std::string::npos) << log;
+}
