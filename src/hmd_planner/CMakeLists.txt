@@ -23,6 +23,8 @@ catkin_package(
 # ROS-free diffusion core (LibTorch). Reads datasets through hmd_sim_dataset (rosbag, no master).
 add_library(hmd_diffusion
   src/diffusion/temporal_unet.cpp
+  src/guidance/value_function.cpp
+  src/guidance/value_guide.cpp
   src/diffusion/diffusion_schedule.cpp
   src/diffusion/inpainting.cpp
   src/diffusion/gaussian_diffusion.cpp
@@ -34,6 +36,7 @@ add_library(hmd_diffusion
   src/training/training_objective.cpp
   src/training/trainer.cpp
   src/training/training_recipe.cpp
+  src/training/value_objective.cpp
   src/training/data_parallel.cpp
   src/training/continuous_join.cpp
   src/training/plan_validity.cpp
@@ -100,6 +103,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_model_files.cpp
     test/test_data_parallel.cpp
     test/test_planners.cpp
+    test/test_value_guidance.cpp
     test/test_sac.cpp
     test/test_policy_collector.cpp)
   target_link_libraries(test_hmd_diffusion hmd_diffusion GTest::gtest_main)

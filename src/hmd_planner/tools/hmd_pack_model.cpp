@@ -23,6 +23,7 @@ std::shared_ptr<torch::nn::Module> loadNetwork(const std::string& dir, const std
     auto model = hmd_planner::loadDiffusionModel(dir, hmd_planner::InferencePath::kEager);
     return model.diffusion->model().ptr();
   }
+  if (kind == "value") return hmd_planner::loadValueModel(dir).value.ptr();
   return hmd_planner::loadHeadModel(dir, kind).mlp.ptr();
 }
 

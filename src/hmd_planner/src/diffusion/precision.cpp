@@ -1,5 +1,6 @@
 #include "hmd_planner/diffusion/precision.h"
 
+#include <fstream>
 #include <stdexcept>
 #include <vector>
 
@@ -16,6 +17,15 @@ Precision parsePrecision(const std::string& text, const std::string& where) {
   if (text == "fp32") return Precision::kFloat32;
   if (text == "bf16") return Precision::kBFloat16;
   throw std::invalid_argument(where + ": expected precision fp32 or bf16, got '" + text + "'");
+}
+
+bool cpuHasNativeBf16() {
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  std::string word;
+  while (cpuinfo >> word) {
+    if (word == "avx512_bf16" || word == "amx_bf16") return true;
+  }
+  return false;
 }
 
 const char* precisionName(Precision precision) {

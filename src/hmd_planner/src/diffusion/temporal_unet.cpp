@@ -38,6 +38,15 @@ TORCH_MODULE(PathLevel);
 
 }  // namespace
 
+torch::Tensor sinusoidalStepEmbedding(const torch::Tensor& t, int dim) {
+  // freq_i = exp(-i ln(1e4) / (half - 1)).
+  const int half = dim / 2;
+  const double scale = std::log(10000.0) / (half - 1);
+  const torch::Tensor freqs = torch::exp(torch::arange(half, torch::kFloat32) * -scale);
+  const torch::Tensor args = t.to(torch::kFloat32).unsqueeze(1) * freqs.unsqueeze(0);
+  return torch::cat({torch::sin(args), torch::cos(args)}, 1);
+}
+
 Conv1dBlockImpl::Conv1dBlockImpl(int in_channels, int out_channels, int kernel_size)
     : conv_(register_module(
           "conv",
@@ -126,15 +135,6 @@ int64_t TemporalUNetImpl::parameterCount() const {
   return count;
 }
 
-torch::Tensor TemporalUNetImpl::timeEmbedding(const torch::Tensor& t) const {
-  // Sinusoidal embedding of the integer step, sin half first: freq_i = exp(-i ln(1e4) / (half-1)).
-  const int half = config_.base_dim / 2;
-  const double scale = std::log(10000.0) / (half - 1);
-  const torch::Tensor freqs = torch::exp(torch::arange(half, torch::kFloat32) * -scale);
-  const torch::Tensor args = t.to(torch::kFloat32).unsqueeze(1) * freqs.unsqueeze(0);
-  return torch::cat({torch::sin(args), torch::cos(args)}, 1);
-}
-
 void TemporalUNetImpl::checkInput(const torch::Tensor& x, const torch::Tensor& level) const {
   if (x.dim() != 3 || x.size(2) != config_.transition_dim) {
     throw std::invalid_argument("unet: expected input [B, H, " +
@@ -156,7 +156,7 @@ void TemporalUNetImpl::checkInput(const torch::Tensor& x, const torch::Tensor& l
 torch::Tensor TemporalUNetImpl::forward(const torch::Tensor& x, const torch::Tensor& t,
                                         const torch::Tensor& level) {
   checkInput(x, level);
-  torch::Tensor embedding = time_mlp_->forward(timeEmbedding(t));
+  torch::Tensor embedding = time_mlp_->forward(sinusoidalStepEmbedding(t, config_.base_dim));
   if (level_mlp_) {
     const torch::Tensor index = level.to(torch::kLong) - 1;
     embedding = embedding +

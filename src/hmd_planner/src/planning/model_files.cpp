@@ -95,6 +95,13 @@ void emitConfig(YAML::Emitter& out, const MlpConfig& c) {
       << YAML::Value << c.output_dim << YAML::EndMap;
 }
 
+void emitConfig(YAML::Emitter& out, const ValueConfig& c) {
+  out << YAML::BeginMap << YAML::Key << "transition_dim" << YAML::Value << c.transition_dim
+      << YAML::Key << "horizon" << YAML::Value << c.horizon << YAML::Key << "base_dim"
+      << YAML::Value << c.base_dim << YAML::Key << "dim_mults" << YAML::Value << YAML::Flow
+      << c.dim_mults << YAML::Key << "kernel_size" << YAML::Value << c.kernel_size << YAML::EndMap;
+}
+
 UNetConfig parseUNetConfig(const YAML::Node& node, const std::string& where) {
   requireSection(node, where);
   UNetConfig c;
@@ -152,6 +159,32 @@ MlpConfig parseMlpConfig(const YAML::Node& node, const std::string& where) {
   c.output_dim = requireField<int>(node, "output_dim", where);
   if (c.input_dim <= 0 || c.output_dim <= 0) {
     throw ModelError(where + ": fields 'input_dim' and 'output_dim' must be positive");
+  }
+  return c;
+}
+
+ValueConfig parseValueConfig(const YAML::Node& node, const std::string& where) {
+  requireSection(node, where);
+  ValueConfig c;
+  c.transition_dim = requireField<int>(node, "transition_dim", where);
+  c.horizon = requireField<int>(node, "horizon", where);
+  c.base_dim = optionalField<int>(node, "base_dim", c.base_dim, where);
+  c.dim_mults = optionalField<std::vector<int>>(node, "dim_mults", c.dim_mults, where);
+  c.kernel_size = optionalField<int>(node, "kernel_size", c.kernel_size, where);
+  if (c.transition_dim <= 0) throw ModelError(where + ": field 'transition_dim' must be > 0");
+  if (c.horizon < 1) throw ModelError(where + ": field 'horizon' must be >= 1");
+  if (c.base_dim <= 0 || c.base_dim % 8 != 0) {
+    throw ModelError(where + ": field 'base_dim' must be a positive multiple of 8");
+  }
+  if (c.dim_mults.empty()) throw ModelError(where + ": field 'dim_mults' must not be empty");
+  for (int m : c.dim_mults) {
+    if (m <= 0) throw ModelError(where + ": field 'dim_mults' entries must be positive");
+  }
+  if (c.base_dim * c.dim_mults.back() % 32 != 0) {
+    throw ModelError(where + ": base_dim x the last dim_mult must be a multiple of 32");
+  }
+  if (c.kernel_size <= 0 || c.kernel_size % 2 == 0) {
+    throw ModelError(where + ": field 'kernel_size' must be a positive odd number");
   }
   return c;
 }

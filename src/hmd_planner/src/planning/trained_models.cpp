@@ -113,4 +113,32 @@ HeadModel loadHeadModel(const std::string& dir, const std::string& expected_kind
   return model;
 }
 
+torch::Tensor ValueModel::operator()(const torch::Tensor& x_t, const torch::Tensor& t) const {
+  return value.ptr()->forward(x_t, t) * target_std + target_mean;
+}
+
+ValueModel loadValueModel(const std::string& dir) {
+  const std::string file = dir + "/config.yaml";
+  const YAML::Node root = loadYamlFile(file);
+  ValueModel model;
+  model.header = loadHeader(dir, root, file, "value");
+  const YAML::Node network = requireMap(root, "network", file);
+  const ValueConfig config =
+      parseValueConfig(requireMap(network, "value", file), file + ": network.value");
+  if (config.transition_dim != model.header.action_dim + model.header.obs_dim) {
+    throw ModelError(file + ": network.value.transition_dim is " +
+                     std::to_string(config.transition_dim) + ", expected action_dim + obs_dim");
+  }
+  model.n_steps = requireField<int>(requireMap(network, "diffusion", file), "n_steps", file);
+  model.discount = requireField<double>(network, "discount", file);
+  model.termination_penalty = requireField<double>(network, "termination_penalty", file);
+  model.target_mean = requireField<double>(network, "target_mean", file);
+  model.target_std = requireField<double>(network, "target_std", file);
+  if (!(model.target_std > 0.0)) throw ModelError(file + ": field 'target_std' must be > 0");
+  model.value = ValueFunction(config);
+  loadWeights(*model.value, dir + "/" + requireField<std::string>(root, "weights", file));
+  model.value->eval();
+  return model;
+}
+
 }  // namespace hmd_planner

@@ -1,6 +1,7 @@
 #include "hmd_planner/training/training_recipe.h"
 
 #include "hmd_planner/planning/model_files.h"
+#include "hmd_planner/training/value_objective.h"
 
 namespace hmd_planner {
 
@@ -9,9 +10,9 @@ TrainingRecipe loadTrainingRecipe(const std::string& path) {
   TrainingRecipe recipe;
   recipe.kind = requireField<std::string>(root, "kind", path);
   if (recipe.kind != "diffusion" && recipe.kind != "inverse_dynamics" && recipe.kind != "reward" &&
-      recipe.kind != "depth") {
+      recipe.kind != "depth" && recipe.kind != "value") {
     throw ModelError(path + ": field 'kind' is '" + recipe.kind +
-                     "', expected diffusion, inverse_dynamics, reward or depth");
+                     "', expected diffusion, inverse_dynamics, reward, depth or value");
   }
   recipe.out = requireField<std::string>(root, "out", path);
   recipe.datasets = requireField<std::vector<std::string>>(root, "datasets", path);
@@ -63,6 +64,30 @@ std::unique_ptr<TrainingObjective> makeObjective(const TrainingRecipe& recipe,
       return std::make_unique<DepthObjective>(
           dataset, requireField<std::vector<int>>(network, "level_spans", where), hidden,
           recipe.trainer.seed);
+    } catch (const std::invalid_argument& e) {
+      throw ModelError(where + ": " + e.what());
+    }
+  }
+  if (recipe.kind == "value") {
+    YAML::Node value_node = network["value"] ? YAML::Clone(network["value"]) : YAML::Node();
+    if (!value_node.IsMap() && value_node.IsDefined() && !value_node.IsNull()) {
+      throw ModelError(where + ": field 'network.value' must be a map");
+    }
+    if (!value_node["transition_dim"]) {
+      value_node["transition_dim"] = dataset.actionDim() + dataset.obsDim();
+    }
+    const ValueConfig value = parseValueConfig(value_node, where + ": network.value");
+    ValueTargetConfig targets;
+    targets.discount = optionalField<double>(network, "discount", targets.discount, where);
+    targets.termination_penalty =
+        optionalField<double>(network, "termination_penalty", targets.termination_penalty, where);
+    const YAML::Node diffusion = network["diffusion"];
+    const int n_steps =
+        diffusion ? optionalField<int>(diffusion, "n_steps", 20, where + ": network.diffusion")
+                  : 20;
+    try {
+      return std::make_unique<ValueObjective>(dataset, value, n_steps, targets,
+                                              recipe.trainer.seed);
     } catch (const std::invalid_argument& e) {
       throw ModelError(where + ": " + e.what());
     }

@@ -90,6 +90,7 @@ void TrajectoryDataset::load(const std::vector<hmd_sim::TrajectoryRecord>& recor
   for (const auto& r : records) {
     offsets_.push_back(row);
     lengths_.push_back(r.length());
+    terminated_.push_back(static_cast<char>(r.terminated));
     for (int t = 0; t < r.length(); ++t, ++row) {
       float* dst = rows_.data() + row * width;
       std::memcpy(dst, src + row * columns, sizeof(float) * columns);
@@ -129,13 +130,16 @@ void WindowSampler::pick(int64_t* trajectory, int* start) {
   *start = static_cast<int>(k - before);
 }
 
-torch::Tensor WindowSampler::gather(int64_t batch, int first_column, int width) {
+torch::Tensor WindowSampler::gather(int64_t batch, int first_column, int width,
+                                    std::vector<std::pair<int64_t, int>>* origins) {
   torch::Tensor out = torch::empty({batch, spec_.horizon, width});
   float* dst = out.data_ptr<float>();
+  if (origins != nullptr) origins->clear();
   for (int64_t b = 0; b < batch; ++b) {
     int64_t trajectory = 0;
     int start = 0;
     pick(&trajectory, &start);
+    if (origins != nullptr) origins->emplace_back(trajectory, start);
     for (int h = 0; h < spec_.horizon; ++h, dst += width) {
       std::memcpy(dst, dataset_.row(trajectory, start + h * spec_.stride) + first_column,
                   sizeof(float) * width);
@@ -147,6 +151,12 @@ torch::Tensor WindowSampler::gather(int64_t batch, int first_column, int width) 
 torch::Tensor WindowSampler::sample(int64_t batch) {
   const int da = dataset_.actionDim();
   return gather(batch, spec_.include_actions ? 0 : da, spec_.channels(da, dataset_.obsDim()));
+}
+
+torch::Tensor WindowSampler::sample(int64_t batch, std::vector<std::pair<int64_t, int>>* origins) {
+  const int da = dataset_.actionDim();
+  return gather(batch, spec_.include_actions ? 0 : da, spec_.channels(da, dataset_.obsDim()),
+                origins);
 }
 
 torch::Tensor WindowSampler::sampleRows(int64_t batch) {

@@ -17,6 +17,10 @@ enum class Precision { kFloat32, kBFloat16 };
 Precision parsePrecision(const std::string& text, const std::string& where);
 const char* precisionName(Precision precision);
 
+//! Whether this CPU multiplies bfloat16 in hardware (AVX-512 BF16, from /proc/cpuinfo). Without
+//! it oneDNN emulates bf16 and kBFloat16 is slower and coarser than float32 (docs/throughput.md).
+bool cpuHasNativeBf16();
+
 //! The layer applied at `precision`; the result is float32 either way.
 torch::Tensor applyConv1d(torch::nn::Conv1dImpl& conv, const torch::Tensor& x, Precision precision);
 torch::Tensor applyConvTranspose1d(torch::nn::ConvTranspose1dImpl& conv, const torch::Tensor& x,

@@ -21,6 +21,10 @@ struct UNetConfig {
   int num_levels = 0;  //!< > 0: HM-Diffuser level conditioning over this many plan levels
 };
 
+//! Diffuser's sinusoidal embedding of integer diffusion steps [B] -> [B, dim], sin half first
+//! (the U-Net and the value function read the step the same way).
+torch::Tensor sinusoidalStepEmbedding(const torch::Tensor& t, int dim);
+
 //! Conv1d(k) -> GroupNorm(8) -> Mish.
 class Conv1dBlockImpl : public torch::nn::Module {
  public:
@@ -72,8 +76,6 @@ class TemporalUNetImpl : public torch::nn::Module {
   Precision precision() const { return precision_; }
 
  private:
-  torch::Tensor timeEmbedding(const torch::Tensor& t) const;
-
   UNetConfig config_;
   Precision precision_ = Precision::kFloat32;
   torch::nn::Sequential time_mlp_{nullptr};

@@ -8,6 +8,7 @@
 
 #include "hmd_planner/diffusion/gaussian_diffusion.h"
 #include "hmd_planner/diffusion/mlp_heads.h"
+#include "hmd_planner/guidance/value_function.h"
 #include "hmd_planner/training/trajectory_dataset.h"
 
 namespace hmd_planner {
@@ -48,9 +49,11 @@ void emitConfig(YAML::Emitter& out, const UNetConfig& config);
 void emitConfig(YAML::Emitter& out, const DiffusionConfig& config);
 void emitConfig(YAML::Emitter& out, const WindowSpec& spec);
 void emitConfig(YAML::Emitter& out, const MlpConfig& config);
+void emitConfig(YAML::Emitter& out, const ValueConfig& config);
 UNetConfig parseUNetConfig(const YAML::Node& node, const std::string& where);
 DiffusionConfig parseDiffusionConfig(const YAML::Node& node, const std::string& where);
 WindowSpec parseWindowSpec(const YAML::Node& node, const std::string& where);
 MlpConfig parseMlpConfig(const YAML::Node& node, const std::string& where);
+ValueConfig parseValueConfig(const YAML::Node& node, const std::string& where);
 
 }  // namespace hmd_planner

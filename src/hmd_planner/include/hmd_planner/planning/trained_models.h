@@ -7,6 +7,7 @@
 #include "hmd_planner/diffusion/gaussian_diffusion.h"
 #include "hmd_planner/diffusion/mlp_heads.h"
 #include "hmd_planner/diffusion/normalizer.h"
+#include "hmd_planner/guidance/value_function.h"
 #include "hmd_planner/training/training_objective.h"
 
 namespace hmd_planner {
@@ -35,11 +36,27 @@ struct HeadModel {
   Mlp mlp{nullptr};
 };
 
+//! A trained value head directory: V(x_t, t) in the data's return units.
+struct ValueModel {
+  ModelHeader header;
+  ValueFunction value{nullptr};
+  int n_steps = 20;  //!< the diffusion schedule it was trained on (a guided model's must match)
+  double discount = 0.997;
+  double termination_penalty = -100.0;
+  double target_mean = 0.0;
+  double target_std = 1.0;
+
+  //! Discounted returns-to-go of normalised windows x_t [B, horizon, Da + Do] at steps t [B];
+  //! differentiable in x_t.
+  torch::Tensor operator()(const torch::Tensor& x_t, const torch::Tensor& t) const;
+};
+
 //! Loads `<dir>/config.yaml` and its weights; every missing, mistyped or inconsistent field and
 //! every missing or mismatched weight file throws ModelError naming the file and the field.
 //! The model's samplers use `inference` (weights are fixed once loaded, so auto by default).
 DiffusionModel loadDiffusionModel(const std::string& dir,
                                   InferencePath inference = InferencePath::kAuto);
 HeadModel loadHeadModel(const std::string& dir, const std::string& expected_kind);
+ValueModel loadValueModel(const std::string& dir);
 
 }  // namespace hmd_planner

@@ -14,7 +14,7 @@ namespace hmd_planner {
 //! A training config file (`hmd_train --config FILE.yaml`): what to train, on which bags, into
 //! which model directory. See config/*.yaml for examples.
 struct TrainingRecipe {
-  std::string kind;  //!< diffusion, inverse_dynamics, reward or depth
+  std::string kind;  //!< diffusion, inverse_dynamics, reward, depth or value
   std::string out;
   std::vector<std::string> datasets;
   Normalizer::Kind normalizer = Normalizer::Kind::kLimits;

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "hmd_planner/diffusion/normalizer.h"
@@ -32,6 +33,10 @@ class TrajectoryDataset {
   int64_t trajectories() const { return static_cast<int64_t>(lengths_.size()); }
   int64_t transitions() const { return static_cast<int64_t>(rows_.size()) / rowWidth(); }
   int length(int64_t trajectory) const { return lengths_[static_cast<size_t>(trajectory)]; }
+  //! Whether the task ended the trajectory (a fall), not the time limit or a cut.
+  bool terminated(int64_t trajectory) const {
+    return terminated_[static_cast<size_t>(trajectory)] != 0;
+  }
   int maxLength() const;
   //! Normaliser over the [actions, observations] columns.
   const Normalizer& normalizer() const { return normalizer_; }
@@ -50,6 +55,7 @@ class TrajectoryDataset {
   std::vector<float> rows_;
   std::vector<int64_t> offsets_;
   std::vector<int> lengths_;
+  std::vector<char> terminated_;
 };
 
 //! What a window holds.
@@ -77,6 +83,9 @@ class WindowSampler {
   torch::Tensor sample(int64_t batch);
   //! Same, and the full rows ([batch, horizon, rowWidth]) for heads that need rewards.
   torch::Tensor sampleRows(int64_t batch);
+  //! sample(batch), and where each window starts (trajectory, first row) for targets that
+  //! depend on the rest of its trajectory (the value head's return-to-go).
+  torch::Tensor sample(int64_t batch, std::vector<std::pair<int64_t, int>>* origins);
 
   std::string rngState() const;
   void setRngState(const std::string& state);
@@ -84,7 +93,8 @@ class WindowSampler {
  private:
   void pick(int64_t* trajectory, int* start);
   //! `width` columns from `first_column` of every row of `batch` random windows.
-  torch::Tensor gather(int64_t batch, int first_column, int width);
+  torch::Tensor gather(int64_t batch, int first_column, int width,
+                       std::vector<std::pair<int64_t, int>>* origins = nullptr);
 
   const TrajectoryDataset& dataset_;
   WindowSpec spec_;

@@ -1,0 +1,59 @@
+#pragma once
+
+#include <vector>
+
+#include "hmd_planner/diffusion/diffusion_schedule.h"
+#include "hmd_planner/guidance/value_function.h"
+#include "hmd_planner/training/training_objective.h"
+
+namespace hmd_planner {
+
+//! What a window's value is: Diffuser's discounted return-to-go from the window's first step to
+//! the end of the trajectory it was cut from in the training data (a 10-step segment or a PTE
+//! trajectory: the extendable setting withholds the parent episode), with the termination
+//! penalty added to a terminated trajectory's last reward.
+struct ValueTargetConfig {
+  double discount = 0.997;
+  double termination_penalty = -100.0;
+};
+
+//! Return-to-go at every step of every trajectory: returns[trajectory][t].
+std::vector<std::vector<float>> discountedReturns(const TrajectoryDataset& dataset,
+                                                  const ValueTargetConfig& targets);
+
+//! Diffuser's value training: windows (actions and observations) noised to a uniform step t,
+//! the first observation inpainted as the sampler would, regressed with MSE onto their
+//! return-to-go, standardised by the training data's mean and deviation (written into the
+//! model's config.yaml, so the loaded head answers in returns).
+class ValueObjective : public TrainingObjective {
+ public:
+  //! Throws std::invalid_argument when no trajectory holds a window of `network.horizon`.
+  ValueObjective(const TrajectoryDataset& dataset, ValueConfig network, int n_steps,
+                 ValueTargetConfig targets, uint64_t seed);
+
+  std::string kind() const override { return "value"; }
+  std::shared_ptr<torch::nn::Module> module() override { return value_.ptr(); }
+  std::shared_ptr<torch::nn::Module> makeTwin() const override;
+  torch::Tensor loss(int64_t batch, at::Generator& generator) override;
+  void describe(YAML::Emitter& out) const override;
+  std::string samplerState() const override { return sampler_.rngState(); }
+  void setSamplerState(const std::string& state) override { sampler_.setRngState(state); }
+  //! The value head trains in float32 only; bf16 throws std::invalid_argument.
+  void setPrecision(Precision precision) override;
+
+  double targetMean() const { return mean_; }
+  double targetStd() const { return std_; }
+
+ private:
+  ValueConfig config_;
+  ValueTargetConfig targets_;
+  DiffusionSchedule schedule_;
+  int action_dim_;
+  ValueFunction value_;
+  WindowSampler sampler_;
+  std::vector<std::vector<float>> returns_;
+  double mean_ = 0.0;
+  double std_ = 1.0;
+};
+
+}  // namespace hmd_planner

@@ -1,0 +1,108 @@
+#include "hmd_planner/training/value_objective.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "hmd_planner/planning/model_files.h"
+
+namespace hmd_planner {
+
+std::vector<std::vector<float>> discountedReturns(const TrajectoryDataset& dataset,
+                                                  const ValueTargetConfig& targets) {
+  std::vector<std::vector<float>> returns(static_cast<size_t>(dataset.trajectories()));
+  const int reward_column = dataset.rowWidth() - 1;
+  for (int64_t i = 0; i < dataset.trajectories(); ++i) {
+    const int length = dataset.length(i);
+    auto& out = returns[static_cast<size_t>(i)];
+    out.resize(static_cast<size_t>(length));
+    // Accumulated from the end in double precision: 0.997^1000 still weighs about 5%.
+    double ahead = 0.0;
+    for (int t = length - 1; t >= 0; --t) {
+      double reward = dataset.row(i, t)[reward_column];
+      if (t == length - 1 && dataset.terminated(i)) reward += targets.termination_penalty;
+      ahead = reward + targets.discount * ahead;
+      out[static_cast<size_t>(t)] = static_cast<float>(ahead);
+    }
+  }
+  return returns;
+}
+
+ValueObjective::ValueObjective(const TrajectoryDataset& dataset, ValueConfig network, int n_steps,
+                               ValueTargetConfig targets, uint64_t seed)
+    : config_(network),
+      targets_(targets),
+      schedule_(n_steps),
+      action_dim_(dataset.actionDim()),
+      value_(nullptr),
+      sampler_(dataset, WindowSpec{network.horizon, 1, true}, seed),
+      returns_(discountedReturns(dataset, targets)) {
+  if (!(targets.discount > 0.0 && targets.discount <= 1.0)) {
+    throw std::invalid_argument("value: field 'discount' must be in (0, 1]");
+  }
+  if (network.transition_dim != dataset.actionDim() + dataset.obsDim()) {
+    throw std::invalid_argument("value: transition_dim " + std::to_string(network.transition_dim) +
+                                " is not the data's action_dim + obs_dim (" +
+                                std::to_string(dataset.actionDim() + dataset.obsDim()) + ")");
+  }
+  torch::manual_seed(seed);
+  value_ = ValueFunction(network);
+  // Standardise over the window starts the sampler can draw, each counted once.
+  double sum = 0.0;
+  double square = 0.0;
+  int64_t count = 0;
+  for (int64_t i = 0; i < dataset.trajectories(); ++i) {
+    const int starts = dataset.length(i) - network.horizon + 1;
+    for (int t = 0; t < starts; ++t) {
+      const double v = returns_[static_cast<size_t>(i)][static_cast<size_t>(t)];
+      sum += v;
+      square += v * v;
+      ++count;
+    }
+  }
+  mean_ = sum / static_cast<double>(count);
+  std_ = std::sqrt(std::max(square / static_cast<double>(count) - mean_ * mean_, 0.0));
+  if (std_ < 1e-6) std_ = 1.0;  // every window worth the same: nothing to scale
+}
+
+std::shared_ptr<torch::nn::Module> ValueObjective::makeTwin() const {
+  return ValueFunction(config_).ptr();
+}
+
+void ValueObjective::setPrecision(Precision precision) {
+  if (precision != Precision::kFloat32) {
+    throw std::invalid_argument("value: trainer field 'precision' must be fp32 for a value head");
+  }
+}
+
+torch::Tensor ValueObjective::loss(int64_t batch, at::Generator& generator) {
+  std::vector<std::pair<int64_t, int>> origins;
+  const torch::Tensor x0 = sampler_.sample(batch, &origins);
+  torch::Tensor target = torch::empty({batch});
+  float* dst = target.data_ptr<float>();
+  for (int64_t b = 0; b < batch; ++b) {
+    const auto& [trajectory, start] = origins[static_cast<size_t>(b)];
+    dst[b] = static_cast<float>(
+        (returns_[static_cast<size_t>(trajectory)][static_cast<size_t>(start)] - mean_) / std_);
+  }
+  const torch::Tensor t = torch::randint(schedule_.steps, {batch}, generator, torch::kLong);
+  const torch::Tensor noise = torch::randn(x0.sizes(), generator, x0.options());
+  const torch::Tensor ac = schedule_.alphas_cumprod.index_select(0, t).view({-1, 1, 1});
+  const torch::Tensor x_t = conditionFromWindow(x0, action_dim_, ConditionMode::kStart)
+                                .apply(torch::sqrt(ac) * x0 + torch::sqrt(1 - ac) * noise);
+  return torch::mse_loss(value_->forward(x_t, t), target);
+}
+
+void ValueObjective::describe(YAML::Emitter& out) const {
+  out << YAML::BeginMap;
+  out << YAML::Key << "value" << YAML::Value;
+  emitConfig(out, config_);
+  out << YAML::Key << "diffusion" << YAML::Value << YAML::BeginMap << YAML::Key << "n_steps"
+      << YAML::Value << schedule_.steps << YAML::EndMap;
+  out << YAML::Key << "discount" << YAML::Value << targets_.discount;
+  out << YAML::Key << "termination_penalty" << YAML::Value << targets_.termination_penalty;
+  out << YAML::Key << "target_mean" << YAML::Value << mean_;
+  out << YAML::Key << "target_std" << YAML::Value << std_;
+  out << YAML::EndMap;
+}
+
+}  // namespace hmd_planner

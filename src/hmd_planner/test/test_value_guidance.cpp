@@ -1,0 +1,244 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <numeric>
+
+#include "hmd_planner/guidance/value_guide.h"
+#include "hmd_planner/planning/model_files.h"
+#include "hmd_planner/training/trainer.h"
+#include "hmd_planner/training/training_recipe.h"
+#include "hmd_planner/training/value_objective.h"
+
+namespace fs = std::filesystem;
+using namespace hmd_planner;
+
+namespace {
+
+// A toy return landscape: a point that moves at its own constant speed along x for 24 steps,
+// rewarded its speed each step (velocity in the observation, action = speed), so a window's
+// return-to-go grows with the speed it shows.
+std::vector<hmd_sim::TrajectoryRecord> toyRecords(int count, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<float> speed_of(0.0F, 1.0F);
+  std::vector<hmd_sim::TrajectoryRecord> records;
+  for (int i = 0; i < count; ++i) {
+    hmd_sim::TrajectoryRecord r;
+    r.scene = "toy";
+    r.id = static_cast<uint64_t>(i);
+    r.obs_dim = 2;
+    r.action_dim = 1;
+    const float speed = speed_of(rng);
+    for (int t = 0; t < 24; ++t) {
+      r.observations.insert(r.observations.end(), {0.1F * speed * static_cast<float>(t), speed});
+      r.actions.push_back(speed);
+      r.rewards.push_back(speed);
+    }
+    records.push_back(std::move(r));
+  }
+  return records;
+}
+
+// A random walk x_t+1 = x_t + 0.1 a_t with uniform actions, rewarded the action: the data hold
+// every action sequence, so unguided sampling averages a return near 0 and guidance has room.
+std::vector<hmd_sim::TrajectoryRecord> randomWalkRecords(int count, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<float> uniform(-1.0F, 1.0F);
+  std::vector<hmd_sim::TrajectoryRecord> records;
+  for (int i = 0; i < count; ++i) {
+    hmd_sim::TrajectoryRecord r;
+    r.scene = "toy";
+    r.id = static_cast<uint64_t>(i);
+    r.obs_dim = 1;
+    r.action_dim = 1;
+    float x = uniform(rng);
+    for (int t = 0; t < 24; ++t) {
+      const float a = uniform(rng);
+      r.observations.push_back(x);
+      r.actions.push_back(a);
+      r.rewards.push_back(a);
+      x += 0.1F * a;
+    }
+    records.push_back(std::move(r));
+  }
+  return records;
+}
+
+ValueConfig toyValueConfig(int transition_dim = 3) {
+  ValueConfig c;
+  c.transition_dim = transition_dim;
+  c.horizon = 8;
+  c.base_dim = 16;
+  c.dim_mults = {1, 2};
+  return c;
+}
+
+TrainerConfig toyTrainer(int64_t steps) {
+  TrainerConfig c;
+  c.steps = steps;
+  c.batch = 64;
+  c.learning_rate = 2e-3;
+  c.ema_start = 10;
+  c.ema_every = 1;
+  c.ema_decay = 0.9;
+  c.log_every = 50;
+  c.checkpoint_every = steps;
+  c.threads = 1;
+  return c;
+}
+
+class ValueGuidanceTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("hmd_value_test_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // Trains the toy value head (20 diffusion steps) and loads it back.
+  ValueModel trainValue(const TrajectoryDataset& dataset, int64_t steps) const {
+    ValueObjective objective(dataset, toyValueConfig(dataset.actionDim() + dataset.obsDim()), 20,
+                             ValueTargetConfig{0.9, -100.0}, 3);
+    Trainer trainer(objective, dataset.normalizer(), toyTrainer(steps),
+                    {"toy", dataset.obsDim(), dataset.actionDim(), {}, "test"},
+                    (dir_ / "value").string());
+    trainer.run(false);
+    return loadValueModel((dir_ / "value").string());
+  }
+
+  fs::path dir_;
+};
+
+// Spearman's rank correlation.
+double rankCorrelation(const std::vector<double>& a, const std::vector<double>& b) {
+  auto ranks = [](const std::vector<double>& v) {
+    std::vector<size_t> order(v.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](size_t i, size_t j) { return v[i] < v[j]; });
+    std::vector<double> rank(v.size());
+    for (size_t k = 0; k < order.size(); ++k) rank[order[k]] = static_cast<double>(k);
+    return rank;
+  };
+  const auto ra = ranks(a);
+  const auto rb = ranks(b);
+  const double n = static_cast<double>(a.size());
+  double d2 = 0.0;
+  for (size_t i = 0; i < ra.size(); ++i) d2 += (ra[i] - rb[i]) * (ra[i] - rb[i]);
+  return 1.0 - 6.0 * d2 / (n * (n * n - 1.0));
+}
+
+}  // namespace
+
+TEST(DiscountedReturns, SumToTheTrajectorysEndWithThePenaltyOnATerminalLastStep) {
+  auto records = toyRecords(2, 0);
+  for (auto& r : records) {
+    r.observations.resize(6);
+    r.actions.resize(3);
+    r.rewards = {1.0F, 2.0F, 4.0F};
+  }
+  records[1].terminated = true;
+  const TrajectoryDataset dataset(records, Normalizer::Kind::kLimits);
+  const auto returns = discountedReturns(dataset, ValueTargetConfig{0.5, -100.0});
+  ASSERT_EQ(returns.size(), 2U);
+  EXPECT_FLOAT_EQ(returns[0][2], 4.0F);
+  EXPECT_FLOAT_EQ(returns[0][1], 2.0F + 0.5F * 4.0F);
+  EXPECT_FLOAT_EQ(returns[0][0], 1.0F + 0.5F * 4.0F);
+  EXPECT_FLOAT_EQ(returns[1][2], 4.0F - 100.0F);
+  EXPECT_FLOAT_EQ(returns[1][0], 1.0F + 0.5F * (2.0F + 0.5F * (4.0F - 100.0F)));
+}
+
+TEST_F(ValueGuidanceTest, ValueHeadRanksWindowsByTheirReturn) {
+  const TrajectoryDataset dataset(toyRecords(200, 1), Normalizer::Kind::kLimits);
+  const ValueModel value = trainValue(dataset, 400);
+  // Clean windows (t = 0) from trajectories the training never saw.
+  const TrajectoryDataset held_out(toyRecords(64, 99), dataset.normalizer());
+  WindowSampler windows(held_out, WindowSpec{8, 1, true}, 5);
+  std::vector<std::pair<int64_t, int>> origins;
+  const torch::Tensor x = windows.sample(64, &origins);
+  const auto truth = discountedReturns(held_out, ValueTargetConfig{0.9, -100.0});
+  torch::NoGradGuard no_grad;
+  const torch::Tensor predicted = value(x, torch::zeros({64}, torch::kLong));
+  std::vector<double> want;
+  std::vector<double> got;
+  for (int64_t b = 0; b < 64; ++b) {
+    const auto& [trajectory, start] = origins[static_cast<size_t>(b)];
+    want.push_back(truth[static_cast<size_t>(trajectory)][static_cast<size_t>(start)]);
+    got.push_back(predicted[b].item<double>());
+  }
+  EXPECT_GT(rankCorrelation(want, got), 0.8);
+}
+
+TEST_F(ValueGuidanceTest, GuidanceRaisesTheValueOfSampledWindows) {
+  const TrajectoryDataset dataset(randomWalkRecords(300, 1), Normalizer::Kind::kLimits);
+  const ValueModel value = trainValue(dataset, 400);
+  DiffusionObjective diffusion_objective(dataset, UNetConfig{2, 16, {1, 2}, 5, 0},
+                                         DiffusionConfig{20, false, true, 1, 1.0},
+                                         {{0, WindowSpec{8, 1, true}}}, ConditionMode::kStart, 4);
+  Trainer trainer(diffusion_objective, dataset.normalizer(), toyTrainer(400),
+                  {"toy", 1, 1, {}, "test"}, (dir_ / "diffusion").string());
+  trainer.run(false);
+  const DiffusionModel model = loadDiffusionModel((dir_ / "diffusion").string());
+  Inpainting condition(64, 8, 2);
+  condition.set(0, 1, dataset.normalizer().normalize(torch::tensor({0.0F, 0.0F})).slice(0, 1, 2));
+  GuideSettings settings;
+  settings.scale = 1.0;
+  settings.t_stopgrad = 1;
+  // The planned actions' discounted sum, what the value stands for inside the window.
+  auto mean_action = [&](const SampleGuide& guide) {
+    auto generator = makeGenerator(7);
+    const torch::Tensor x0 = model.diffusion->sampleDdpm(condition, {}, generator, guide);
+    return dataset.normalizer().unnormalize(x0.reshape({-1, 2})).select(1, 0).mean().item<double>();
+  };
+  const double unguided = mean_action({});
+  const double guided = mean_action(makeValueGuide(value, settings, condition));
+  // Measured 0.011 unguided, 0.157 guided; one sample mean's standard error is about 0.026.
+  EXPECT_GT(guided, unguided + 0.1) << "unguided " << unguided << ", guided " << guided;
+}
+
+TEST_F(ValueGuidanceTest, GuideRefusesAWindowOrScheduleTheValueWasNotTrainedOn) {
+  const TrajectoryDataset dataset(toyRecords(50, 1), Normalizer::Kind::kLimits);
+  const ValueModel value = trainValue(dataset, 2);
+  Inpainting condition(2, 16, 3);
+  const SampleGuide guide = makeValueGuide(value, GuideSettings{}, condition);
+  try {
+    guide(torch::zeros({2, 16, 3}), torch::full({2}, 5, torch::kLong), torch::ones({2, 1, 1}));
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("windows of 8 x 3"), std::string::npos) << e.what();
+  }
+  const SampleGuide short_guide = makeValueGuide(value, GuideSettings{}, Inpainting(2, 8, 3));
+  try {
+    short_guide(torch::zeros({2, 8, 3}), torch::full({2}, 30, torch::kLong),
+                torch::ones({2, 1, 1}));
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("trained on 20 diffusion steps"), std::string::npos)
+        << e.what();
+  }
+  GuideSettings bad;
+  bad.n_guide_steps = -1;
+  EXPECT_THROW(makeValueGuide(value, bad, condition), std::invalid_argument);
+}
+
+TEST_F(ValueGuidanceTest, ValueRecipeFieldsAreCheckedByName) {
+  const TrajectoryDataset dataset(toyRecords(20, 1), Normalizer::Kind::kLimits);
+  TrainingRecipe recipe;
+  recipe.kind = "value";
+  recipe.network = YAML::Load("{value: {horizon: 8, base_dim: 12}}");
+  try {
+    makeObjective(recipe, dataset, "recipe.yaml");
+    FAIL();
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("field 'base_dim'"), std::string::npos) << e.what();
+  }
+  recipe.network = YAML::Load("{value: {horizon: 40, base_dim: 16, dim_mults: [1, 2]}}");
+  try {
+    makeObjective(recipe, dataset, "recipe.yaml");
+    FAIL();
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("no trajectory spans 40 steps"), std::string::npos)
+        << e.what();
+  }
+  recipe.network = YAML::Load("{value: {horizon: 8, base_dim: 16, dim_mults: [1, 2]}}");
+  EXPECT_EQ(makeObjective(recipe, dataset, "recipe.yaml")->kind(), "value");
+}
