@@ -1,0 +1,9 @@
+stage: hd-x-high-1
+scene: maze2d-large
+artifact: src/hmd_planner/models/extendable/maze2d-large/hd-x/high
+seconds: 5769
+threads: 1
+host_cpus: 2
+git_commit: 513a57e
+finished: 2026-12-17T05:49:49Z
+steps: 23100
