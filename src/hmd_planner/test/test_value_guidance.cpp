@@ -6,9 +6,12 @@
 
 #include "hmd_planner/guidance/value_guide.h"
 #include "hmd_planner/planning/model_files.h"
+#include "hmd_planner/planning/recursive_planner.h"
+#include "hmd_planner/rl/policy_collector.h"
 #include "hmd_planner/training/trainer.h"
 #include "hmd_planner/training/training_recipe.h"
 #include "hmd_planner/training/value_objective.h"
+#include "hmd_sim/scene_registry.h"
 
 namespace fs = std::filesystem;
 using namespace hmd_planner;
@@ -241,4 +244,73 @@ TEST_F(ValueGuidanceTest, ValueRecipeFieldsAreCheckedByName) {
   }
   recipe.network = YAML::Load("{value: {horizon: 8, base_dim: 16, dim_mults: [1, 2]}}");
   EXPECT_EQ(makeObjective(recipe, dataset, "recipe.yaml")->kind(), "value");
+}
+
+// Diffuser's locomotion planning through the Planner interface: objective "return" samples the
+// start-conditioned batch with guidance and keeps the most valuable candidate; a planner without
+// a value head, or a head for other windows, is refused by name.
+TEST_F(ValueGuidanceTest, ReturnObjectivePlansAHopperStartWithGuidanceAndRanksByValue) {
+  PolicyCollectConfig collect;
+  collect.scene = "hopper";
+  collect.transitions = 2000;
+  collect.seed = 4;
+  collect.threads = 1;
+  const auto records = collectPolicyEpisodes(collect);
+  const TrajectoryDataset dataset(records, Normalizer::Kind::kLimits);
+  const Provenance provenance{"hopper", dataset.obsDim(), dataset.actionDim(), {}, "test"};
+  DiffusionObjective diffusion_objective(dataset, UNetConfig{14, 16, {1, 2}, 5, 0},
+                                         DiffusionConfig{20, false, false, 3, 10.0},
+                                         {{0, WindowSpec{8, 1, true}}}, ConditionMode::kStart, 4);
+  Trainer(diffusion_objective, dataset.normalizer(), toyTrainer(30), provenance,
+          (dir_ / "diffusion").string())
+      .run(false);
+  ValueConfig value_config;
+  value_config.transition_dim = 14;
+  value_config.horizon = 8;
+  value_config.base_dim = 16;
+  value_config.dim_mults = {1, 2};
+  ValueObjective value_objective(dataset, value_config, 20, ValueTargetConfig{}, 3);
+  Trainer(value_objective, dataset.normalizer(), toyTrainer(30), provenance,
+          (dir_ / "value").string())
+      .run(false);
+  const auto scene = hmd_sim::makeSceneAdapter("hopper");
+  const SamplerSettings ddpm{"ddpm", 20, 0.0};
+  FlatPlanner planner(scene, loadDiffusionModel((dir_ / "diffusion").string()), ddpm, 8,
+                      loadValueModel((dir_ / "value").string()), GuideSettings{});
+  EXPECT_TRUE(planner.maximisesReturn());
+  PlanRequest request;
+  request.objective = "return";
+  request.start =
+      Eigen::Map<const Eigen::VectorXf>(records.front().observationAt(0), 11).cast<double>();
+  const PlanResult plan = planner.plan(request);
+  ASSERT_EQ(plan.candidate_value.size(), 8U);
+  EXPECT_EQ(plan.dense.rows(), 8);
+  EXPECT_EQ(plan.dense.cols(), 11);
+  EXPECT_EQ(plan.actions.rows(), 7);
+  EXPECT_EQ(plan.actions.cols(), 3);
+  EXPECT_LT((plan.dense.row(0).transpose() - request.start).norm(), 1e-4);
+  for (double v : plan.candidate_value) EXPECT_TRUE(std::isfinite(v));
+  // The same request with another seed keeps its own batch's best.
+  request.seed = 1;
+  EXPECT_EQ(planner.plan(request).candidate_value.size(), 8U);
+
+  FlatPlanner goal_only(scene, loadDiffusionModel((dir_ / "diffusion").string()), ddpm, 8);
+  try {
+    goal_only.plan(request);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("field 'value'"), std::string::npos) << e.what();
+  }
+  value_config.horizon = 12;
+  ValueObjective long_value(dataset, value_config, 20, ValueTargetConfig{}, 3);
+  Trainer(long_value, dataset.normalizer(), toyTrainer(2), provenance,
+          (dir_ / "long_value").string())
+      .run(false);
+  try {
+    FlatPlanner mismatched(scene, loadDiffusionModel((dir_ / "diffusion").string()), ddpm, 8,
+                           loadValueModel((dir_ / "long_value").string()), GuideSettings{});
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("windows of 12 x 14"), std::string::npos) << e.what();
+  }
 }

@@ -10,9 +10,9 @@ namespace hmd_planner {
 
 torch::Tensor sampleWith(GaussianDiffusion& diffusion, const Inpainting& condition,
                          const torch::Tensor& level, const SamplerSettings& settings,
-                         at::Generator& generator) {
-  if (settings.sampler == "ddpm") return diffusion.sampleDdpm(condition, level, generator);
-  return diffusion.sampleDdim(condition, level, settings.steps, settings.eta, generator);
+                         at::Generator& generator, const SampleGuide& guide) {
+  if (settings.sampler == "ddpm") return diffusion.sampleDdpm(condition, level, generator, guide);
+  return diffusion.sampleDdim(condition, level, settings.steps, settings.eta, generator, guide);
 }
 
 Eigen::MatrixXd toEigen(const torch::Tensor& states) {
@@ -54,16 +54,29 @@ PlanResult Planner::plan(const PlanRequest& request) {
 }
 
 ValidatedRequest Planner::validate(const PlanRequest& request) const {
-  if (request.objective == "return") {
+  const bool maximise = request.objective == "return";
+  if (maximise && !maximisesReturn()) {
     throw std::invalid_argument(
-        "objective: 'return' (maximise return) needs a value head and guided sampling, which "
-        "this planner does not have; only 'goal' is served");
+        "objective: 'return' (maximise return) needs a value head, which this " + kind() +
+        " planner has none of (planner.yaml field 'value'); it serves 'goal'");
   }
-  if (!request.objective.empty() && request.objective != "goal") {
+  if (!maximise && !request.objective.empty() && request.objective != "goal") {
     throw std::invalid_argument("objective: expected 'goal' or 'return', got '" +
                                 request.objective + "'");
   }
   hmd_sim::requireFiniteVector(request.start, obs_dim_, "start");
+  if (maximise) {
+    scene_->requireValidStart(request.start, "start");
+    ValidatedRequest validated{request, Eigen::VectorXd::Zero(obs_dim_), resolveSettings(request),
+                               resolveCandidates(request)};
+    if (request.level != -1 && request.level != 1) {
+      throw std::invalid_argument("level: expected -1 or 1 for objective 'return'");
+    }
+    if (request.budget_steps != 0) {
+      throw std::invalid_argument("budget_steps: expected 0 for objective 'return'");
+    }
+    return validated;
+  }
   if (!scene_->hasGoal()) scene_->requireValidGoal(request.goal, "goal");
   if (request.goal.size() != 2 && request.goal.size() != obs_dim_) {
     throw std::invalid_argument("goal: expected 2 (x, y) or " + std::to_string(obs_dim_) +

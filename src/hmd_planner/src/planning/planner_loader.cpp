@@ -72,7 +72,22 @@ std::unique_ptr<Planner> loadPlanner(const std::string& dir,
   };
   try {
     if (kind == "diffuser") {
-      return std::make_unique<FlatPlanner>(scene, model("diffusion"), defaults, candidates);
+      std::optional<ValueModel> value;
+      if (root["value"]) {
+        value = loadValueModel(dir + "/" + requireField<std::string>(root, "value", file));
+        requireScene(value->header, scene_name, file);
+      }
+      GuideSettings guide;
+      if (const YAML::Node g = root["guide"]) {
+        const std::string at = file + ": guide";
+        guide.scale = optionalField<double>(g, "scale", guide.scale, at);
+        guide.n_guide_steps = optionalField<int>(g, "n_guide_steps", guide.n_guide_steps, at);
+        guide.t_stopgrad = optionalField<int>(g, "t_stopgrad", guide.t_stopgrad, at);
+        guide.scale_grad_by_std =
+            optionalField<bool>(g, "scale_grad_by_std", guide.scale_grad_by_std, at);
+      }
+      return std::make_unique<FlatPlanner>(scene, model("diffusion"), defaults, candidates,
+                                           std::move(value), guide);
     }
     auto inverse_dynamics = optionalHead(root, "inverse_dynamics", "inverse_dynamics", dir, file);
     if (kind == "hd") {

@@ -1,5 +1,7 @@
 #include "hmd_planner/planning/recursive_planner.h"
 
+#include <c10/core/InferenceMode.h>
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -246,16 +248,70 @@ PlanResult HierarchicalPlanner::sample(const ValidatedRequest& validated,
 }
 
 FlatPlanner::FlatPlanner(std::shared_ptr<const hmd_sim::SceneAdapter> scene, DiffusionModel model,
-                         SamplerSettings defaults, int candidates)
+                         SamplerSettings defaults, int candidates, std::optional<ValueModel> value,
+                         GuideSettings guide)
     : Planner(std::move(scene), model.header.obs_dim, model.header.action_dim, std::move(defaults),
               candidates),
-      model_(std::move(model)) {
+      model_(std::move(model)),
+      value_(std::move(value)),
+      guide_(guide) {
   if (!model_.levels.front().window.include_actions) {
     throw std::invalid_argument("diffuser: the model must plan states and actions");
   }
+  guide_.validate();
+  if (!value_) return;
+  const ValueConfig& v = value_->value->config();
+  const int horizon = model_.levels.front().window.horizon;
+  if (v.horizon != horizon || v.transition_dim != action_dim_ + obs_dim_) {
+    throw std::invalid_argument("value: the head scores windows of " + std::to_string(v.horizon) +
+                                " x " + std::to_string(v.transition_dim) + ", the model plans " +
+                                std::to_string(horizon) + " x " +
+                                std::to_string(action_dim_ + obs_dim_));
+  }
+  if (value_->n_steps != model_.diffusion->config().n_steps) {
+    throw std::invalid_argument(
+        "value: the head was trained on " + std::to_string(value_->n_steps) +
+        " diffusion steps, the model on " + std::to_string(model_.diffusion->config().n_steps));
+  }
+  if (value_->header.scene != model_.header.scene) {
+    throw std::invalid_argument("value: trained on '" + value_->header.scene + "', the model on '" +
+                                model_.header.scene + "'");
+  }
+}
+
+PlanResult FlatPlanner::sampleForReturn(const ValidatedRequest& validated,
+                                        at::Generator& generator) {
+  const int candidates = validated.candidates;
+  const int horizon = model_.levels.front().window.horizon;
+  const int da = action_dim_;
+  Inpainting condition(candidates, horizon, da + obs_dim_);
+  condition.set(0, da, normalizeObs(model_, validated.request.start));
+  const torch::Tensor x = sampleWith(*model_.diffusion, condition, {}, validated.settings,
+                                     generator, makeValueGuide(*value_, guide_, condition));
+  torch::Tensor values;
+  {
+    c10::InferenceMode outside_inference(false);
+    torch::NoGradGuard no_grad;
+    values = (*value_)(x.clone(), torch::zeros({candidates}, torch::kLong));
+  }
+  const torch::Tensor plan = model_.header.normalizer.unnormalize(x);
+  PlanResult result;
+  int best = 0;
+  for (int64_t c = 0; c < candidates; ++c) {
+    result.candidate_value.push_back(values[c].item<double>());
+    if (result.candidate_value.back() > result.candidate_value[static_cast<size_t>(best)]) {
+      best = static_cast<int>(c);
+    }
+  }
+  result.start_level = 1;
+  result.dense = toEigen(plan[best].slice(1, da));
+  result.levels.push_back({1, 1, result.dense});
+  result.actions = toEigen(plan[best].slice(1, 0, da).slice(0, 0, horizon - 1));
+  return result;
 }
 
 PlanResult FlatPlanner::sample(const ValidatedRequest& validated, at::Generator& generator) {
+  if (validated.request.objective == "return") return sampleForReturn(validated, generator);
   const PlanRequest& request = validated.request;
   const Eigen::VectorXd& goal = validated.goal;
   const SamplerSettings& settings = validated.settings;

@@ -20,16 +20,16 @@ struct SamplerSettings {
   double eta = 0.0;              //!< DDIM noise (0: deterministic given the initial noise)
 };
 
-//! Draws one batch of trajectories with the configured sampler.
+//! Draws one batch of trajectories with the configured sampler (guided when `guide` is set).
 torch::Tensor sampleWith(GaussianDiffusion& diffusion, const Inpainting& condition,
                          const torch::Tensor& level, const SamplerSettings& settings,
-                         at::Generator& generator);
+                         at::Generator& generator, const SampleGuide& guide = {});
 
 struct PlanRequest {
   Eigen::VectorXd start;  //!< full observation (Maze2D: x, y, vx, vy)
   Eigen::VectorXd goal;   //!< goal position (x, y) or a full observation
-  //! "goal" (or empty): reach `goal`, inpainted; "return": maximise return with a value head
-  //! (refused until guided sampling exists).
+  //! "goal" (or empty): reach `goal`, inpainted; "return": maximise return, sampled with value
+  //! guidance and ranked by value (planners with a value head; `goal` is ignored).
   std::string objective;
   int level = -1;  //!< start level; -1: Adaptive Plan Pondering (or the top level)
   uint64_t seed = 0;
@@ -61,6 +61,9 @@ struct PlanResult {
   //! feasible, the cheapest among equally feasible ones.
   std::vector<double> candidate_feasibility;
   std::vector<double> candidate_cost;
+  //! Objective "return": every candidate's value (discounted return-to-go), in batch order; the
+  //! kept plan is the most valuable.
+  std::vector<double> candidate_value;
   bool sized = false;  //!< from a planner that sizes its plans (route keeping applies)
   double seconds = 0.0;
 };
@@ -81,6 +84,8 @@ class Planner {
   virtual int levels() const = 0;
   //! Whether the planner honours PlanRequest::budget_steps (the others plan a fixed horizon).
   virtual bool sizesPlan() const { return false; }
+  //! Whether it serves the objective "return" (a value head guides its sampling).
+  virtual bool maximisesReturn() const { return false; }
   //! Validates, then samples without gradients from a generator seeded by the request, and
   //! fills feasibility and timing. Throws std::invalid_argument naming the field for a bad
   //! request (wrong dims, NaN, start or goal the scene refuses (Maze2D: in a wall or off the map; a

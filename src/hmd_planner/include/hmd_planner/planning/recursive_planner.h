@@ -2,6 +2,7 @@
 
 #include <optional>
 
+#include "hmd_planner/guidance/value_guide.h"
 #include "hmd_planner/planning/planner.h"
 
 namespace hmd_planner {
@@ -85,15 +86,23 @@ class HierarchicalPlanner : public Planner {
 //! inpainted; the plan's own action channels are returned as its actions.
 class FlatPlanner : public Planner {
  public:
+  //! With a value head, objective "return" samples the start-conditioned batch with value
+  //! guidance and keeps the most valuable candidate (Diffuser's locomotion planning); the value
+  //! must score the model's windows on its schedule (std::invalid_argument otherwise).
   FlatPlanner(std::shared_ptr<const hmd_sim::SceneAdapter> scene, DiffusionModel model,
-              SamplerSettings defaults, int candidates);
+              SamplerSettings defaults, int candidates, std::optional<ValueModel> value = {},
+              GuideSettings guide = {});
 
   std::string kind() const override { return "diffuser"; }
   int levels() const override { return 1; }
+  bool maximisesReturn() const override { return value_.has_value(); }
 
  private:
   PlanResult sample(const ValidatedRequest& request, at::Generator& generator) override;
+  PlanResult sampleForReturn(const ValidatedRequest& request, at::Generator& generator);
   DiffusionModel model_;
+  std::optional<ValueModel> value_;
+  GuideSettings guide_;
 };
 
 }  // namespace hmd_planner
