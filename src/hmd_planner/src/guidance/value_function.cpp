@@ -84,10 +84,4 @@ torch::Tensor ValueFunctionImpl::forward(const torch::Tensor& x, const torch::Te
   return final_->forward(torch::cat({h.flatten(1), embedding}, 1)).squeeze(1);
 }
 
-int64_t ValueFunctionImpl::parameterCount() const {
-  int64_t count = 0;
-  for (const auto& p : parameters()) count += p.numel();
-  return count;
-}
-
 }  // namespace hmd_planner

@@ -67,15 +67,14 @@ ValidatedRequest Planner::validate(const PlanRequest& request) const {
   hmd_sim::requireFiniteVector(request.start, obs_dim_, "start");
   if (maximise) {
     scene_->requireValidStart(request.start, "start");
-    ValidatedRequest validated{request, Eigen::VectorXd::Zero(obs_dim_), resolveSettings(request),
-                               resolveCandidates(request)};
     if (request.level != -1 && request.level != 1) {
       throw std::invalid_argument("level: expected -1 or 1 for objective 'return'");
     }
     if (request.budget_steps != 0) {
       throw std::invalid_argument("budget_steps: expected 0 for objective 'return'");
     }
-    return validated;
+    return {request, Eigen::VectorXd::Zero(obs_dim_), resolveSettings(request),
+            resolveCandidates(request)};
   }
   if (!scene_->hasGoal()) scene_->requireValidGoal(request.goal, "goal");
   if (request.goal.size() != 2 && request.goal.size() != obs_dim_) {

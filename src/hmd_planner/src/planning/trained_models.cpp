@@ -130,8 +130,8 @@ ValueModel loadValueModel(const std::string& dir) {
                      std::to_string(config.transition_dim) + ", expected action_dim + obs_dim");
   }
   model.n_steps = requireField<int>(requireMap(network, "diffusion", file), "n_steps", file);
-  model.discount = requireField<double>(network, "discount", file);
-  model.termination_penalty = requireField<double>(network, "termination_penalty", file);
+  model.targets.discount = requireField<double>(network, "discount", file);
+  model.targets.termination_penalty = requireField<double>(network, "termination_penalty", file);
   model.target_mean = requireField<double>(network, "target_mean", file);
   model.target_std = requireField<double>(network, "target_std", file);
   if (!(model.target_std > 0.0)) throw ModelError(file + ": field 'target_std' must be > 0");

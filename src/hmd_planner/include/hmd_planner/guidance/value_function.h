@@ -27,7 +27,6 @@ class ValueFunctionImpl : public torch::nn::Module {
 
   torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& t);
   const ValueConfig& config() const { return config_; }
-  int64_t parameterCount() const;
 
  private:
   ValueConfig config_;

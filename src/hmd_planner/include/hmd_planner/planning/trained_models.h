@@ -9,6 +9,7 @@
 #include "hmd_planner/diffusion/normalizer.h"
 #include "hmd_planner/guidance/value_function.h"
 #include "hmd_planner/training/training_objective.h"
+#include "hmd_planner/training/value_objective.h"
 
 namespace hmd_planner {
 
@@ -41,8 +42,7 @@ struct ValueModel {
   ModelHeader header;
   ValueFunction value{nullptr};
   int n_steps = 20;  //!< the diffusion schedule it was trained on (a guided model's must match)
-  double discount = 0.997;
-  double termination_penalty = -100.0;
+  ValueTargetConfig targets;  //!< what its values are returns of
   double target_mean = 0.0;
   double target_std = 1.0;
 

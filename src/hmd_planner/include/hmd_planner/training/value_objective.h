@@ -41,9 +41,6 @@ class ValueObjective : public TrainingObjective {
   //! The value head trains in float32 only; bf16 throws std::invalid_argument.
   void setPrecision(Precision precision) override;
 
-  double targetMean() const { return mean_; }
-  double targetStd() const { return std_; }
-
  private:
   ValueConfig config_;
   ValueTargetConfig targets_;
