@@ -39,7 +39,7 @@ DEMO_SEED ?= 0
 DEMO_CANDIDATES ?= 8
 MODEL ?= $(ROOT)/src/hmd_planner/models/maze2d-large-hmd
 SEEDS ?= 200
-TASK ?= single
+TASK ?=
 
 # One Maze2D-Large episode through sim + planner + controller nodes, headless, shipped model;
 # best of DEMO_CANDIDATES plans per request (1: the paper protocol).
@@ -66,9 +66,12 @@ policy: build
 	@$(ENV) && $(DEVEL)/hmd_planner/hmd_policy --scene $(SCENE) --out $(POLICY_OUT) \
 	  --steps $(or $(STEPS),1000000) --threads $(or $(THREADS),1) $(if $(STAGE),--stage-steps $(STAGE))
 
-# Score a planner without ROS: make eval MODEL=<planner dir> SEEDS=200 TASK=single|multi OUT=<file.json>
+# Score a planner without ROS: make eval MODEL=<planner dir> SEEDS=200 [TASK=single|multi|return]
+#   [CONTROLLER=pd|actions|idm] [OUT=<file.json>] [PNG=<one episode.png>]; the scene comes from the
+#   model, the task defaults to the scene's first (Maze2D single, locomotion return).
 eval: build
-	@$(ENV) && $(DEVEL)/hmd_planner/hmd_eval --planner $(MODEL) --seeds $(SEEDS) --task $(TASK) $(if $(OUT_GIVEN),--out $(OUT))
+	@$(ENV) && $(DEVEL)/hmd_planner/hmd_eval --planner $(MODEL) --seeds $(SEEDS) $(if $(TASK),--task $(TASK)) \
+		$(if $(CONTROLLER),--controller $(CONTROLLER)) $(if $(PNG),--png $(PNG)) $(if $(OUT_GIVEN),--out $(OUT))
 
 bench: build
 	@$(ENV) && bash $(ROOT)/scripts/bench

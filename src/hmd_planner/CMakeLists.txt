@@ -47,6 +47,7 @@ add_library(hmd_diffusion
   src/planning/planner_loader.cpp
   src/planning/route_keeper.cpp
   src/control/plan_follower.cpp
+  src/control/action_controllers.cpp
   src/control/controller.cpp
   src/control/closed_loop.cpp
   src/evaluation/evaluation.cpp
@@ -104,6 +105,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_data_parallel.cpp
     test/test_planners.cpp
     test/test_value_guidance.cpp
+    test/test_locomotion_control.cpp
     test/test_sac.cpp
     test/test_policy_collector.cpp)
   target_link_libraries(test_hmd_diffusion hmd_diffusion GTest::gtest_main)

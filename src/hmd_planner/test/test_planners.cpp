@@ -383,7 +383,7 @@ TEST_F(PlannerTest, ClosedLoopEvaluationReplansOnScheduleWithItsOwnStepCount) {
   config.replan_lookahead = 0;
   EXPECT_THROW(evaluate(*planner, config), std::invalid_argument);
   config.replan_lookahead = 30;
-  config.replan_every = -1;
+  config.replan_every = -2;  // -1 is the task's default
   EXPECT_THROW(evaluate(*planner, config), std::invalid_argument);
 }
 

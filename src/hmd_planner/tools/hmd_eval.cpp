@@ -1,7 +1,10 @@
-// Scores a planner on Maze2D without ROS: `hmd_eval --planner DIR [--seeds 200] [--task single]
-// [--out FILE.json] [--threads 2] [--candidates 1] [--sampler ddim] [--steps 20] [--eta E]
-// [--replan-every N --replan-steps K [--replan-lookahead S]]` (closed loop: a new first-window
-// plan every N steps; HM-Diffuser keeps its first route and replans to its state S steps ahead).
+// Scores a planner without ROS: `hmd_eval --planner DIR [--seeds 200] [--task single|multi|return]
+// [--out FILE.json] [--png FILE.png] [--threads 2] [--candidates 1] [--sampler ddim] [--steps 20]
+// [--eta E] [--controller pd|actions|idm] [--replan-every N --replan-steps K
+// [--replan-lookahead S]]`. The task defaults to the scene's first (Maze2D single, locomotion
+// return). Goal tasks follow the first plan open loop unless --replan-every is given (HM-Diffuser
+// keeps its first route and replans to its state S steps ahead); return tasks replan every step
+// by default and act through the plan's actions (or --controller idm).
 // `--inference auto|eager|lean` overrides the planner.yaml's U-Net forward.
 #include <cstdio>
 #include <fstream>
@@ -15,17 +18,19 @@
 int main(int argc, char** argv) {
   using namespace hmd_planner;
   try {
-    const hmd_sim::CliArgs args(argc, argv,
-                                {"planner", "seeds", "task", "out", "threads", "first-seed",
-                                 "candidates", "sampler", "steps", "eta", "free-radius", "png",
-                                 "replan-every", "replan-steps", "replan-lookahead", "inference"});
+    const hmd_sim::CliArgs args(
+        argc, argv,
+        {"planner", "seeds", "task", "out", "threads", "first-seed", "candidates", "sampler",
+         "steps", "eta", "free-radius", "png", "replan-every", "replan-steps", "replan-lookahead",
+         "inference", "controller"});
     std::optional<InferencePath> inference;
     if (args.has("inference")) {
       inference = parseInferencePath(args.text("inference", ""), "--inference");
     }
     auto planner = loadPlanner(args.requiredText("planner"), inference);
     EvalConfig config;
-    config.task = args.text("task", config.task);
+    config.task = args.text("task", "");
+    config.controller = args.text("controller", "");
     config.seeds = static_cast<int>(args.integer("seeds", config.seeds, 1, 100000));
     config.threads = static_cast<int>(args.integer("threads", config.threads, 1, 64));
     config.first_seed = args.unsignedInteger("first-seed", 0);
@@ -34,30 +39,50 @@ int main(int argc, char** argv) {
     config.steps = static_cast<int>(args.integer("steps", 0, 0, 10000));
     config.eta = args.real("eta", config.eta, -1.0, 1.0);
     config.free_radius = args.real("free-radius", config.free_radius, 0.0, 100.0);
-    config.replan_every = static_cast<int>(args.integer("replan-every", 0, 0, 100000));
+    config.replan_every = static_cast<int>(args.integer("replan-every", -1, 0, 100000));
     config.replan_steps = static_cast<int>(args.integer("replan-steps", 0, 0, 10000));
     config.replan_lookahead =
         static_cast<int>(args.integer("replan-lookahead", config.replan_lookahead, 1, 100000));
     hmd_sim::ProgressLine line(std::cout, "episodes", config.seeds, "episodes");
     const EvalSummary summary = evaluate(*planner, config, [&](int done) { line.update(done); });
     line.finish(config.seeds);
-    std::printf("| scene | planner | task | seeds | score (mean ± s.e.) | success | plan time |\n");
-    std::printf("| %s | %s | %s | %zu | %.1f ± %.1f | %.0f%% | %.3f s |\n", summary.scene.c_str(),
-                summary.planner.c_str(), summary.task.c_str(), summary.episodes.size(),
-                summary.mean, summary.stderr_, 100.0 * summary.success_rate,
-                summary.mean_plan_seconds);
-    if (config.replan_every > 0) {
-      std::printf("replanning every %d steps: %.4f s per decision (%.1f Hz)\n", config.replan_every,
-                  summary.mean_replan_seconds,
+    const EvalConfig& protocol = summary.protocol;
+    if (planner->scene().hasGoal()) {
+      std::printf(
+          "| scene | planner | task | seeds | score (mean ± s.e.) | success | plan time |\n");
+      std::printf("| %s | %s | %s | %zu | %.1f ± %.1f | %.0f%% | %.3f s |\n", summary.scene.c_str(),
+                  summary.planner.c_str(), summary.task.c_str(), summary.episodes.size(),
+                  summary.mean, summary.stderr_, 100.0 * summary.success_rate,
+                  summary.mean_plan_seconds);
+    } else {
+      std::printf(
+          "| scene | planner | task | controller | seeds | score (mean ± s.e.) | "
+          "survived | mean steps |\n");
+      std::printf("| %s | %s | %s | %s | %zu | %.1f ± %.1f | %.0f%% | %.0f |\n",
+                  summary.scene.c_str(), summary.planner.c_str(), summary.task.c_str(),
+                  protocol.controller.c_str(), summary.episodes.size(), summary.mean,
+                  summary.stderr_, 100.0 * summary.survival_rate, summary.mean_steps);
+    }
+    if (protocol.replan_every > 0) {
+      std::printf("replanning every %d steps: %.4f s per decision (%.1f Hz)\n",
+                  protocol.replan_every, summary.mean_replan_seconds,
                   summary.mean_replan_seconds > 0 ? 1.0 / summary.mean_replan_seconds : 0.0);
     }
+    std::printf("normalized score: %.1f\n", summary.mean);
     if (args.has("png")) {
       const EpisodeResult& first = summary.episodes.front();
       char title[200];
-      std::snprintf(title, sizeof(title),
-                    "%s %s seed %llu: score %.1f, levels %d..1, grey = executed",
-                    summary.planner.c_str(), summary.scene.c_str(),
-                    static_cast<unsigned long long>(first.seed), first.score, first.start_level);
+      if (planner->scene().hasGoal()) {
+        std::snprintf(title, sizeof(title),
+                      "%s %s seed %llu: score %.1f, levels %d..1, grey = executed",
+                      summary.planner.c_str(), summary.scene.c_str(),
+                      static_cast<unsigned long long>(first.seed), first.score, first.start_level);
+      } else {
+        std::snprintf(title, sizeof(title),
+                      "%s %s seed %llu: score %.1f over %d steps; dashed = planned one step ahead",
+                      summary.planner.c_str(), summary.scene.c_str(),
+                      static_cast<unsigned long long>(first.seed), first.score, first.steps);
+      }
       plotEpisode(planner->scene(), first, title, args.text("png", ""));
       std::printf("wrote %s\n", args.text("png", "").c_str());
     }

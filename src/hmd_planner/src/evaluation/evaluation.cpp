@@ -10,20 +10,54 @@
 #include <stdexcept>
 #include <thread>
 
+#include "hmd_planner/control/action_controllers.h"
 #include "hmd_planner/control/closed_loop.h"
 
 namespace hmd_planner {
 
 namespace {
 
+bool isReturnTask(const Planner& planner) { return !planner.scene().hasGoal(); }
+
+// The config with the task's and the planner's defaults filled in, validated before any episode
+// runs.
 EvalConfig resolveProtocol(const Planner& planner, const EvalConfig& config) {
+  EvalConfig resolved = config;
+  const hmd_sim::SceneAdapter& scene = planner.scene();
+  if (resolved.task.empty()) resolved.task = scene.evaluationTasks().front();
+  scene.evaluationEpisode(resolved.task, config.first_seed);  // validates the task
+  const bool for_return = isReturnTask(planner);
+  if (resolved.controller.empty()) resolved.controller = for_return ? "actions" : "pd";
+  if (resolved.replan_every < 0) resolved.replan_every = for_return ? 1 : 0;
+  if (for_return) {
+    if (!planner.maximisesReturn()) {
+      throw std::invalid_argument("planner: this " + planner.kind() +
+                                  " planner has no value head, so it cannot plan for task '" +
+                                  resolved.task + "' (planner.yaml field 'value')");
+    }
+    if (resolved.controller != "actions" && resolved.controller != "idm") {
+      throw std::invalid_argument("controller: '" + resolved.controller + "' for task '" +
+                                  resolved.task + "', expected actions or idm");
+    }
+    if (resolved.controller == "idm" && planner.inverseDynamics() == nullptr) {
+      throw std::invalid_argument(
+          "controller: idm needs the planner's inverse-dynamics head (planner.yaml field "
+          "'inverse_dynamics')");
+    }
+    if (resolved.replan_every == 0) {
+      throw std::invalid_argument("replan_every: 0 would follow one short plan for task '" +
+                                  resolved.task + "'; expected at least 1");
+    }
+  } else if (resolved.controller != "pd" && resolved.controller != "actions") {
+    throw std::invalid_argument("controller: '" + resolved.controller + "' for task '" +
+                                resolved.task + "', expected pd or actions");
+  }
   PlanRequest request;
   request.sampler = config.sampler;
   request.steps = config.steps;
   request.eta = config.eta;
   request.candidates = config.candidates;
   const SamplerSettings settings = planner.resolveSettings(request);
-  EvalConfig resolved = config;
   resolved.sampler = settings.sampler;
   resolved.steps = settings.steps;
   resolved.eta = settings.eta;
@@ -34,11 +68,7 @@ EvalConfig resolveProtocol(const Planner& planner, const EvalConfig& config) {
   return resolved;
 }
 
-EpisodeResult runEpisode(Planner& planner, const EvalConfig& config, uint64_t seed) {
-  const EpisodeSetup setup = planner.scene().evaluationEpisode(config.task, seed);
-  const std::unique_ptr<hmd_sim::MujocoEnv> scene_env = planner.scene().makeEnv();
-  hmd_sim::Env& env = *scene_env;
-  env.reset(hmd_sim::ResetRequest{seed, setup.start, setup.goal});
+PlanRequest firstRequest(const EvalConfig& config, const EpisodeSetup& setup, uint64_t seed) {
   PlanRequest request;
   request.start = setup.start;
   request.goal = setup.goal;
@@ -47,12 +77,30 @@ EpisodeResult runEpisode(Planner& planner, const EvalConfig& config, uint64_t se
   request.steps = config.steps;
   request.eta = config.eta;
   request.candidates = config.candidates;
-  ReplanSchedule schedule{config.replan_every, config.replan_steps, config.replan_lookahead};
+  return request;
+}
+
+ClosedLoop makeLoop(Planner& planner, const EvalConfig& config,
+                    std::unique_ptr<Controller> controller) {
+  const ReplanSchedule schedule{config.replan_every, config.replan_steps, config.replan_lookahead};
+  return ClosedLoop([&planner](const PlanRequest& r) { return planner.plan(r); },
+                    planner.sceneAdapter(), schedule, std::move(controller));
+}
+
+EpisodeResult runGoalEpisode(Planner& planner, const EvalConfig& config, uint64_t seed) {
+  const EpisodeSetup setup = planner.scene().evaluationEpisode(config.task, seed);
+  const std::unique_ptr<hmd_sim::MujocoEnv> scene_env = planner.scene().makeEnv();
+  hmd_sim::Env& env = *scene_env;
+  env.reset(hmd_sim::ResetRequest{seed, setup.start, setup.goal});
   const Eigen::Vector2d goal = setup.goal.head<2>();
-  ClosedLoop loop([&planner](const PlanRequest& r) { return planner.plan(r); },
-                  planner.sceneAdapter(), schedule,
-                  std::make_unique<PdController>(goal, config.free_radius));
-  const PlanResult plan = loop.begin(request);
+  std::unique_ptr<Controller> controller;
+  if (config.controller == "actions") {
+    controller = std::make_unique<PlannedActionController>(goal, config.free_radius);
+  } else {
+    controller = std::make_unique<PdController>(goal, config.free_radius);
+  }
+  ClosedLoop loop = makeLoop(planner, config, std::move(controller));
+  const PlanResult plan = loop.begin(firstRequest(config, setup, seed));
   EpisodeResult result;
   result.seed = seed;
   result.start_level = plan.start_level;
@@ -68,6 +116,7 @@ EpisodeResult runEpisode(Planner& planner, const EvalConfig& config, uint64_t se
     if (reward > 0 && result.first_arrival < 0) result.first_arrival = t + 1;
     result.episode_return += reward;
   }
+  result.steps = env.episodeSteps();
   result.replans = loop.replans();
   result.replan_seconds = loop.replanSeconds();
   if (result.replans > 0) result.replan_seconds /= result.replans;
@@ -76,21 +125,75 @@ EpisodeResult runEpisode(Planner& planner, const EvalConfig& config, uint64_t se
   return result;
 }
 
+EpisodeResult runReturnEpisode(Planner& planner, const EvalConfig& config, uint64_t seed) {
+  const EpisodeSetup setup = planner.scene().evaluationEpisode(config.task, seed);
+  const std::unique_ptr<hmd_sim::MujocoEnv> scene_env = planner.scene().makeEnv();
+  hmd_sim::Env& env = *scene_env;
+  env.reset(hmd_sim::ResetRequest{seed, std::nullopt, std::nullopt});
+  std::unique_ptr<Controller> controller;
+  if (config.controller == "idm") {
+    controller = std::make_unique<InverseDynamicsController>(*planner.inverseDynamics(),
+                                                             env.obsDim(), env.actionBounds());
+  } else {
+    controller = std::make_unique<PlanActionController>(env.actionBounds());
+  }
+  ClosedLoop loop = makeLoop(planner, config, std::move(controller));
+  PlanRequest request = firstRequest(config, setup, seed);
+  request.objective = "return";
+  request.goal = Eigen::VectorXd();
+  const PlanResult plan = loop.begin(request);
+  EpisodeResult result;
+  result.seed = seed;
+  result.start_level = plan.start_level;
+  result.plan_seconds = plan.seconds;
+  result.feasibility = plan.feasibility;
+  const int limit = env.episodeSteps();
+  result.executed.resize(limit + 1, env.obsDim());
+  result.planned.resize(limit + 1, env.obsDim());
+  result.executed.row(0) = setup.start.transpose();
+  result.planned.row(0) = setup.start.transpose();
+  int t = 0;
+  while (t < limit && !env.done()) {
+    const Eigen::VectorXd action = loop.act(env.observation());
+    result.planned.row(t + 1) = loop.currentPlan().dense.row(loop.stepsIntoPlan());
+    const hmd_sim::StepResult step = env.step(action);
+    result.executed.row(t + 1) = step.observation.transpose();
+    result.episode_return += step.reward;
+    ++t;
+  }
+  result.steps = t;
+  result.terminated = env.terminated();
+  result.executed.conservativeResize(t + 1, Eigen::NoChange);
+  result.planned.conservativeResize(t + 1, Eigen::NoChange);
+  result.replans = loop.replans();
+  result.replan_seconds = loop.replanSeconds();
+  if (result.replans > 0) result.replan_seconds /= result.replans;
+  result.score = planner.scene().referenceScores().normalize(result.episode_return);
+  result.plan = plan;
+  return result;
+}
+
+EpisodeResult runEpisode(Planner& planner, const EvalConfig& config, uint64_t seed) {
+  return isReturnTask(planner) ? runReturnEpisode(planner, config, seed)
+                               : runGoalEpisode(planner, config, seed);
+}
+
 }  // namespace
 
 EvalSummary evaluate(Planner& planner, const EvalConfig& config,
                      const std::function<void(int)>& progress) {
   if (config.seeds < 1) throw std::invalid_argument("seeds: expected at least 1");
-  if (config.replan_every < 0 || config.replan_steps < 0) {
-    throw std::invalid_argument("replan_every and replan_steps: expected >= 0");
+  if (config.replan_every < -1) {
+    throw std::invalid_argument("replan_every: expected >= 0, or -1 for the task's default");
   }
+  if (config.replan_steps < 0) throw std::invalid_argument("replan_steps: expected >= 0");
   if (config.replan_lookahead < 1) throw std::invalid_argument("replan_lookahead: expected >= 1");
-  planner.scene().evaluationEpisode(config.task, config.first_seed);  // validates the task
   EvalSummary summary;
   summary.scene = planner.scene().scene();
   summary.planner = planner.kind();
-  summary.task = config.task;
   summary.protocol = resolveProtocol(planner, config);
+  summary.task = summary.protocol.task;
+  const EvalConfig& protocol = summary.protocol;
   summary.episodes.resize(static_cast<size_t>(config.seeds));
   // Episodes run in parallel; each keeps LibTorch to one thread so they do not oversubscribe.
   const int previous_threads = torch::get_num_threads();
@@ -107,7 +210,7 @@ EvalSummary evaluate(Planner& planner, const EvalConfig& config,
       try {
         for (int i = next++; i < config.seeds; i = next++) {
           summary.episodes[static_cast<size_t>(i)] =
-              runEpisode(planner, config, config.first_seed + static_cast<uint64_t>(i));
+              runEpisode(planner, protocol, config.first_seed + static_cast<uint64_t>(i));
           const int finished = ++done;
           std::lock_guard<std::mutex> lock(mutex);
           if (progress) progress(finished);
@@ -129,6 +232,8 @@ EvalSummary evaluate(Planner& planner, const EvalConfig& config,
     summary.mean += e.score / n;
     summary.mean_plan_seconds += e.plan_seconds / n;
     successes += e.first_arrival >= 0 ? 1.0 : 0.0;
+    summary.survival_rate += e.terminated ? 0.0 : 1.0 / n;
+    summary.mean_steps += e.steps / n;
     summary.mean_replan_seconds += e.replan_seconds * e.replans;
     replans += e.replans;
   }
@@ -151,13 +256,15 @@ std::string toJson(const EvalSummary& s) {
       << "\",\n  \"task\": \"" << s.task << "\",\n  \"seeds\": " << s.episodes.size()
       << ",\n  \"mean\": " << s.mean << ",\n  \"stderr\": " << s.stderr_
       << ",\n  \"success_rate\": " << s.success_rate
+      << ",\n  \"survival_rate\": " << s.survival_rate << ",\n  \"mean_steps\": " << s.mean_steps
       << ",\n  \"mean_plan_seconds\": " << s.mean_plan_seconds
       << ",\n  \"mean_replan_seconds\": " << s.mean_replan_seconds;
   const EvalConfig& p = s.protocol;
-  out << ",\n  \"protocol\": {\"first_seed\": " << p.first_seed << ", \"sampler\": \"" << p.sampler
-      << "\", \"steps\": " << p.steps << ", \"eta\": " << p.eta
-      << ", \"candidates\": " << p.candidates << ", \"free_radius\": " << p.free_radius
-      << ", \"replan_every\": " << p.replan_every << ", \"replan_steps\": " << p.replan_steps
+  out << ",\n  \"protocol\": {\"first_seed\": " << p.first_seed << ", \"controller\": \""
+      << p.controller << "\", \"sampler\": \"" << p.sampler << "\", \"steps\": " << p.steps
+      << ", \"eta\": " << p.eta << ", \"candidates\": " << p.candidates
+      << ", \"free_radius\": " << p.free_radius << ", \"replan_every\": " << p.replan_every
+      << ", \"replan_steps\": " << p.replan_steps
       << ", \"replan_lookahead\": " << p.replan_lookahead << "},\n  \"scores\": [";
   for (size_t i = 0; i < s.episodes.size(); ++i) out << (i ? ", " : "") << s.episodes[i].score;
   out << "],\n  \"episodes\": [\n";
@@ -166,7 +273,8 @@ std::string toJson(const EvalSummary& s) {
     out << "    {\"seed\": " << e.seed << ", \"return\": " << e.episode_return
         << ", \"score\": " << e.score << ", \"start_level\": " << e.start_level
         << ", \"plan_seconds\": " << e.plan_seconds << ", \"feasibility\": " << e.feasibility
-        << ", \"first_arrival\": " << e.first_arrival << "}"
+        << ", \"first_arrival\": " << e.first_arrival << ", \"steps\": " << e.steps
+        << ", \"terminated\": " << (e.terminated ? "true" : "false") << "}"
         << (i + 1 < s.episodes.size() ? "," : "") << "\n";
   }
   out << "  ]\n}\n";
@@ -180,7 +288,13 @@ namespace hmd_planner {
 void plotEpisode(const hmd_sim::SceneAdapter& scene, const EpisodeResult& episode,
                  const std::string& title, const std::string& path) {
   hmd_sim::EpisodePicture picture;
-  for (const auto& level : episode.plan.levels) picture.plan.push_back({level.level, level.states});
+  if (episode.planned.rows() > 0) {
+    picture.plan.push_back({1, episode.planned});
+  } else {
+    for (const auto& level : episode.plan.levels) {
+      picture.plan.push_back({level.level, level.states});
+    }
+  }
   picture.executed = episode.executed;
   if (scene.hasGoal()) picture.goal = episode.goal;
   picture.title = title;

@@ -71,6 +71,9 @@ std::unique_ptr<Planner> loadPlanner(const std::string& dir,
     return m;
   };
   try {
+    std::optional<HeadModel> inverse_dynamics =
+        optionalHead(root, "inverse_dynamics", "inverse_dynamics", dir, file);
+    if (inverse_dynamics) requireScene(inverse_dynamics->header, scene_name, file);
     if (kind == "diffuser") {
       std::optional<ValueModel> value;
       if (root["value"]) {
@@ -87,9 +90,8 @@ std::unique_ptr<Planner> loadPlanner(const std::string& dir,
             optionalField<bool>(g, "scale_grad_by_std", guide.scale_grad_by_std, at);
       }
       return std::make_unique<FlatPlanner>(scene, model("diffusion"), defaults, candidates,
-                                           std::move(value), guide);
+                                           std::move(value), guide, std::move(inverse_dynamics));
     }
-    auto inverse_dynamics = optionalHead(root, "inverse_dynamics", "inverse_dynamics", dir, file);
     if (kind == "hd") {
       return std::make_unique<HierarchicalPlanner>(
           scene, model("high"), model("low"), std::move(inverse_dynamics),

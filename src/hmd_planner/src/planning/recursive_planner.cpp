@@ -20,19 +20,10 @@ torch::Tensor unnormalizeObs(const DiffusionModel& model, const torch::Tensor& o
 }
 
 // Actions between consecutive dense states from the inverse-dynamics head (empty without one).
-Eigen::MatrixXd inferActions(std::optional<HeadModel>& head, const Eigen::MatrixXd& dense) {
+Eigen::MatrixXd inferDenseActions(const std::optional<HeadModel>& head,
+                                  const Eigen::MatrixXd& dense) {
   if (!head || dense.rows() < 2) return {};
-  torch::NoGradGuard no_grad;
-  const int da = head->header.action_dim;
-  const Normalizer& n = head->header.normalizer;
-  const torch::Tensor states =
-      n.normalizeColumns(torch::from_blob(const_cast<double*>(dense.data()),
-                                          {dense.cols(), dense.rows()}, torch::kFloat64)
-                             .t()
-                             .to(torch::kFloat32),
-                         da);
-  const torch::Tensor pairs = torch::cat({states.slice(0, 0, -1), states.slice(0, 1)}, 1);
-  return toEigen(n.unnormalizeColumns(head->mlp->forward(pairs), 0));
+  return inferActions(*head, dense.topRows(dense.rows() - 1), dense.bottomRows(dense.rows() - 1));
 }
 
 }  // namespace
@@ -173,7 +164,7 @@ PlanResult RecursivePlanner::sample(const ValidatedRequest& validated, at::Gener
                              toEigen(unnormalizeObs(model_, per_level[i][best]))});
   }
   result.dense = dense[static_cast<size_t>(best)];
-  result.actions = inferActions(inverse_dynamics_, result.dense);
+  result.actions = inferDenseActions(inverse_dynamics_, result.dense);
   return result;
 }
 
@@ -243,18 +234,19 @@ PlanResult HierarchicalPlanner::sample(const ValidatedRequest& validated,
   result.levels.push_back({2, jump_, toEigen(raw[best])});
   result.levels.push_back({1, 1, dense[static_cast<size_t>(best)]});
   result.dense = dense[static_cast<size_t>(best)];
-  result.actions = inferActions(inverse_dynamics_, result.dense);
+  result.actions = inferDenseActions(inverse_dynamics_, result.dense);
   return result;
 }
 
 FlatPlanner::FlatPlanner(std::shared_ptr<const hmd_sim::SceneAdapter> scene, DiffusionModel model,
                          SamplerSettings defaults, int candidates, std::optional<ValueModel> value,
-                         GuideSettings guide)
+                         GuideSettings guide, std::optional<HeadModel> inverse_dynamics)
     : Planner(std::move(scene), model.header.obs_dim, model.header.action_dim, std::move(defaults),
               candidates),
       model_(std::move(model)),
       value_(std::move(value)),
-      guide_(guide) {
+      guide_(guide),
+      inverse_dynamics_(std::move(inverse_dynamics)) {
   if (!model_.levels.front().window.include_actions) {
     throw std::invalid_argument("diffuser: the model must plan states and actions");
   }

@@ -142,3 +142,45 @@ ValueModel loadValueModel(const std::string& dir) {
 }
 
 }  // namespace hmd_planner
+
+namespace hmd_planner {
+namespace {
+
+// Rows of an Eigen matrix as a float tensor [rows, cols] (Eigen stores column-major).
+torch::Tensor rowsAsTensor(const Eigen::MatrixXd& rows) {
+  const Eigen::MatrixXd row_major = rows.transpose();
+  return torch::from_blob(const_cast<double*>(row_major.data()), {rows.rows(), rows.cols()},
+                          torch::kFloat64)
+      .to(torch::kFloat32);
+}
+
+}  // namespace
+
+Eigen::MatrixXd inferActions(const HeadModel& head, const Eigen::MatrixXd& from,
+                             const Eigen::MatrixXd& to) {
+  const int da = head.header.action_dim;
+  const int obs_dim = head.header.obs_dim;
+  if (from.rows() != to.rows() || from.cols() != obs_dim || to.cols() != obs_dim) {
+    throw std::invalid_argument("inverse dynamics: expected two matrices of " +
+                                std::to_string(obs_dim) + " columns and equal rows, got " +
+                                std::to_string(from.rows()) + " x " + std::to_string(from.cols()) +
+                                " and " + std::to_string(to.rows()) + " x " +
+                                std::to_string(to.cols()));
+  }
+  if (from.rows() == 0) return Eigen::MatrixXd(0, da);
+  torch::NoGradGuard no_grad;
+  const Normalizer& n = head.header.normalizer;
+  const torch::Tensor pairs = torch::cat(
+      {n.normalizeColumns(rowsAsTensor(from), da), n.normalizeColumns(rowsAsTensor(to), da)}, 1);
+  Mlp mlp = head.mlp;  // a handle on the same module: forward is not const
+  const torch::Tensor actions =
+      n.unnormalizeColumns(mlp->forward(pairs), 0).to(torch::kFloat64).contiguous();
+  const auto values = actions.accessor<double, 2>();
+  Eigen::MatrixXd result(actions.size(0), da);
+  for (int64_t r = 0; r < actions.size(0); ++r) {
+    for (int c = 0; c < da; ++c) result(r, c) = values[r][c];
+  }
+  return result;
+}
+
+}  // namespace hmd_planner

@@ -40,6 +40,9 @@ class ClosedLoop {
   Eigen::VectorXd act(const Eigen::VectorXd& observation);
 
   int step() const { return step_; }
+  //! Steps taken since the current plan began: after act(), the index in currentPlan().dense of
+  //! the state planned for the next observation.
+  int stepsIntoPlan() const { return since_plan_; }
   int replans() const { return replans_; }
   double replanSeconds() const { return replan_seconds_; }  //!< summed over every replan
   const PlanResult& firstPlan() const { return first_plan_; }

@@ -9,11 +9,22 @@
 
 namespace hmd_planner {
 
-//! Diffuser's Maze2D protocol: plan once at t = 0, follow the dense plan open loop with the PD
-//! rule a = (wp_xy - xy) + (wp_v - v), wp = plan[t + 1] (the last state with zero velocity once
-//! the plan is used up), for the scene's episode length; return = steps within 0.5 of the goal.
+//! Goal tasks (Maze2D), Diffuser's protocol: plan once at t = 0, follow the dense plan open loop
+//! with the PD rule a = (wp_xy - xy) + (wp_v - v), wp = plan[t + 1] (the last state with zero
+//! velocity once the plan is used up), for the scene's episode length; return = steps within
+//! 0.5 of the goal.
+//! Return tasks (locomotion), Diffuser's protocol: from the scene's seeded reset, plan for
+//! return every step and act through the plan's first action (or the inverse-dynamics head)
+//! until the scene terminates the episode or its time limit; score = the normalised return.
 struct EvalConfig {
-  std::string task = "single";  //!< single: fixed goal, random start; multi: random both
+  //! Empty: the scene's first task. Maze2D single: fixed goal, random start; multi: random both;
+  //! locomotion: return.
+  std::string task;
+  //! How plans become actions. Empty: the task's default, pd for goals, actions for return.
+  //! pd (goal tasks): Diffuser's PD rule; actions: the plan's own actions (return tasks; the
+  //! planner must plan them or carry an inverse-dynamics head); idm: a_t = IDM(observed s_t,
+  //! planned s_t+1) with the planner's inverse-dynamics head (return tasks).
+  std::string controller;
   int seeds = 200;
   uint64_t first_seed = 0;
   int threads = 2;
@@ -30,7 +41,8 @@ struct EvalConfig {
   //! A planner that sizes its plans (HM-Diffuser) keeps the first plan's route and replans to
   //! its state `replan_lookahead` steps ahead (RouteKeeper; 26 = one dense window of the
   //! shipped layout).
-  int replan_every = 0;
+  //! -1: the task's default, 0 (open loop) for goals and 1 (every step) for return.
+  int replan_every = -1;
   int replan_steps = 0;
   int replan_lookahead = 26;
 };
@@ -47,7 +59,12 @@ struct EpisodeResult {
   int replans = 0;
   double replan_seconds = 0.0;  //!< mean time of one replanning decision
   double feasibility = 0.0;
-  int first_arrival = -1;  //!< first step within 0.5 of the goal, -1 if never
+  int first_arrival = -1;   //!< first step within 0.5 of the goal, -1 if never
+  int steps = 0;            //!< control steps the episode ran
+  bool terminated = false;  //!< ended by the scene's own rule (Hopper fell), not the time limit
+  //! Return tasks: row t is the state the decision before step t planned for it (row 0 the
+  //! start), beside `executed`; empty for goal tasks, whose plan is `plan`.
+  Eigen::MatrixXd planned;
 };
 
 struct EvalSummary {
@@ -58,7 +75,9 @@ struct EvalSummary {
   double stderr_ = 0.0;
   double mean_plan_seconds = 0.0;
   double mean_replan_seconds = 0.0;  //!< over every replanning decision of every episode
-  double success_rate = 0.0;         //!< share of episodes that reached the goal
+  double success_rate = 0.0;         //!< share of episodes that reached the goal (goal tasks)
+  double survival_rate = 0.0;  //!< share of episodes the scene did not terminate (return tasks)
+  double mean_steps = 0.0;
   //! The config the episodes ran under, with the planner's defaults filled in (sampler, steps,
   //! eta, candidates, and replan_steps when replanning), so a results file names its protocol.
   EvalConfig protocol;

@@ -86,6 +86,9 @@ class Planner {
   virtual bool sizesPlan() const { return false; }
   //! Whether it serves the objective "return" (a value head guides its sampling).
   virtual bool maximisesReturn() const { return false; }
+  //! Its inverse-dynamics head (planner.yaml field 'inverse_dynamics'), nullptr without one: the
+  //! IDM controller's model.
+  virtual const HeadModel* inverseDynamics() const { return nullptr; }
   //! Validates, then samples without gradients from a generator seeded by the request, and
   //! fills feasibility and timing. Throws std::invalid_argument naming the field for a bad
   //! request (wrong dims, NaN, start or goal the scene refuses (Maze2D: in a wall or off the map; a

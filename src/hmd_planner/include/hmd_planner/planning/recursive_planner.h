@@ -45,6 +45,9 @@ class RecursivePlanner : public Planner {
   //! A budget puts the goal at index intervalsFor(level, budget) of the top window instead of
   //! top_intervals, at the forced level or else at levelFor(budget).
   bool sizesPlan() const override { return true; }
+  const HeadModel* inverseDynamics() const override {
+    return inverse_dynamics_ ? &*inverse_dynamics_ : nullptr;
+  }
 
   const LevelLayout& layout() const { return layout_; }
   //! The level APP picks for a start and goal position (the top level without a predictor).
@@ -72,6 +75,9 @@ class HierarchicalPlanner : public Planner {
 
   std::string kind() const override { return "hd"; }
   int levels() const override { return 2; }
+  const HeadModel* inverseDynamics() const override {
+    return inverse_dynamics_ ? &*inverse_dynamics_ : nullptr;
+  }
 
  private:
   PlanResult sample(const ValidatedRequest& request, at::Generator& generator) override;
@@ -89,13 +95,18 @@ class FlatPlanner : public Planner {
   //! With a value head, objective "return" samples the start-conditioned batch with value
   //! guidance and keeps the most valuable candidate (Diffuser's locomotion planning); the value
   //! must score the model's windows on its schedule (std::invalid_argument otherwise).
+  //! An inverse-dynamics head is optional: the plan carries its own actions, the head serves the
+  //! IDM controller.
   FlatPlanner(std::shared_ptr<const hmd_sim::SceneAdapter> scene, DiffusionModel model,
               SamplerSettings defaults, int candidates, std::optional<ValueModel> value = {},
-              GuideSettings guide = {});
+              GuideSettings guide = {}, std::optional<HeadModel> inverse_dynamics = {});
 
   std::string kind() const override { return "diffuser"; }
   int levels() const override { return 1; }
   bool maximisesReturn() const override { return value_.has_value(); }
+  const HeadModel* inverseDynamics() const override {
+    return inverse_dynamics_ ? &*inverse_dynamics_ : nullptr;
+  }
 
  private:
   PlanResult sample(const ValidatedRequest& request, at::Generator& generator) override;
@@ -103,6 +114,7 @@ class FlatPlanner : public Planner {
   DiffusionModel model_;
   std::optional<ValueModel> value_;
   GuideSettings guide_;
+  std::optional<HeadModel> inverse_dynamics_;
 };
 
 }  // namespace hmd_planner

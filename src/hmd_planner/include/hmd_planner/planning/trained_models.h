@@ -1,5 +1,6 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <memory>
 #include <string>
 #include <vector>
@@ -58,5 +59,11 @@ DiffusionModel loadDiffusionModel(const std::string& dir,
                                   InferencePath inference = InferencePath::kAuto);
 HeadModel loadHeadModel(const std::string& dir, const std::string& expected_kind);
 ValueModel loadValueModel(const std::string& dir);
+
+//! The inverse-dynamics head's action from each row of `from` to the same row of `to`
+//! (unnormalised states, [N, obs_dim] each; unnormalised actions [N, action_dim]); runs without
+//! gradients.
+Eigen::MatrixXd inferActions(const HeadModel& head, const Eigen::MatrixXd& from,
+                             const Eigen::MatrixXd& to);
 
 }  // namespace hmd_planner

@@ -91,19 +91,22 @@ void LocomotionAdapter::plotDataset(const std::vector<TrajectoryRecord>& records
 }
 
 void LocomotionAdapter::plotEpisode(const EpisodePicture& picture, const std::string& path) const {
-  // Torso height, torso angle and the first two joint angles: where a fall shows first.
-  const int dims = std::min(4, obs_dim_);
-  static const char* const kNames[] = {"torso height", "torso angle", "joint 1", "joint 2"};
+  // Torso height (where a fall shows first) and forward velocity (what the reward pays for),
+  // executed solid and planned dashed.
+  const std::vector<std::pair<int, std::string>> dims = {{0, "torso height"},
+                                                         {velocity_begin_, "x velocity"}};
   LineChart chart(picture.title, "step", "observation");
-  for (int d = 0; d < dims; ++d) {
-    LineChart::Series executed{std::string(kNames[d]), {}, plotPalette(d), false};
+  for (size_t k = 0; k < dims.size(); ++k) {
+    const auto& [d, name] = dims[k];
+    const int colour = static_cast<int>(k);
+    LineChart::Series executed{name, {}, plotPalette(colour), false};
     for (Eigen::Index t = 0; t < picture.executed.rows(); ++t) {
       executed.points.emplace_back(static_cast<double>(t), picture.executed(t, d));
     }
     chart.add(std::move(executed));
     if (picture.plan.empty()) continue;
     const Eigen::MatrixXd& dense = picture.plan.back().states;
-    LineChart::Series planned{std::string(kNames[d]) + " (plan)", {}, plotPalette(d), true};
+    LineChart::Series planned{name + " (plan)", {}, plotPalette(colour), true};
     for (Eigen::Index t = 0; t < dense.rows(); ++t) {
       planned.points.emplace_back(static_cast<double>(t), dense(t, d));
     }
