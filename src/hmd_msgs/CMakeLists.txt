@@ -5,7 +5,7 @@ find_package(catkin REQUIRED COMPONENTS message_generation std_msgs actionlib_ms
 
 add_message_files(FILES Trajectory.msg TrajectoryV1.msg Observation.msg Action.msg PlanLevel.msg Plan.msg PteProgress.msg)
 add_service_files(FILES GetPlan.srv Reset.srv SetState.srv GetInfo.srv)
-add_action_files(FILES GoToGoal.action)
+add_action_files(FILES GoToGoal.action RunEpisode.action)
 generate_messages(DEPENDENCIES std_msgs actionlib_msgs)
 
 catkin_package(CATKIN_DEPENDS message_runtime std_msgs actionlib_msgs)

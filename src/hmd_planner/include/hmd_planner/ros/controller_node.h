@@ -5,8 +5,10 @@
 #include <hmd_msgs/GetPlan.h>
 #include <hmd_msgs/GoToGoalAction.h>
 #include <hmd_msgs/Observation.h>
+#include <hmd_msgs/RunEpisodeAction.h>
 #include <ros/ros.h>
 
+#include <atomic>
 #include <condition_variable>
 #include <functional>
 #include <mutex>
@@ -16,17 +18,23 @@
 
 namespace hmd_planner {
 
-//! Drives the simulator along plans from planner_node through the `go_to_goal` action.
+//! Drives the simulator along plans from planner_node: the `go_to_goal` action for goal scenes
+//! (Maze2D) and the `run_episode` action for return scenes (Hopper, Walker2d).
 //!
 //! Private parameters: ~free_radius (0.5, the paper's near-goal freedom of the PD rule),
-//! ~replan_every (0: plan once, as Diffuser's protocol; N: a new plan from the current state
-//! every N steps, in replanning mode, with ~replan_steps denoising steps, 0 = the model's; an
-//! HM-Diffuser plan keeps the first plan's route and aims at its state ~replan_lookahead (26)
-//! steps ahead with that budget, as RouteKeeper does in hmd_eval), ~use_plan_actions (false:
+//! ~replan_every (go_to_goal: 0 plans once, as Diffuser's protocol; run_episode: 0 means every
+//! step, Diffuser's locomotion protocol; N: a new plan from the current state every N steps, in
+//! replanning mode, with ~replan_steps denoising steps, 0 = the model's; an HM-Diffuser plan to a
+//! goal keeps the first plan's route and aims at its state ~replan_lookahead (26) steps ahead
+//! with that budget, as RouteKeeper does in hmd_eval), ~use_plan_actions (go_to_goal; false:
 //! Diffuser's PD rule on the dense states; true: the plan's inverse-dynamics actions),
-//! ~observation_timeout (2.0 s of wall time). Subscribes `observation`, publishes `action`, calls
-//! `get_plan` and `get_info`. Feedback: step, distance to the goal, the level the current plan
-//! started from, replans. A new goal preempts the running one.
+//! ~inverse_dynamics (a model directory of kind inverse_dynamics for run_episode's idm
+//! controller; empty: none), ~observation_timeout (2.0 s of wall time). Subscribes
+//! `observation`, publishes `action`, calls `get_plan`, `get_info` and (run_episode) `reset`.
+//! Feedback: go_to_goal: step, distance to the goal, the level the current plan started from,
+//! replans; run_episode: step, return so far, the last decision's time, replans. A new goal
+//! preempts the running one of the same action; one episode runs at a time, a goal of the other
+//! action meanwhile is aborted saying so.
 class ControllerNode {
  public:
   ControllerNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh);
@@ -35,6 +43,7 @@ class ControllerNode {
  private:
   void onObservation(const hmd_msgs::Observation::ConstPtr& msg);
   void execute(const hmd_msgs::GoToGoalGoalConstPtr& goal);
+  void runEpisode(const hmd_msgs::RunEpisodeGoalConstPtr& goal);
   //! Waits (wall time) until the latest observation is `usable`; empty on timeout.
   std::optional<hmd_msgs::Observation> waitForObservation(
       const std::function<bool(const hmd_msgs::Observation&)>& usable);
@@ -50,12 +59,17 @@ class ControllerNode {
   int replan_steps_ = 0;
   bool use_plan_actions_ = false;
   double observation_timeout_ = 2.0;
+  std::optional<HeadModel> inverse_dynamics_;
 
   ros::Subscriber observation_sub_;
   ros::Publisher action_pub_;
   ros::ServiceClient plan_client_;
   ros::ServiceClient info_client_;
+  ros::ServiceClient reset_client_;
   std::unique_ptr<actionlib::SimpleActionServer<hmd_msgs::GoToGoalAction>> server_;
+  std::unique_ptr<actionlib::SimpleActionServer<hmd_msgs::RunEpisodeAction>> episode_server_;
+  //! Set while either action drives the simulator: two loops must not act on it at once.
+  std::atomic<bool> driving_{false};
 
   std::mutex mutex_;
   std::condition_variable observed_;

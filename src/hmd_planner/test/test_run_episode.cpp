@@ -1,0 +1,121 @@
+// Return-maximising episodes through ROS: sim_node (lockstep, hopper) + planner_node (the
+// committed tiny guided Diffuser) + controller_node, through the run_episode action. The nodes
+// must run the same episode hmd_eval runs in process for the same seed and controller.
+#include <actionlib/client/simple_action_client.h>
+#include <gtest/gtest.h>
+#include <hmd_msgs/GetInfo.h>
+#include <hmd_msgs/GoToGoalAction.h>
+#include <hmd_msgs/RunEpisodeAction.h>
+#include <ros/ros.h>
+
+#include <cmath>
+#include <functional>
+
+#include "hmd_planner/evaluation/evaluation.h"
+
+namespace {
+
+using Client = actionlib::SimpleActionClient<hmd_msgs::RunEpisodeAction>;
+
+class RunEpisodeTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_TRUE(ros::service::waitForService("reset", ros::Duration(60)));
+    ASSERT_TRUE(ros::service::waitForService("get_plan", ros::Duration(60)));
+    ASSERT_TRUE(waitUntil([this] { return client_.isServerConnected(); }, 60.0));
+  }
+
+  static bool waitUntil(const std::function<bool()>& reached, double seconds) {
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(seconds);
+    while (!reached() && ros::WallTime::now() < deadline) ros::WallDuration(0.01).sleep();
+    return reached();
+  }
+
+  //! Runs a goal to its end; the final state.
+  actionlib::SimpleClientGoalState run(const hmd_msgs::RunEpisodeGoal& goal) {
+    feedback_steps_ = 0;
+    client_.sendGoal(goal, {}, {}, [this](const hmd_msgs::RunEpisodeFeedbackConstPtr& f) {
+      ++feedback_steps_;
+      last_feedback_ = *f;
+    });
+    EXPECT_TRUE(waitUntil([this] { return client_.getState().isDone(); }, 180.0));
+    return client_.getState();
+  }
+
+  Client client_{"run_episode", true};
+  int feedback_steps_ = 0;
+  hmd_msgs::RunEpisodeFeedback last_feedback_;
+};
+
+TEST_F(RunEpisodeTest, RunsTheEpisodeHmdEvalRunsForTheSameSeed) {
+  const auto planner =
+      hmd_planner::loadPlanner(std::string(HMD_SOURCE_DIR) + "/test/models/tiny-hopper-diffuser");
+  for (const char* controller : {"actions", "idm"}) {
+    hmd_planner::EvalConfig config;
+    config.seeds = 1;
+    config.first_seed = 3;
+    config.threads = 1;
+    config.controller = controller;
+    const hmd_planner::EpisodeResult expected = evaluate(*planner, config).episodes.front();
+
+    hmd_msgs::RunEpisodeGoal goal;
+    goal.seed = 3;
+    goal.controller = controller;
+    ASSERT_EQ(run(goal), actionlib::SimpleClientGoalState::SUCCEEDED)
+        << client_.getResult()->message;
+    const auto result = client_.getResult();
+    EXPECT_EQ(static_cast<int>(result->steps), expected.steps) << controller;
+    EXPECT_EQ(result->terminated, expected.terminated) << controller;
+    EXPECT_NEAR(result->total_reward, expected.episode_return,
+                1e-3 * std::max(1.0, std::abs(expected.episode_return)))
+        << controller;
+    EXPECT_NEAR(result->normalized_score, expected.score, 1e-2) << controller;
+    EXPECT_GT(result->mean_decision_seconds, 0.0F);
+    EXPECT_NE(result->message.find("normalized score: "), std::string::npos) << result->message;
+    EXPECT_EQ(feedback_steps_, static_cast<int>(result->steps));
+    EXPECT_EQ(last_feedback_.step, result->steps);
+    EXPECT_NEAR(last_feedback_.return_so_far, result->total_reward, 1e-3);
+  }
+}
+
+TEST_F(RunEpisodeTest, StopsAtMaxSteps) {
+  hmd_msgs::RunEpisodeGoal goal;
+  goal.seed = 5;
+  goal.max_steps = 3;
+  ASSERT_EQ(run(goal), actionlib::SimpleClientGoalState::SUCCEEDED);
+  EXPECT_LE(client_.getResult()->steps, 3U);
+  EXPECT_EQ(last_feedback_.replans, client_.getResult()->steps - 1);
+}
+
+TEST_F(RunEpisodeTest, RefusesABadControllerAndGoToGoalOnAReturnSceneThenKeepsServing) {
+  hmd_msgs::RunEpisodeGoal goal;
+  goal.seed = 1;
+  goal.controller = "pd";
+  EXPECT_EQ(run(goal), actionlib::SimpleClientGoalState::ABORTED);
+  EXPECT_NE(client_.getResult()->message.find("controller"), std::string::npos)
+      << client_.getResult()->message;
+
+  actionlib::SimpleActionClient<hmd_msgs::GoToGoalAction> go_to_goal("go_to_goal", true);
+  ASSERT_TRUE(go_to_goal.waitForServer(ros::Duration(30)));
+  hmd_msgs::GoToGoalGoal to_goal;
+  to_goal.goal = {1.0F, 1.0F};
+  go_to_goal.sendGoal(to_goal);
+  ASSERT_TRUE(go_to_goal.waitForResult(ros::Duration(60)));
+  EXPECT_EQ(go_to_goal.getState(), actionlib::SimpleClientGoalState::ABORTED);
+
+  goal.controller = "";
+  goal.max_steps = 2;
+  EXPECT_EQ(run(goal), actionlib::SimpleClientGoalState::SUCCEEDED);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_run_episode");
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
+  const int result = RUN_ALL_TESTS();
+  ros::shutdown();
+  return result;
+}
