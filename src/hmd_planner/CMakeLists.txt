@@ -80,7 +80,7 @@ target_link_libraries(hmd_planner_bench hmd_diffusion)
 add_library(hmd_planner_ros
   src/ros/planner_node.cpp src/ros/plan_messages.cpp src/ros/controller_node.cpp)
 target_link_libraries(hmd_planner_ros PUBLIC hmd_diffusion ${catkin_LIBRARIES})
-foreach(node planner_node controller_node maze2d_demo_node)
+foreach(node planner_node controller_node maze2d_demo_node locomotion_demo_node)
   add_executable(${node} nodes/${node}_main.cpp)
   target_link_libraries(${node} hmd_planner_ros)
 endforeach()

@@ -1,0 +1,39 @@
+<!-- Locomotion planning demo: sim + planner + controller, one return-maximising episode.
+     roslaunch launch/locomotion_demo.launch [scene:=hopper|walker2d] [model:=DIR] [seed:=0]
+       [controller:=actions|idm] [max_steps:=0] [rviz:=true] [record:=true] [bag:=episode.bag]
+       [hold:=seconds]
+     The planner replans every step (Diffuser's locomotion protocol); controller idm acts through
+     the model's inverse-dynamics head (model/inverse_dynamics). hold: keep everything up that
+     long after the episode (rviz screenshots). -->
+<launch>
+  <arg name="scene" default="hopper"/>
+  <arg name="model" default="$(dirname)/../src/hmd_planner/models/$(arg scene)-medium-segments-diffuser"/>
+  <arg name="seed" default="0"/>
+  <arg name="controller" default="actions"/>
+  <arg name="max_steps" default="0"/>
+  <arg name="rviz" default="false"/>
+  <arg name="record" default="false"/>
+  <arg name="bag" default="$(dirname)/../data/$(arg scene)-demo-episode.bag"/>
+  <arg name="hold" default="0"/>
+  <param name="/use_sim_time" value="true"/>
+  <node pkg="hmd_sim" type="sim_node" name="sim_node" output="log">
+    <param name="scene" value="$(arg scene)"/>
+    <param name="mode" value="lockstep"/>
+  </node>
+  <node pkg="hmd_planner" type="planner_node" name="planner_node" output="log">
+    <param name="model_dir" value="$(arg model)"/>
+  </node>
+  <node pkg="hmd_planner" type="controller_node" name="controller_node" output="log">
+    <param name="inverse_dynamics" value="$(arg model)/inverse_dynamics"/>
+  </node>
+  <node pkg="hmd_planner" type="locomotion_demo_node" name="locomotion_demo" output="screen"
+        required="true">
+    <param name="seed" value="$(arg seed)"/>
+    <param name="controller" value="$(arg controller)"/>
+    <param name="max_steps" value="$(arg max_steps)"/>
+    <param name="hold" value="$(arg hold)"/>
+  </node>
+  <node if="$(arg record)" pkg="rosbag" type="record" name="record"
+        args="--lz4 -O $(arg bag) /observation /action /plan /scene_markers /tf"/>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/../rviz/hmd.rviz"/>
+</launch>
