@@ -72,6 +72,8 @@ target_compile_definitions(hmd_collect_policy PRIVATE
 target_link_libraries(hmd_collect_policy hmd_diffusion)
 add_executable(hmd_pack_model tools/hmd_pack_model.cpp)
 target_link_libraries(hmd_pack_model hmd_diffusion)
+add_executable(hmd_head_error tools/hmd_head_error.cpp)
+target_link_libraries(hmd_head_error hmd_diffusion)
 add_executable(hmd_eval tools/hmd_eval.cpp)
 target_link_libraries(hmd_eval hmd_diffusion)
 add_executable(hmd_planner_bench bench/planner_bench.cpp)

@@ -62,6 +62,10 @@ class LocomotionControlTest : public ::testing::Test {
     Trainer(idm, dataset.normalizer(), quickTrainer(3000, 256), provenance,
             (dir_ / "inverse_dynamics").string())
         .run(false);
+    HeadObjective reward(dataset, HeadObjective::Head::kReward, {256, 256}, 2);
+    Trainer(reward, dataset.normalizer(), quickTrainer(1500, 256), provenance,
+            (dir_ / "reward").string())
+        .run(false);
     DiffusionObjective diffusion(dataset, UNetConfig{14, 16, {1, 2}, 5, 0},
                                  DiffusionConfig{20, false, false, 3, 10.0},
                                  {{0, WindowSpec{8, 1, true}}}, ConditionMode::kStart, 4);
@@ -139,6 +143,27 @@ TEST_F(LocomotionControlTest, InverseDynamicsControllerTracksAHeldOutExpertTraje
   std::printf("largest mean per-dimension tracking error: %.3f of the expert's spread\n", worst);
   EXPECT_LT(worst, 0.2) << "mean per-dimension error in units of the expert's spread";
   EXPECT_THROW(controller.action(env->observation(), 100), std::out_of_range);
+}
+
+// The reward head labels PTE's bridges: on a held-out expert episode it explains most of the
+// reward's variance (Hopper's reward is forward speed + a healthy bonus - control cost).
+TEST_F(LocomotionControlTest, RewardHeadPredictsHeldOutRewards) {
+  const HeadModel head = loadHeadModel((dir_ / "reward").string(), "reward");
+  const int n = held_out_.length();
+  const Eigen::MatrixXd states = observationsOf(held_out_);
+  const Eigen::MatrixXd actions =
+      Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+          held_out_.actions.data(), n, held_out_.action_dim)
+          .cast<double>();
+  const Eigen::VectorXd truth =
+      Eigen::Map<const Eigen::VectorXf>(held_out_.rewards.data(), n).cast<double>();
+  const Eigen::VectorXd predicted = inferRewards(head, states, actions);
+  ASSERT_EQ(predicted.size(), n);
+  const double sse = (predicted - truth).squaredNorm();
+  const double sst = (truth.array() - truth.mean()).square().sum();
+  std::printf("reward head on a held-out expert episode: R^2 %.3f\n", 1.0 - sse / sst);
+  EXPECT_GT(1.0 - sse / sst, 0.8);
+  EXPECT_THROW(inferRewards(head, states, actions.leftCols(2)), std::invalid_argument);
 }
 
 TEST_F(LocomotionControlTest, PlanActionControllerClipsToTheSceneAndRefusesPastThePlan) {

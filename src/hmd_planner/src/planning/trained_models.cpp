@@ -183,4 +183,29 @@ Eigen::MatrixXd inferActions(const HeadModel& head, const Eigen::MatrixXd& from,
   return result;
 }
 
+Eigen::VectorXd inferRewards(const HeadModel& head, const Eigen::MatrixXd& states,
+                             const Eigen::MatrixXd& actions) {
+  const int da = head.header.action_dim;
+  const int obs_dim = head.header.obs_dim;
+  if (states.rows() != actions.rows() || states.cols() != obs_dim || actions.cols() != da) {
+    throw std::invalid_argument(
+        "reward: expected states of " + std::to_string(obs_dim) + " and actions of " +
+        std::to_string(da) + " columns, equal rows; got " + std::to_string(states.rows()) + " x " +
+        std::to_string(states.cols()) + " and " + std::to_string(actions.rows()) + " x " +
+        std::to_string(actions.cols()));
+  }
+  if (states.rows() == 0) return Eigen::VectorXd(0);
+  torch::NoGradGuard no_grad;
+  const Normalizer& n = head.header.normalizer;
+  const torch::Tensor inputs = torch::cat(
+      {n.normalizeColumns(rowsAsTensor(states), da), n.normalizeColumns(rowsAsTensor(actions), 0)},
+      1);
+  Mlp mlp = head.mlp;  // a handle on the same module: forward is not const
+  const torch::Tensor rewards = mlp->forward(inputs).to(torch::kFloat64).contiguous();
+  const auto values = rewards.accessor<double, 2>();
+  Eigen::VectorXd result(rewards.size(0));
+  for (int64_t r = 0; r < rewards.size(0); ++r) result[r] = values[r][0];
+  return result;
+}
+
 }  // namespace hmd_planner

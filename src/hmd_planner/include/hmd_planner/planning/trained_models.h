@@ -65,5 +65,9 @@ ValueModel loadValueModel(const std::string& dir);
 //! gradients.
 Eigen::MatrixXd inferActions(const HeadModel& head, const Eigen::MatrixXd& from,
                              const Eigen::MatrixXd& to);
+//! The reward head's r(s_t, a_t) for each row of `states` [N, obs_dim] and `actions`
+//! [N, action_dim] (unnormalised; rewards in the data's units); runs without gradients.
+Eigen::VectorXd inferRewards(const HeadModel& head, const Eigen::MatrixXd& states,
+                             const Eigen::MatrixXd& actions);
 
 }  // namespace hmd_planner
