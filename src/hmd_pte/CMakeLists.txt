@@ -20,6 +20,7 @@ catkin_package(
 # ROS-free Progressive Trajectory Extension on the diffusion core.
 add_library(hmd_pte
   src/pte_config.cpp
+  src/kd_tree.cpp
   src/target_index.cpp
   src/bridge_check.cpp
   src/stitcher.cpp

@@ -12,7 +12,7 @@
 namespace hmd_pte {
 
 TargetIndex::TargetIndex(const std::vector<hmd_sim::TrajectoryRecord>& targets, int max_prefix,
-                         double delta, std::vector<int> reach_dims)
+                         double delta, std::vector<int> reach_dims, std::vector<double> scale)
     : delta_(delta), dims_(std::move(reach_dims)), targets_(static_cast<int64_t>(targets.size())) {
   if (targets.empty()) throw std::invalid_argument("target index: the target set T is empty");
   if (!(delta > 0.0)) throw std::invalid_argument("target index: delta must be > 0");
@@ -20,6 +20,17 @@ TargetIndex::TargetIndex(const std::vector<hmd_sim::TrajectoryRecord>& targets, 
   if (dims_.empty()) throw std::invalid_argument("target index: no reach dimensions");
   if (*std::min_element(dims_.begin(), dims_.end()) < 0) {
     throw std::invalid_argument("target index: reach dimensions must be >= 0");
+  }
+  if (scale.empty()) scale.assign(dims_.size(), 1.0);
+  if (scale.size() != dims_.size()) {
+    throw std::invalid_argument("target index: " + std::to_string(scale.size()) + " scales for " +
+                                std::to_string(dims_.size()) + " reach dimensions");
+  }
+  for (const double s : scale) {
+    if (!(s > 0.0) || !std::isfinite(s)) {
+      throw std::invalid_argument("target index: every scale must be positive and finite");
+    }
+    scale_.push_back(static_cast<float>(s));
   }
   const int widest = *std::max_element(dims_.begin(), dims_.end());
   const size_t width = dims_.size();
@@ -39,11 +50,12 @@ TargetIndex::TargetIndex(const std::vector<hmd_sim::TrajectoryRecord>& targets, 
     }
     const int head = std::min(max_prefix + 1, t.length());
     for (int k = 0; k < head; ++k) {
-      const float* s = t.observationAt(k);
       raw.push_back({static_cast<int32_t>(i), k});
-      for (const int d : dims_) raw_coords.push_back(s[d]);
-      const float x = s[dims_[0]];
-      const float y = width >= 2 ? s[dims_[1]] : 0.0F;
+      raw_coords.resize(raw_coords.size() + width);
+      float* c = raw_coords.data() + raw_coords.size() - width;
+      reachCoordinates(t.observationAt(k), c);
+      const float x = c[0];
+      const float y = width >= 2 ? c[1] : 0.0F;
       min_x_ = std::min(min_x_, x);
       min_y_ = std::min(min_y_, y);
       max_x = std::max(max_x, x);
@@ -51,6 +63,12 @@ TargetIndex::TargetIndex(const std::vector<hmd_sim::TrajectoryRecord>& targets, 
     }
   }
   if (raw.empty()) throw std::invalid_argument("target index: every target trajectory is empty");
+  if (width > 2) {
+    entries_ = std::move(raw);
+    coords_ = raw_coords;
+    tree_.emplace(std::move(raw_coords), static_cast<int>(width));
+    return;
+  }
   cols_ = static_cast<int64_t>(std::floor((max_x - min_x_) / delta_)) + 1;
   rows_ = static_cast<int64_t>(std::floor((max_y - min_y_) / delta_)) + 1;
   std::vector<int64_t> key(raw.size());
@@ -78,10 +96,40 @@ std::pair<int64_t, int64_t> TargetIndex::cellOf(const float* coords) const {
           static_cast<int64_t>(std::floor((y - min_y_) / delta_))};
 }
 
+void TargetIndex::reachCoordinates(const float* observation, float* out) const {
+  for (size_t d = 0; d < dims_.size(); ++d) out[d] = observation[dims_[d]] * scale_[d];
+}
+
+void TargetIndex::collectHits(const float* point, int j,
+                              std::unordered_map<int32_t, TargetHit>& best) const {
+  auto keep = [&](const Entry& entry, float d) {
+    auto [it, inserted] = best.try_emplace(entry.target, TargetHit{entry.target, entry.k, j, d});
+    if (!inserted && d < it->second.distance) it->second = {entry.target, entry.k, j, d};
+  };
+  if (tree_) {
+    tree_->withinRadius(point, static_cast<float>(delta_), [&](int64_t e, float squared) {
+      keep(entries_[static_cast<size_t>(e)], std::sqrt(squared));
+    });
+    return;
+  }
+  const auto limit = static_cast<float>(delta_);
+  const auto [cx, cy] = cellOf(point);
+  for (int64_t ix = std::max<int64_t>(0, cx - 1); ix <= std::min(cols_ - 1, cx + 1); ++ix) {
+    for (int64_t iy = std::max<int64_t>(0, cy - 1); iy <= std::min(rows_ - 1, cy + 1); ++iy) {
+      const int64_t c = cellKey(ix, iy);
+      for (int64_t e = cell_start_[static_cast<size_t>(c)];
+           e < cell_start_[static_cast<size_t>(c + 1)]; ++e) {
+        const float d = hmd_sim::reachDistance(
+            coords_.data() + static_cast<size_t>(e) * dims_.size(), point, packed_dims_);
+        if (d <= limit) keep(entries_[static_cast<size_t>(e)], d);
+      }
+    }
+  }
+}
+
 std::vector<TargetHit> TargetIndex::reachable(const float* bridge, int horizon, int obs_dim,
                                               int min_index) const {
   std::unordered_map<int32_t, TargetHit> best;
-  const auto limit = static_cast<float>(delta_);
   const int widest = *std::max_element(dims_.begin(), dims_.end());
   if (obs_dim <= widest) {
     throw std::invalid_argument("target index: bridge obs_dim " + std::to_string(obs_dim) +
@@ -89,24 +137,8 @@ std::vector<TargetHit> TargetIndex::reachable(const float* bridge, int horizon, 
   }
   std::vector<float> point(dims_.size());
   for (int j = std::max(0, min_index); j < horizon; ++j) {
-    const float* state = bridge + static_cast<size_t>(j) * static_cast<size_t>(obs_dim);
-    for (size_t d = 0; d < dims_.size(); ++d) point[d] = state[dims_[d]];
-    const auto [cx, cy] = cellOf(point.data());
-    for (int64_t ix = std::max<int64_t>(0, cx - 1); ix <= std::min(cols_ - 1, cx + 1); ++ix) {
-      for (int64_t iy = std::max<int64_t>(0, cy - 1); iy <= std::min(rows_ - 1, cy + 1); ++iy) {
-        const int64_t c = cellKey(ix, iy);
-        for (int64_t e = cell_start_[static_cast<size_t>(c)];
-             e < cell_start_[static_cast<size_t>(c + 1)]; ++e) {
-          const Entry& entry = entries_[static_cast<size_t>(e)];
-          const float d = hmd_sim::reachDistance(
-              coords_.data() + static_cast<size_t>(e) * dims_.size(), point.data(), packed_dims_);
-          if (d > limit) continue;
-          auto [it, inserted] =
-              best.try_emplace(entry.target, TargetHit{entry.target, entry.k, j, d});
-          if (!inserted && d < it->second.distance) it->second = {entry.target, entry.k, j, d};
-        }
-      }
-    }
+    reachCoordinates(bridge + static_cast<size_t>(j) * static_cast<size_t>(obs_dim), point.data());
+    collectHits(point.data(), j, best);
   }
   std::vector<TargetHit> hits;
   hits.reserve(best.size());

@@ -1,10 +1,12 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <random>
 
 #include "hmd_pte/bridge_check.h"
+#include "hmd_pte/kd_tree.h"
 #include "hmd_pte/target_index.h"
 #include "hmd_sim/scene_registry.h"
 
@@ -71,6 +73,116 @@ TEST(TargetIndex, FindsExactlyTheTargetsABruteForceScanFinds) {
       EXPECT_FLOAT_EQ(hit.distance, expected.distance);
     }
   }
+}
+
+// Locomotion's reachability: all 11 dimensions of a Hopper-sized observation, each scaled by
+// 1 / its spread (velocities spread 20x wider than angles here), answered by the k-d tree.
+TEST(TargetIndex, FullStateIndexFindsWhatABruteForceScanFindsUnderPerDimensionScales) {
+  constexpr int kDim = 11;
+  std::mt19937_64 rng(5);
+  std::normal_distribution<float> unit(0.0F, 1.0F);
+  std::vector<float> spread(kDim);
+  for (int d = 0; d < kDim; ++d) spread[static_cast<size_t>(d)] = d < 5 ? 0.5F : 10.0F;
+  auto walk = [&](uint64_t id, int length) {
+    TrajectoryRecord r;
+    r.id = id;
+    r.obs_dim = kDim;
+    r.action_dim = 3;
+    std::vector<float> x(kDim);
+    for (int d = 0; d < kDim; ++d)
+      x[static_cast<size_t>(d)] = spread[static_cast<size_t>(d)] * unit(rng);
+    for (int t = 0; t < length; ++t) {
+      r.observations.insert(r.observations.end(), x.begin(), x.end());
+      r.actions.insert(r.actions.end(), {0.0F, 0.0F, 0.0F});
+      r.rewards.push_back(0.0F);
+      for (int d = 0; d < kDim; ++d)
+        x[static_cast<size_t>(d)] += 0.3F * spread[static_cast<size_t>(d)] * unit(rng);
+    }
+    return r;
+  };
+  std::vector<TrajectoryRecord> targets;
+  for (uint64_t i = 0; i < 3000; ++i) targets.push_back(walk(i, 10));
+  std::vector<int> dims(kDim);
+  std::vector<double> scale(kDim);
+  for (int d = 0; d < kDim; ++d) {
+    dims[static_cast<size_t>(d)] = d;
+    scale[static_cast<size_t>(d)] = 1.0 / spread[static_cast<size_t>(d)];
+  }
+  constexpr int kPrefix = 2;
+  constexpr double kDelta = 2.5;
+  const TargetIndex index(targets, kPrefix, kDelta, dims, scale);
+  EXPECT_EQ(index.indexedStates(), 3000 * (kPrefix + 1));
+  size_t total_hits = 0;
+  for (int trial = 0; trial < 10; ++trial) {
+    const TrajectoryRecord bridge = walk(100000, 8);
+    const auto hits = index.reachable(bridge.observations.data(), 8, kDim, 3);
+    std::map<int32_t, TargetHit> brute;
+    for (size_t i = 0; i < targets.size(); ++i) {
+      for (int k = 0; k <= kPrefix; ++k) {
+        for (int j = 3; j < 8; ++j) {
+          const float* a = targets[i].observationAt(k);
+          const float* b = bridge.observationAt(j);
+          float squared = 0.0F;
+          for (int d = 0; d < kDim; ++d) {
+            const float s = static_cast<float>(scale[static_cast<size_t>(d)]);
+            squared += (a[d] * s - b[d] * s) * (a[d] * s - b[d] * s);
+          }
+          const float dist = std::sqrt(squared);
+          if (dist > kDelta) continue;
+          auto it = brute.find(static_cast<int32_t>(i));
+          if (it == brute.end() || dist < it->second.distance) {
+            brute[static_cast<int32_t>(i)] = {static_cast<int32_t>(i), k, j, dist};
+          }
+        }
+      }
+    }
+    ASSERT_EQ(hits.size(), brute.size()) << "trial " << trial;
+    total_hits += hits.size();
+    for (const auto& hit : hits) {
+      const TargetHit& expected = brute.at(hit.target);
+      EXPECT_EQ(hit.k, expected.k);
+      EXPECT_EQ(hit.bridge_index, expected.bridge_index);
+      EXPECT_NEAR(hit.distance, expected.distance, 1e-5);
+    }
+  }
+  EXPECT_GT(total_hits, 10U) << "the check needs hits to compare";
+  EXPECT_THROW(TargetIndex(targets, kPrefix, kDelta, dims, {1.0}), std::invalid_argument);
+  scale[3] = 0.0;
+  EXPECT_THROW(TargetIndex(targets, kPrefix, kDelta, dims, scale), std::invalid_argument);
+}
+
+TEST(KdTree, RadiusQueriesMatchABruteForceScanWithDuplicatesAndEmptyTrees) {
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<float> uniform(-1.0F, 1.0F);
+  std::vector<float> points;
+  for (int i = 0; i < 2000; ++i) {
+    for (int d = 0; d < 5; ++d) points.push_back(i % 7 == 0 ? 0.25F : uniform(rng));
+  }
+  const hmd_pte::KdTree tree(points, 5);
+  EXPECT_EQ(tree.size(), 2000);
+  for (int trial = 0; trial < 30; ++trial) {
+    std::vector<float> query(5);
+    for (auto& q : query) q = trial == 0 ? 0.25F : uniform(rng);
+    std::vector<int64_t> found;
+    tree.withinRadius(query.data(), 0.5F, [&](int64_t i, float) { found.push_back(i); });
+    std::sort(found.begin(), found.end());
+    std::vector<int64_t> expected;
+    for (int64_t i = 0; i < 2000; ++i) {
+      float squared = 0.0F;
+      for (int d = 0; d < 5; ++d) {
+        const float diff = points[static_cast<size_t>(i * 5 + d)] - query[static_cast<size_t>(d)];
+        squared += diff * diff;
+      }
+      if (squared <= 0.25F) expected.push_back(i);
+    }
+    EXPECT_EQ(found, expected) << "trial " << trial;
+  }
+  const hmd_pte::KdTree empty({}, 3);
+  int visits = 0;
+  empty.withinRadius(points.data(), 1.0F, [&](int64_t, float) { ++visits; });
+  EXPECT_EQ(visits, 0);
+  EXPECT_THROW(hmd_pte::KdTree(std::vector<float>(7), 3), std::invalid_argument);
+  EXPECT_THROW(hmd_pte::KdTree({}, 0), std::invalid_argument);
 }
 
 TEST(TargetIndex, MeasuresEveryReachDimensionNotOnlyTheGridsTwo) {

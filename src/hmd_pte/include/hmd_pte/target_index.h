@@ -1,9 +1,12 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
+#include "hmd_pte/kd_tree.h"
 #include "hmd_sim/trajectory_record.h"
 
 namespace hmd_pte {
@@ -18,16 +21,19 @@ struct TargetHit {
 };
 
 //! Reachability of target heads in the scene's reach dimensions (SceneAdapter::reachDims(); Maze2D:
-//! x, y): a uniform grid over the first two of them of every target's first max_prefix + 1
-//! states, with cells of side delta, so the filter looks at the 3 x 3 cells around each bridge
-//! state instead of scanning all of T; the distance is Euclidean over all reach dimensions (a
-//! state within delta in all of them is within delta in the first two, so the grid misses none).
+//! x, y; locomotion: the whole observation), each multiplied by its `scale` (empty: 1; a
+//! normalised full-state distance takes 1 / the data's spread). With one or two dimensions, a
+//! uniform grid of cells of side delta over them holds every target's first max_prefix + 1
+//! states, so the filter looks at the 3 x 3 cells around each bridge state instead of scanning
+//! all of T; with more, a k-d tree (KdTree) answers the same radius query. Both are exact: the
+//! distance is Euclidean over all scaled reach dimensions.
 class TargetIndex {
  public:
   //! Throws std::invalid_argument for an empty target set, a non-positive delta, no reach
-  //! dimensions or a target whose observation lacks one of them.
+  //! dimensions, a scale of another length or not positive and finite, or a target whose
+  //! observation lacks one of the dimensions.
   TargetIndex(const std::vector<hmd_sim::TrajectoryRecord>& targets, int max_prefix, double delta,
-              std::vector<int> reach_dims);
+              std::vector<int> reach_dims, std::vector<double> scale = {});
 
   //! Every target with a head state within delta of bridge positions [min_index, horizon), each
   //! with its closest pair, sorted by target. `bridge` is horizon x obs_dim, row-major.
@@ -46,6 +52,10 @@ class TargetIndex {
   int64_t cellKey(int64_t ix, int64_t iy) const { return ix * rows_ + iy; }
   //! The grid cell (ix, iy) of reach coordinates: the first two, y = 0 with one dimension.
   std::pair<int64_t, int64_t> cellOf(const float* coords) const;
+  //! The scaled reach coordinates of one observation into `out`.
+  void reachCoordinates(const float* observation, float* out) const;
+  //! Keeps, per target, the closest entry within delta of `point` (bridge index j).
+  void collectHits(const float* point, int j, std::unordered_map<int32_t, TargetHit>& best) const;
 
   double delta_;
   std::vector<int> dims_;
@@ -57,7 +67,9 @@ class TargetIndex {
   int64_t rows_ = 0;                 // cells along y
   std::vector<int64_t> cell_start_;  // CSR: entries of cell c are [cell_start_[c], [c + 1])
   std::vector<Entry> entries_;
-  std::vector<float> coords_;  // entries_.size() x dims_.size() reach coordinates, entries_' order
+  std::vector<float> coords_;   // entries_.size() x dims_.size() reach coordinates, entries_' order
+  std::vector<float> scale_;    // per reach dimension
+  std::optional<KdTree> tree_;  // more than two reach dimensions: over coords_, entries_' order
 };
 
 }  // namespace hmd_pte
