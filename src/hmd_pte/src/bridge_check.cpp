@@ -1,20 +1,69 @@
 #include "hmd_pte/bridge_check.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "hmd_sim/reach_distance.h"
 
 namespace hmd_pte {
-BridgeCheck::BridgeCheck(std::shared_ptr<const hmd_sim::SceneAdapter> scene, double max_step)
-    : scene_(std::move(scene)), max_step_(max_step) {
+float scaledReachDistance(const float* a, const float* b, const std::vector<int>& dims,
+                          const std::vector<double>& scale) {
+  if (scale.empty()) return hmd_sim::reachDistance(a, b, dims);
+  double squared = 0.0;
+  for (size_t i = 0; i < dims.size(); ++i) {
+    const double d = (static_cast<double>(a[dims[i]]) - b[dims[i]]) * scale[i];
+    squared += d * d;
+  }
+  return static_cast<float>(std::sqrt(squared));
+}
+
+std::vector<double> spreadScale(const std::vector<hmd_sim::TrajectoryRecord>& records,
+                                const std::vector<int>& dims) {
+  std::vector<double> sum(dims.size(), 0.0);
+  std::vector<double> sum_squares(dims.size(), 0.0);
+  int64_t count = 0;
+  for (const auto& r : records) {
+    for (int t = 0; t < r.length(); ++t) {
+      const float* s = r.observationAt(t);
+      for (size_t i = 0; i < dims.size(); ++i) {
+        sum[i] += s[dims[i]];
+        sum_squares[i] += static_cast<double>(s[dims[i]]) * s[dims[i]];
+      }
+      ++count;
+    }
+  }
+  if (count == 0) throw std::invalid_argument("spread scale: the records hold no states");
+  std::vector<double> scale(dims.size());
+  for (size_t i = 0; i < dims.size(); ++i) {
+    const double mean = sum[i] / static_cast<double>(count);
+    const double variance =
+        std::max(0.0, sum_squares[i] / static_cast<double>(count) - mean * mean);
+    scale[i] = variance > 1e-12 ? 1.0 / std::sqrt(variance) : 1.0;
+  }
+  return scale;
+}
+
+BridgeCheck::BridgeCheck(std::shared_ptr<const hmd_sim::SceneAdapter> scene, double max_step,
+                         std::vector<double> scale)
+    : scene_(std::move(scene)), scale_(std::move(scale)), max_step_(max_step) {
   if (!scene_) throw std::invalid_argument("bridge check: no scene");
   if (!(max_step > 0.0)) throw std::invalid_argument("bridge check: max_step must be > 0");
   reach_dims_ = scene_->reachDims();
   if (reach_dims_.empty()) {
     throw std::invalid_argument("bridge check: scene '" + scene_->scene() +
                                 "' has no reach dimensions");
+  }
+  if (!scale_.empty() && scale_.size() != reach_dims_.size()) {
+    throw std::invalid_argument("bridge check: " + std::to_string(scale_.size()) + " scales for " +
+                                std::to_string(reach_dims_.size()) + " reach dimensions");
+  }
+  for (const double s : scale_) {
+    if (!(s > 0.0) || !std::isfinite(s)) {
+      throw std::invalid_argument("bridge check: every scale must be positive and finite");
+    }
   }
 }
 
@@ -24,7 +73,7 @@ BridgeVerdict BridgeCheck::check(const float* states, int obs_dim, int first, in
     const float* s = states + static_cast<size_t>(t) * static_cast<size_t>(obs_dim);
     for (int d = 0; d < obs_dim; ++d) state[d] = s[d];
     if (!scene_->stateFits(state)) return BridgeVerdict::kWall;
-    if (t > first && hmd_sim::reachDistance(s - obs_dim, s, reach_dims_) > max_step_) {
+    if (t > first && scaledReachDistance(s - obs_dim, s, reach_dims_, scale_) > max_step_) {
       return BridgeVerdict::kStep;
     }
   }
@@ -32,12 +81,13 @@ BridgeVerdict BridgeCheck::check(const float* states, int obs_dim, int first, in
 }
 
 double BridgeCheck::largestStep(const std::vector<hmd_sim::TrajectoryRecord>& records,
-                                const std::vector<int>& reach_dims) {
+                                const std::vector<int>& reach_dims,
+                                const std::vector<double>& scale) {
   double largest = 0.0;
   for (const auto& r : records) {
     for (int t = 1; t < r.length(); ++t) {
       const float step =
-          hmd_sim::reachDistance(r.observationAt(t - 1), r.observationAt(t), reach_dims);
+          scaledReachDistance(r.observationAt(t - 1), r.observationAt(t), reach_dims, scale);
       largest = std::max(largest, static_cast<double>(step));
     }
   }

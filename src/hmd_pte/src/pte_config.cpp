@@ -55,6 +55,8 @@ void emitConfig(YAML::Emitter& out, const PteConfig& config) {
   out << YAML::Key << "min_bridge_index" << YAML::Value << config.stitch.min_bridge_index;
   out << YAML::Key << "max_step" << YAML::Value << config.stitch.max_step;
   out << YAML::Key << "smooth_iterations" << YAML::Value << config.stitch.smooth_iterations;
+  // Written only when set, so that the run files of raw-unit runs stay as they were.
+  if (config.stitch.normalize_reach) out << YAML::Key << "normalize_reach" << YAML::Value << true;
   out << YAML::Key << "sampler" << YAML::Value << config.stitch.sampler;
   out << YAML::Key << "steps" << YAML::Value << config.stitch.steps;
   out << YAML::Key << "batch" << YAML::Value << config.stitch.batch;

@@ -52,6 +52,7 @@ bool PteNode::init() {
   if (!ok) return false;
   pnh_.param<std::string>("sampler", c.stitch.sampler, c.stitch.sampler);
   pnh_.param("plots", plots_, plots_);
+  pnh_.param("normalize_reach", c.stitch.normalize_reach, c.stitch.normalize_reach);
   // A transition budget replaces the stitch budget.
   c.stitches = transitions > 0 ? 0 : stitches;
   c.transitions = transitions;

@@ -136,14 +136,16 @@ std::vector<RoundStats> runPte(const PteRunSpec& spec, const PteRunEvents& event
   StitchModels models = loadStitchModels(spec.models_dir);
   const std::vector<hmd_sim::TrajectoryRecord> base = hmd_sim::readDatasetBag(spec.base_bag);
   requireMatchingBase(base, spec, models);
-  const double max_step =
-      config.stitch.max_step > 0.0
-          ? config.stitch.max_step
-          : BridgeCheck::largestStep(base, scene->reachDims()) * config.stitch.step_margin;
+  const std::vector<double> reach_scale =
+      config.stitch.normalize_reach ? spreadScale(base, scene->reachDims()) : std::vector<double>{};
+  const double max_step = config.stitch.max_step > 0.0
+                              ? config.stitch.max_step
+                              : BridgeCheck::largestStep(base, scene->reachDims(), reach_scale) *
+                                    config.stitch.step_margin;
   fs::create_directories(spec.out_dir);
   writeOrCheckRunFile(spec, max_step);
   torch::set_num_threads(config.threads);
-  Stitcher stitcher(std::move(models), scene, config.stitch, max_step);
+  Stitcher stitcher(std::move(models), scene, config.stitch, max_step, reach_scale);
 
   // `coverage` measures each round alone; `rounds_union` accumulates rounds 1..r, recomputed from
   // the bags on a resume too, so a run's union never depends on which rounds were written by an
@@ -161,7 +163,7 @@ std::vector<RoundStats> runPte(const PteRunSpec& spec, const PteRunEvents& event
   all.back().union_coverage = coverage ? all.back().dataset.coverage : -1.0;
   if (!base_known) saveRoundStats(all.back(), base_stats);
   const TargetIndex base_index(base, config.stitch.max_prefix, config.stitch.delta,
-                               scene->reachDims());
+                               scene->reachDims(), reach_scale);
   std::vector<hmd_sim::TrajectoryRecord> previous = base;
   for (int r = 1; r <= config.rounds; ++r) {
     const std::string bag = roundBagPath(spec.out_dir, r);
@@ -179,7 +181,7 @@ std::vector<RoundStats> runPte(const PteRunSpec& spec, const PteRunEvents& event
     std::optional<TargetIndex> round_index;
     if (!linear) {
       round_index.emplace(previous, config.stitch.max_prefix, config.stitch.delta,
-                          scene->reachDims());
+                          scene->reachDims(), reach_scale);
     }
     StitchRoundResult result =
         runStitchRound(stitcher, previous, targets, linear ? base_index : *round_index, r, config,

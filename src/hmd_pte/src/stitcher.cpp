@@ -66,13 +66,13 @@ StitchCounts& StitchCounts::operator+=(const StitchCounts& other) {
 }
 
 Stitcher::Stitcher(StitchModels models, std::shared_ptr<const hmd_sim::SceneAdapter> scene,
-                   const StitchConfig& config, double max_step)
+                   const StitchConfig& config, double max_step, std::vector<double> reach_scale)
     : models_(std::move(models)),
       scene_(std::move(scene)),
       reach_dims_(scene_->reachDims()),
       velocity_of_position_(scene_->velocityOfPosition()),
       config_(config),
-      check_(scene_, max_step),
+      check_(scene_, max_step, std::move(reach_scale)),
       obs_dim_(models_.stitcher.header.obs_dim),
       action_dim_(models_.stitcher.header.action_dim),
       dt_(scene_->controlPeriod()) {

@@ -232,3 +232,40 @@ TEST(BridgeCheck, RefusesWallsAndStepsLongerThanTheDynamicsAllow) {
   EXPECT_EQ(check.check(wall.data(), 4, 19, 21), BridgeVerdict::kWall);
   EXPECT_THROW(BridgeCheck(scene, 0.0), std::invalid_argument);
 }
+
+// The normalised full-state metric of locomotion PTE: steps and the D0-derived limit in units of
+// each dimension's spread, so a jump in a narrow dimension (an angle) counts as much as one in a
+// wide one (a velocity).
+TEST(BridgeCheck, MeasuresStepsInUnitsOfTheDataSpreadWhenScaled) {
+  const auto scene = hmd_sim::makeSceneAdapter("hopper");
+  TrajectoryRecord r;
+  r.obs_dim = 11;
+  r.action_dim = 3;
+  for (int t = 0; t < 4; ++t) {
+    std::vector<float> s(11, 0.0F);
+    s[0] = 1.25F;                              // torso height, healthy
+    s[1] = 0.01F * static_cast<float>(t % 2);  // angle: spread 0.005
+    s[5] = 1.0F * static_cast<float>(t % 2);   // x velocity: spread 0.5
+    r.observations.insert(r.observations.end(), s.begin(), s.end());
+    r.actions.insert(r.actions.end(), {0.0F, 0.0F, 0.0F});
+    r.rewards.push_back(0.0F);
+  }
+  const std::vector<int> dims = scene->reachDims();
+  const std::vector<double> scale = hmd_pte::spreadScale({r}, dims);
+  ASSERT_EQ(scale.size(), dims.size());
+  EXPECT_NEAR(scale[1], 1.0 / 0.005, 1e-3);
+  EXPECT_NEAR(scale[5], 1.0 / 0.5, 1e-6);
+  EXPECT_EQ(scale[2], 1.0);  // constant: unit scale, nothing divides by zero
+  // Raw units: the velocity's step of 1 dominates; scaled, angle and velocity count 2 each.
+  EXPECT_NEAR(BridgeCheck::largestStep({r}, dims), std::hypot(0.01, 1.0), 1e-6);
+  EXPECT_NEAR(BridgeCheck::largestStep({r}, dims, scale), std::sqrt(8.0), 1e-4);
+  // A bridge whose angle jumps 0.05 in one step: within a raw limit of 1.1, four spreads too
+  // many for a scaled limit of 3.
+  TrajectoryRecord jump = r;
+  jump.observations[11 + 1] = 0.05F;
+  jump.observations[11 + 5] = 0.0F;
+  EXPECT_EQ(BridgeCheck(scene, 1.1).check(jump), BridgeVerdict::kValid);
+  EXPECT_EQ(BridgeCheck(scene, 3.0, scale).check(jump), BridgeVerdict::kStep);
+  EXPECT_THROW(BridgeCheck(scene, 3.0, {1.0, 2.0}), std::invalid_argument);
+  EXPECT_THROW(hmd_pte::spreadScale({}, dims), std::invalid_argument);
+}

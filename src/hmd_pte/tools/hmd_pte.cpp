@@ -1,6 +1,8 @@
 // Progressive Trajectory Extension from the command line:
 // `hmd_pte --scene maze2d-large --strategy linear --rounds 5 --base d0.bag --models DIR --out DIR`.
 // Resumes a killed run at its first incomplete round; writes per-round bags, statistics and plots.
+// `--normalize-reach` measures delta and the step limit in units of D0's spread per reach
+// dimension (full-state scenes: locomotion).
 #include <iostream>
 #include <memory>
 
@@ -19,7 +21,7 @@ int main(int argc, char** argv) {
                      "candidates",    "max-prefix", "min-bridge-index", "max-step",     "sampler",
                      "steps",         "batch",      "threads",          "max-attempts", "smooth",
                      "source-context"},
-        {"no-plots"});
+        {"no-plots", "normalize-reach"});
     PteRunSpec spec;
     spec.scene = args.requiredText("scene");
     const auto scene = hmd_sim::makeSceneAdapter(spec.scene);
@@ -42,6 +44,7 @@ int main(int argc, char** argv) {
     s.min_bridge_index =
         static_cast<int>(args.integer("min-bridge-index", s.min_bridge_index, 1, 10000));
     s.max_step = args.real("max-step", s.max_step, 0.0, 100.0);
+    s.normalize_reach = args.isSet("normalize-reach");
     s.sampler = args.text("sampler", s.sampler);
     s.source_context = static_cast<int>(args.integer("source-context", s.source_context, 1, 10000));
     s.smooth_iterations = static_cast<int>(args.integer("smooth", s.smooth_iterations, 0, 10000));

@@ -20,8 +20,11 @@ enum class BridgeVerdict {
 //! the scene's reach dimensions (Maze2D: x, y), the largest move the dynamics allow per step.
 class BridgeCheck {
  public:
-  //! Throws std::invalid_argument for a non-positive max_step or a scene without reach dims.
-  BridgeCheck(std::shared_ptr<const hmd_sim::SceneAdapter> scene, double max_step);
+  //! `scale` multiplies each reach dimension before distances are taken (empty: 1; see
+  //! TargetIndex). Throws std::invalid_argument for a non-positive max_step, a scene without
+  //! reach dims, or a scale of another length or not positive and finite.
+  BridgeCheck(std::shared_ptr<const hmd_sim::SceneAdapter> scene, double max_step,
+              std::vector<double> scale = {});
   //! States rows [first, last) of a rows x obs_dim array; steps are checked between consecutive
   //! rows of that range.
   BridgeVerdict check(const float* states, int obs_dim, int first, int last) const;
@@ -29,14 +32,28 @@ class BridgeCheck {
     return check(record.observations.data(), record.obs_dim, 0, record.length());
   }
   double maxStep() const { return max_step_; }
-  //! Largest change in `reach_dims` between consecutive states in the records.
+  //! Largest change in `reach_dims` (each times its `scale`, empty: 1) between consecutive
+  //! states in the records.
   static double largestStep(const std::vector<hmd_sim::TrajectoryRecord>& records,
-                            const std::vector<int>& reach_dims);
+                            const std::vector<int>& reach_dims,
+                            const std::vector<double>& scale = {});
 
  private:
   std::shared_ptr<const hmd_sim::SceneAdapter> scene_;
   std::vector<int> reach_dims_;
+  std::vector<double> scale_;
   double max_step_;
 };
+
+//! The Euclidean distance over `dims` with each dimension times its `scale`; with an empty
+//! scale exactly hmd_sim::reachDistance (Maze2D's joins, indices and checks).
+float scaledReachDistance(const float* a, const float* b, const std::vector<int>& dims,
+                          const std::vector<double>& scale);
+
+//! 1 / the standard deviation of each of `dims` over every state of the records (a constant
+//! dimension gets 1): the scale of a normalised full-state distance. Throws
+//! std::invalid_argument for records without states.
+std::vector<double> spreadScale(const std::vector<hmd_sim::TrajectoryRecord>& records,
+                                const std::vector<int>& dims);
 
 }  // namespace hmd_pte

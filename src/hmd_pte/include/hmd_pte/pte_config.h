@@ -36,6 +36,11 @@ struct StitchConfig {
   //! (its largest step times step_margin).
   double max_step = 0.0;
   double step_margin = 1.25;
+  //! Measure reachability (delta) and steps (max_step) in units of D0's spread per reach
+  //! dimension (1 / its standard deviation): the normalised full-state distance of scenes whose
+  //! reach dimensions are the whole observation (locomotion), where angles and velocities differ
+  //! in scale by orders of magnitude. False: raw units (Maze2D's metres).
+  bool normalize_reach = false;
   //! Jacobi passes of x_q <- (x_(q-1) + 2 x_q + x_(q+1)) / 4 over the bridge's free positions
   //! before the check: they remove the sampler's step-to-step jitter and keep the route and the
   //! pinned ends. Velocities are then rewritten as position differences over dt, so every bridge

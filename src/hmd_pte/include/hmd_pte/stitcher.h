@@ -61,8 +61,10 @@ class Stitcher {
   //! max_step: see StitchConfig; the caller resolves 0 to the value derived from D0. The scene
   //! gives the reach dimensions, the bridge check, the control period (velocities of smoothed
   //! bridges are position differences over it) and the reward labels.
+  //! `reach_scale`: per reach dimension, for the bridge check's steps (empty: raw units; see
+  //! StitchConfig::normalize_reach).
   Stitcher(StitchModels models, std::shared_ptr<const hmd_sim::SceneAdapter> scene,
-           const StitchConfig& config, double max_step);
+           const StitchConfig& config, double max_step, std::vector<double> reach_scale = {});
 
   //! Stitches every source once. Kept trajectories come back in source order, with parent_ids
   //! {source id, target id} and their bridge gap; the caller sets id, round and seed.
