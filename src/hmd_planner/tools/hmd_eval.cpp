@@ -79,7 +79,7 @@ int main(int argc, char** argv) {
                       static_cast<unsigned long long>(first.seed), first.score, first.start_level);
       } else {
         std::snprintf(title, sizeof(title),
-                      "%s %s seed %llu: score %.1f over %d steps; dashed = planned one step ahead",
+                      "%s %s seed %llu: score %.1f over %d steps; marked = planned one step ahead",
                       summary.planner.c_str(), summary.scene.c_str(),
                       static_cast<unsigned long long>(first.seed), first.score, first.steps);
       }

@@ -1,0 +1,10 @@
+format: hmd_planner/1
+kind: diffuser
+scene: hopper
+diffusion: diffusion
+value: value
+inverse_dynamics: inverse_dynamics
+guide: {scale: 0.1, n_guide_steps: 2, t_stopgrad: 2, scale_grad_by_std: true}
+sampler: ddim
+steps: 5
+candidates: 16
