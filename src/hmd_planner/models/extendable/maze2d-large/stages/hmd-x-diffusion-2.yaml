@@ -1,0 +1,9 @@
+stage: hmd-x-diffusion-2
+scene: maze2d-large
+artifact: src/hmd_planner/models/extendable/maze2d-large/hmd-x/diffusion
+seconds: 7238
+threads: 1
+host_cpus: 2
+git_commit: 1e3f966
+finished: 2026-12-17T09:04:25Z
+steps: 56800
