@@ -44,50 +44,25 @@ pte_union() {  # the Linear rounds 1..R the -X planners train on
   echo "[$(seq -f "$work/pte-linear/round-%02g.bag" -s ', ' 1 "$rounds")]"
 }
 
-hmd_levels_yaml() {  # one level per stride; a level pins its parent's subgoals every ratio states
-  local count=${#strides[@]} k conditions
-  for ((k = 1; k <= count; ++k)); do
-    if ((k < count)); then
-      conditions="[[0, $top], $(list 0 "$window" $((strides[k] / strides[k - 1])))]"
-    else
-      conditions="[[0, $top]]"
-    fi
-    printf '    - level: %d\n      window: {horizon: %d, stride: %d, include_actions: false}\n      conditions: %s\n' \
-      "$k" "$window" "${strides[k - 1]}" "$conditions"
-  done
+# The table's rows are the standard planners on other data, with the row's geometry and budget:
+# Diffuser on D0 plans d0_flat states, Diffuser-X the flat horizon that covers the scene.
+row_planner() {  # row_planner ROW: the planner kind of a table row
+  case "$1" in
+    diffuser|diffuser-x) echo diffuser ;;
+    hd-x) echo hd ;;
+    hmd-x) echo hmd ;;
+    *) echo "row '$1' is unknown: expected diffuser, diffuser-x, hd-x or hmd-x" >&2; return 2 ;;
+  esac
 }
-
-join_list() { local IFS=,; echo "[$*]" | sed 's/,/, /g'; }
 
 # write_row_recipes ROW OUT DATASETS: every recipe of one table row into OUT/recipes/ (the
 # diffusion networks at the row's full budget; stages train them part way with --steps).
 write_row_recipes() {
-  local row="$1" out="$2" data="$3" r="$2/recipes" spans=() s
-  mkdir -p "$r"
-  case "$row" in
-    diffuser|diffuser-x)
-      local horizon=$flat total=$diffuser_x_steps
-      if [[ "$row" == diffuser ]]; then horizon=$d0_flat; total=$diffuser_steps; fi
-      diffusion_recipe "$out/diffusion" "$data" 0 "    - level: 0
-      window: {horizon: $horizon, stride: 1, include_actions: true}
-      conditions: [[0, $((horizon - 1))]]" "$(steps "$total")" > "$r/diffusion.yaml" ;;
-    hd-x)
-      diffusion_recipe "$out/high" "$data" 0 "    - level: 0
-      window: {horizon: $hd_window, stride: 15, include_actions: false}
-      conditions: [[0, $hd_top]]" "$(steps "$hd_high_steps")" > "$r/high.yaml"
-      diffusion_recipe "$out/low" "$data" 0 "    - level: 0
-      window: {horizon: 20, stride: 1, include_actions: false}
-      conditions: [[0, 15]]" "$(steps "$hd_low_steps")" > "$r/low.yaml"
-      head_recipe inverse_dynamics "$out/inverse_dynamics" "$data" "" > "$r/inverse_dynamics.yaml" ;;
-    hmd-x)
-      for s in "${strides[@]}"; do spans+=($((top * s))); done
-      diffusion_recipe "$out/diffusion" "$data" "${#strides[@]}" "$(hmd_levels_yaml)" "$(steps "$hmd_steps")" \
-        "validity: {strides: $(join_list "${strides[@]}"), top_intervals: $top, window: $window, pairs: 32, seed: 1000000, steps: 10}" \
-        > "$r/diffusion.yaml"
-      head_recipe depth "$out/depth" "$data" ", level_spans: $(join_list "${spans[@]}")" > "$r/depth.yaml"
-      head_recipe inverse_dynamics "$out/inverse_dynamics" "$data" "" > "$r/inverse_dynamics.yaml" ;;
-    *) echo "row '$row' is unknown: expected diffuser, diffuser-x, hd-x or hmd-x" >&2; return 2 ;;
-  esac
+  local planner flat=$flat diffuser_total=$diffuser_x_steps hd_high_total=$hd_high_steps
+  local hd_low_total=$hd_low_steps hmd_total=$hmd_steps
+  planner=$(row_planner "$1") || return 2
+  if [[ "$1" == diffuser ]]; then flat=$d0_flat; diffuser_total=$diffuser_steps; fi
+  write_planner_recipes "$planner" "$2" "$3"
 }
 
 row_head_recipes() {  # row_head_recipes ROW OUT: the small heads trained after the diffusion stages
@@ -100,29 +75,9 @@ row_head_recipes() {  # row_head_recipes ROW OUT: the small heads trained after 
 # write_row_planner_yaml ROW DIR: what loads the committed networks (DDIM 10 with eta 1, the
 # sampler every shipped Maze2D planner uses).
 write_row_planner_yaml() {
-  case "$1" in
-    diffuser|diffuser-x) planner_yaml "$2" diffuser "diffusion: diffusion
-sampler: ddim
-steps: 10
-eta: 1.0" ;;
-    hd-x) planner_yaml "$2" hd "high: high
-low: low
-inverse_dynamics: inverse_dynamics
-jump: 15
-top_intervals: $hd_top
-sampler: ddim
-steps: 10
-eta: 1.0" ;;
-    hmd-x) planner_yaml "$2" hmd "diffusion: diffusion
-depth: depth
-inverse_dynamics: inverse_dynamics
-strides: $(join_list "${strides[@]}")
-top_intervals: $top
-window: $window
-sampler: ddim
-steps: 10
-eta: 1.0" ;;
-  esac
+  local planner
+  planner=$(row_planner "$1") || return 2
+  write_planner_yaml "$planner" "$2"
 }
 
 # The PTE stitcher (80-state windows of D0 with its tail conditions) and inverse dynamics, the

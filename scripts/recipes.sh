@@ -17,6 +17,9 @@ scene_geometry() {
        return 2 ;;
   esac
   window=$((top + 2))
+  # HD's high level and HM-Diffuser's top level share the top intervals on the standard data.
+  strides=(1 5 15); hd_top=$top; hd_window=$window
+  diffuser_total=100000; hd_high_total=100000; hd_low_total=60000; hmd_total=200000
 }
 
 steps() { python3 -c "print(max(1, int($1 * ${step_scale:-1})))"; }
@@ -68,46 +71,59 @@ planner_yaml() {  # planner_yaml DIR KIND BODY
   printf 'format: hmd_planner/1\nkind: %s\nscene: %s\n%s\n' "$2" "$scene" "$3" > "$1/planner.yaml"
 }
 
+# One level per stride; a level pins its parent's subgoals every ratio states.
+hmd_levels_yaml() {
+  local count=${#strides[@]} k conditions
+  for ((k = 1; k <= count; ++k)); do
+    if ((k < count)); then
+      conditions="[[0, $top], $(list 0 "$window" $((strides[k] / strides[k - 1])))]"
+    else
+      conditions="[[0, $top]]"
+    fi
+    printf '    - level: %d\n      window: {horizon: %d, stride: %d, include_actions: false}\n      conditions: %s\n' \
+      "$k" "$window" "${strides[k - 1]}" "$conditions"
+  done
+}
+
+join_list() { local IFS=,; echo "[$*]" | sed 's/,/, /g'; }
+
 # write_planner_recipes PLANNER OUT DATASETS: the recipes of one planner into OUT/recipes/, echoing
-# their paths in training order. Needs scene_geometry first.
+# their paths in training order. The geometry and step totals come from the caller's variables
+# (scene_geometry sets them for the standard data, extendable_geometry for the extendable
+# table): flat and diffuser_total (Diffuser); hd_window, hd_top, hd_high_total, hd_low_total (HD,
+# jump 15); strides, top, window and hmd_total (HM-Diffuser).
 write_planner_recipes() {
-  local planner="$1" out="$2" data="$3" r="$2/recipes"
+  local planner="$1" out="$2" data="$3" r="$2/recipes" spans=() s
   mkdir -p "$r"
   case "$planner" in
     diffuser)
       diffusion_recipe "$out/diffusion" "$data" 0 "    - level: 0
       window: {horizon: $flat, stride: 1, include_actions: true}
-      conditions: [[0, $((flat - 1))]]" "$(steps 100000)" > "$r/diffusion.yaml"
+      conditions: [[0, $((flat - 1))]]" "$(steps "$diffuser_total")" > "$r/diffusion.yaml"
       echo "$r/diffusion.yaml" ;;
     hd)
       diffusion_recipe "$out/high" "$data" 0 "    - level: 0
-      window: {horizon: $window, stride: 15, include_actions: false}
-      conditions: [[0, $top]]" "$(steps 100000)" > "$r/high.yaml"
+      window: {horizon: $hd_window, stride: 15, include_actions: false}
+      conditions: [[0, $hd_top]]" "$(steps "$hd_high_total")" > "$r/high.yaml"
       diffusion_recipe "$out/low" "$data" 0 "    - level: 0
       window: {horizon: 20, stride: 1, include_actions: false}
-      conditions: [[0, 15]]" "$(steps 60000)" > "$r/low.yaml"
+      conditions: [[0, 15]]" "$(steps "$hd_low_total")" > "$r/low.yaml"
       head_recipe inverse_dynamics "$out/inverse_dynamics" "$data" "" > "$r/inverse_dynamics.yaml"
       printf '%s\n' "$r/high.yaml" "$r/low.yaml" "$r/inverse_dynamics.yaml" ;;
     hmd)
-      diffusion_recipe "$out/diffusion" "$data" 3 "    - level: 1
-      window: {horizon: $window, stride: 1, include_actions: false}
-      conditions: [[0, $top], $(list 0 "$window" 5)]
-    - level: 2
-      window: {horizon: $window, stride: 5, include_actions: false}
-      conditions: [[0, $top], $(list 0 "$window" 3)]
-    - level: 3
-      window: {horizon: $window, stride: 15, include_actions: false}
-      conditions: [[0, $top]]" "$(steps 200000)" \
-        "validity: {strides: [1, 5, 15], top_intervals: $top, window: $window, pairs: 32, seed: 1000000, steps: 10}" \
+      for s in "${strides[@]}"; do spans+=($((top * s))); done
+      diffusion_recipe "$out/diffusion" "$data" "${#strides[@]}" "$(hmd_levels_yaml)" "$(steps "$hmd_total")" \
+        "validity: {strides: $(join_list "${strides[@]}"), top_intervals: $top, window: $window, pairs: 32, seed: 1000000, steps: 10}" \
         > "$r/diffusion.yaml"
-      head_recipe depth "$out/depth" "$data" ", level_spans: [$top, $((top * 5)), $((top * 15))]" > "$r/depth.yaml"
+      head_recipe depth "$out/depth" "$data" ", level_spans: $(join_list "${spans[@]}")" > "$r/depth.yaml"
       head_recipe inverse_dynamics "$out/inverse_dynamics" "$data" "" > "$r/inverse_dynamics.yaml"
       printf '%s\n' "$r/diffusion.yaml" "$r/depth.yaml" "$r/inverse_dynamics.yaml" ;;
     *) echo "planner '$planner' is unknown: expected diffuser, hd or hmd" >&2; return 2 ;;
   esac
 }
 
-# write_planner_yaml PLANNER OUT: the planner.yaml that loads what write_planner_recipes trained.
+# write_planner_yaml PLANNER OUT: the planner.yaml that loads what write_planner_recipes trained
+# (the same geometry variables).
 # eta 1.0: every DDIM step draws DDPM's posterior noise, as the ancestral sampling of Diffuser and
 # HD does; deterministic DDIM (eta 0) scored 20 points lower single-task on Large (docs/results-maze2d-large.md).
 write_planner_yaml() {
@@ -120,14 +136,14 @@ eta: 1.0" ;;
 low: low
 inverse_dynamics: inverse_dynamics
 jump: 15
-top_intervals: $top
+top_intervals: $hd_top
 sampler: ddim
 steps: 10
 eta: 1.0" ;;
     hmd) planner_yaml "$2" hmd "diffusion: diffusion
 depth: depth
 inverse_dynamics: inverse_dynamics
-strides: [1, 5, 15]
+strides: $(join_list "${strides[@]}")
 top_intervals: $top
 window: $window
 sampler: ddim
