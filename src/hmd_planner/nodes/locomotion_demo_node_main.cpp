@@ -64,9 +64,18 @@ int runDemo(const ros::NodeHandle& pnh) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  ros::init(argc, argv, "locomotion_demo");
-  const ros::NodeHandle pnh("~");
-  const int status = runDemo(pnh);
-  ros::shutdown();
-  return status;
+  // A ROS failure (a bad name, the master going away mid-episode) ends the demo with its message
+  // instead of std::terminate.
+  try {
+    ros::init(argc, argv, "locomotion_demo");
+    const ros::NodeHandle pnh("~");
+    const int status = runDemo(pnh);
+    ros::shutdown();
+    return status;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "locomotion_demo: %s\n", e.what());
+  } catch (...) {
+    std::fprintf(stderr, "locomotion_demo: stopped by an exception of unknown type\n");
+  }
+  return 1;
 }
