@@ -105,7 +105,8 @@ if(CATKIN_ENABLE_TESTING)
     test/scenes/maze2d/test_maze2d_env.cpp
     test/scenes/maze2d/test_collector.cpp
     test/scenes/maze2d/test_cell_coverage.cpp
-    test/scenes/locomotion/test_locomotion_env.cpp)
+    test/scenes/locomotion/test_locomotion_env.cpp
+    test/test_cli_args.cpp)
   target_link_libraries(test_hmd_sim hmd_sim GTest::gtest_main)
   catkin_add_gtest(test_family_includes test/test_family_includes.cpp)
   target_compile_definitions(test_family_includes PRIVATE

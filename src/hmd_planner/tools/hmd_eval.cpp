@@ -7,11 +7,11 @@
 // by default and act through the plan's actions (or --controller idm).
 // `--inference auto|eager|lean` overrides the planner.yaml's U-Net forward.
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <optional>
 
 #include "hmd_planner/evaluation/evaluation.h"
+#include "hmd_planner/planning/model_files.h"
 #include "hmd_sim/cli_args.h"
 #include "hmd_sim/progress.h"
 
@@ -88,11 +88,7 @@ int main(int argc, char** argv) {
     }
     if (args.has("out")) {
       const std::string path = args.text("out", "");
-      const std::string tmp = path + ".tmp";
-      std::ofstream(tmp) << toJson(summary);
-      if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-        throw std::runtime_error(path + ": could not write the results");
-      }
+      writeTextAtomically(path, toJson(summary));
       std::printf("wrote %s\n", path.c_str());
     }
     return 0;

@@ -7,59 +7,34 @@
 // collection seed of the same policy) for a held-out figure.
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 
+#include "hmd_planner/planning/model_files.h"
 #include "hmd_planner/planning/trained_models.h"
 #include "hmd_planner/training/trajectory_dataset.h"
 #include "hmd_sim/cli_args.h"
-
-namespace {
-
-std::vector<std::string> splitPaths(const std::string& list) {
-  std::vector<std::string> paths;
-  std::stringstream in(list);
-  std::string path;
-  while (std::getline(in, path, ',')) {
-    if (!path.empty()) paths.push_back(path);
-  }
-  return paths;
-}
-
-std::string kindOf(const std::string& dir) {
-  std::ifstream config(dir + "/config.yaml");
-  std::string line;
-  while (std::getline(config, line)) {
-    if (line.rfind("kind:", 0) == 0) {
-      std::string kind = line.substr(5);
-      kind.erase(0, kind.find_first_not_of(' '));
-      return kind;
-    }
-  }
-  return "";
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   using namespace hmd_planner;
   try {
     const hmd_sim::CliArgs args(argc, argv, {"model", "data", "max-transitions", "out"});
     const std::string dir = args.requiredText("model");
-    const std::string kind = kindOf(dir);
+    const std::string file = dir + "/config.yaml";
+    const std::string kind = requireField<std::string>(loadYamlFile(file), "kind", file);
     if (kind != "reward" && kind != "inverse_dynamics") {
-      throw std::invalid_argument("--model: " + dir + "/config.yaml has kind '" + kind +
+      throw std::invalid_argument("--model: " + file + " has kind '" + kind +
                                   "', expected reward or inverse_dynamics");
     }
+    const bool reward = kind == "reward";
     const HeadModel head = loadHeadModel(dir, kind);
     const int64_t limit = args.integer("max-transitions", 200000, 1, 100000000);
-    const auto records = TrajectoryDataset::readBags(splitPaths(args.requiredText("data")));
+    const auto records = TrajectoryDataset::readBags(args.requiredList("data"));
     const int obs_dim = head.header.obs_dim;
     const int da = head.header.action_dim;
-    std::vector<Eigen::VectorXd> states;
-    std::vector<Eigen::VectorXd> second;  // next states (IDM) or actions (reward)
-    std::vector<Eigen::VectorXd> targets;
+    // Reward: every step scores (s_t, a_t) -> r_t; inverse dynamics: (s_t, s_t+1) -> a_t needs
+    // the next state of the same trajectory.
+    int64_t n = 0;
     for (const auto& r : records) {
       if (r.obs_dim != obs_dim || r.action_dim != da) {
         throw std::invalid_argument("--data: trajectory " + std::to_string(r.id) + " has " +
@@ -67,40 +42,35 @@ int main(int argc, char** argv) {
                                     std::to_string(r.action_dim) + "-dim actions, the head " +
                                     std::to_string(obs_dim) + " and " + std::to_string(da));
       }
-      const int usable = kind == "reward" ? r.length() : r.length() - 1;
-      for (int t = 0; t < usable && static_cast<int64_t>(states.size()) < limit; ++t) {
-        const Eigen::VectorXd s =
-            Eigen::Map<const Eigen::VectorXf>(r.observationAt(t), obs_dim).cast<double>();
-        const Eigen::VectorXd a =
+      n += reward ? r.length() : std::max(0, r.length() - 1);
+    }
+    n = std::min(n, limit);
+    if (n == 0) throw std::invalid_argument("--data: no transitions to score");
+    Eigen::MatrixXd from(n, obs_dim);
+    Eigen::MatrixXd other(n, reward ? da : obs_dim);  // actions (reward) or next states
+    Eigen::MatrixXd truth(n, reward ? 1 : da);
+    int64_t i = 0;
+    for (const auto& r : records) {
+      const int usable = reward ? r.length() : r.length() - 1;
+      for (int t = 0; t < usable && i < n; ++t, ++i) {
+        const auto obs = [&](int k) {
+          return Eigen::Map<const Eigen::VectorXf>(r.observationAt(k), obs_dim).cast<double>();
+        };
+        const Eigen::VectorXd action =
             Eigen::Map<const Eigen::VectorXf>(r.actions.data() + static_cast<size_t>(t) * da, da)
                 .cast<double>();
-        states.push_back(s);
-        if (kind == "reward") {
-          second.push_back(a);
-          targets.push_back(Eigen::VectorXd::Constant(1, r.rewards[static_cast<size_t>(t)]));
+        from.row(i) = obs(t).transpose();
+        if (reward) {
+          other.row(i) = action.transpose();
+          truth(i, 0) = r.rewards[static_cast<size_t>(t)];
         } else {
-          second.push_back(
-              Eigen::Map<const Eigen::VectorXf>(r.observationAt(t + 1), obs_dim).cast<double>());
-          targets.push_back(a);
+          other.row(i) = obs(t + 1).transpose();
+          truth.row(i) = action.transpose();
         }
       }
     }
-    if (states.empty()) throw std::invalid_argument("--data: no transitions to score");
-    const auto n = static_cast<Eigen::Index>(states.size());
-    Eigen::MatrixXd from(n, obs_dim);
-    Eigen::MatrixXd other(n, second.front().size());
-    Eigen::MatrixXd truth(n, targets.front().size());
-    for (Eigen::Index i = 0; i < n; ++i) {
-      from.row(i) = states[static_cast<size_t>(i)].transpose();
-      other.row(i) = second[static_cast<size_t>(i)].transpose();
-      truth.row(i) = targets[static_cast<size_t>(i)].transpose();
-    }
-    Eigen::MatrixXd predicted;
-    if (kind == "reward") {
-      predicted = inferRewards(head, from, other);
-    } else {
-      predicted = inferActions(head, from, other);
-    }
+    const Eigen::MatrixXd predicted =
+        reward ? Eigen::MatrixXd(inferRewards(head, from, other)) : inferActions(head, from, other);
     std::ostringstream json;
     json << "{\n  \"model\": \"" << dir << "\",\n  \"kind\": \"" << kind
          << "\",\n  \"transitions\": " << n << ",\n  \"outputs\": [";
@@ -123,11 +93,7 @@ int main(int argc, char** argv) {
     json << "]\n}\n";
     if (args.has("out")) {
       const std::string path = args.text("out", "");
-      const std::string tmp = path + ".tmp";
-      std::ofstream(tmp) << json.str();
-      if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-        throw std::runtime_error(path + ": could not write the results");
-      }
+      writeTextAtomically(path, json.str());
       std::printf("wrote %s\n", path.c_str());
     }
     return 0;

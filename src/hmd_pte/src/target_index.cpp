@@ -65,7 +65,6 @@ TargetIndex::TargetIndex(const std::vector<hmd_sim::TrajectoryRecord>& targets, 
   if (raw.empty()) throw std::invalid_argument("target index: every target trajectory is empty");
   if (width > 2) {
     entries_ = std::move(raw);
-    coords_ = raw_coords;
     tree_.emplace(std::move(raw_coords), static_cast<int>(width));
     return;
   }

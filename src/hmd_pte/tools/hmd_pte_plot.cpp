@@ -2,7 +2,6 @@
 // `hmd_pte_plot --runs linear=DIR,exponential=DIR --title maze2d-xxlarge --paper xxlarge --out
 // F.png`.
 #include <iostream>
-#include <sstream>
 
 #include "hmd_pte/pte_plots.h"
 #include "hmd_pte/pte_run.h"
@@ -13,9 +12,7 @@ int main(int argc, char** argv) {
   try {
     const hmd_sim::CliArgs args(argc, argv, {"runs", "title", "paper", "out"});
     std::vector<std::pair<std::string, std::vector<RoundStats>>> runs;
-    std::stringstream list(args.requiredText("runs"));
-    std::string item;
-    while (std::getline(list, item, ',')) {
+    for (const std::string& item : args.requiredList("runs")) {
       const auto eq = item.find('=');
       if (eq == std::string::npos || eq == 0 || eq + 1 == item.size()) {
         throw std::invalid_argument("--runs: expected LABEL=DIR[,LABEL=DIR...], got '" + item +

@@ -44,6 +44,23 @@ std::string CliArgs::requiredText(const std::string& flag) const {
   return it->second;
 }
 
+std::vector<std::string> CliArgs::requiredList(const std::string& flag) const {
+  const std::string text = requiredText(flag);
+  std::vector<std::string> items;
+  size_t begin = 0;
+  while (true) {
+    const size_t comma = text.find(',', begin);
+    items.push_back(
+        text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin));
+    if (items.back().empty()) {
+      throw std::invalid_argument(
+          "flag --" + flag + ": expected ITEM[,ITEM...] without empty items, got '" + text + "'");
+    }
+    if (comma == std::string::npos) return items;
+    begin = comma + 1;
+  }
+}
+
 int64_t CliArgs::integer(const std::string& flag, int64_t fallback, int64_t min,
                          int64_t max) const {
   const auto it = values_.find(flag);

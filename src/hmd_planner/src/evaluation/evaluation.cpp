@@ -87,6 +87,25 @@ ClosedLoop makeLoop(Planner& planner, const EvalConfig& config,
                     planner.sceneAdapter(), schedule, std::move(controller));
 }
 
+// What every episode records of its first plan.
+EpisodeResult startResult(uint64_t seed, const PlanResult& plan) {
+  EpisodeResult result;
+  result.seed = seed;
+  result.start_level = plan.start_level;
+  result.plan_seconds = plan.seconds;
+  result.feasibility = plan.feasibility;
+  return result;
+}
+
+// The loop's replanning totals, the score and the first plan, once the episode has run.
+void finishResult(const Planner& planner, const ClosedLoop& loop, EpisodeResult& result) {
+  result.replans = loop.replans();
+  result.replan_seconds = loop.replanSeconds();
+  if (result.replans > 0) result.replan_seconds /= result.replans;
+  result.score = planner.scene().referenceScores().normalize(result.episode_return);
+  result.plan = loop.firstPlan();
+}
+
 EpisodeResult runGoalEpisode(Planner& planner, const EvalConfig& config, uint64_t seed) {
   const EpisodeSetup setup = planner.scene().evaluationEpisode(config.task, seed);
   const std::unique_ptr<hmd_sim::MujocoEnv> scene_env = planner.scene().makeEnv();
@@ -100,12 +119,7 @@ EpisodeResult runGoalEpisode(Planner& planner, const EvalConfig& config, uint64_
     controller = std::make_unique<PdController>(goal, config.free_radius);
   }
   ClosedLoop loop = makeLoop(planner, config, std::move(controller));
-  const PlanResult plan = loop.begin(firstRequest(config, setup, seed));
-  EpisodeResult result;
-  result.seed = seed;
-  result.start_level = plan.start_level;
-  result.plan_seconds = plan.seconds;
-  result.feasibility = plan.feasibility;
+  EpisodeResult result = startResult(seed, loop.begin(firstRequest(config, setup, seed)));
   result.goal = goal;
   result.executed.resize(env.episodeSteps() + 1, env.obsDim());
   result.executed.row(0) = setup.start.transpose();
@@ -117,19 +131,17 @@ EpisodeResult runGoalEpisode(Planner& planner, const EvalConfig& config, uint64_
     result.episode_return += reward;
   }
   result.steps = env.episodeSteps();
-  result.replans = loop.replans();
-  result.replan_seconds = loop.replanSeconds();
-  if (result.replans > 0) result.replan_seconds /= result.replans;
-  result.score = planner.scene().referenceScores().normalize(result.episode_return);
-  result.plan = plan;
+  finishResult(planner, loop, result);
   return result;
 }
 
+// The scene's seeded reset is the episode's start (SceneAdapter::evaluationEpisode makes the same
+// reset in an environment of its own).
 EpisodeResult runReturnEpisode(Planner& planner, const EvalConfig& config, uint64_t seed) {
-  const EpisodeSetup setup = planner.scene().evaluationEpisode(config.task, seed);
   const std::unique_ptr<hmd_sim::MujocoEnv> scene_env = planner.scene().makeEnv();
   hmd_sim::Env& env = *scene_env;
-  env.reset(hmd_sim::ResetRequest{seed, std::nullopt, std::nullopt});
+  const EpisodeSetup setup{env.reset(hmd_sim::ResetRequest{seed, std::nullopt, std::nullopt}),
+                           Eigen::VectorXd()};
   std::unique_ptr<Controller> controller;
   if (config.controller == "idm") {
     controller = std::make_unique<InverseDynamicsController>(*planner.inverseDynamics(),
@@ -140,13 +152,7 @@ EpisodeResult runReturnEpisode(Planner& planner, const EvalConfig& config, uint6
   ClosedLoop loop = makeLoop(planner, config, std::move(controller));
   PlanRequest request = firstRequest(config, setup, seed);
   request.objective = "return";
-  request.goal = Eigen::VectorXd();
-  const PlanResult plan = loop.begin(request);
-  EpisodeResult result;
-  result.seed = seed;
-  result.start_level = plan.start_level;
-  result.plan_seconds = plan.seconds;
-  result.feasibility = plan.feasibility;
+  EpisodeResult result = startResult(seed, loop.begin(request));
   const int limit = env.episodeSteps();
   result.executed.resize(limit + 1, env.obsDim());
   result.planned.resize(limit + 1, env.obsDim());
@@ -165,11 +171,7 @@ EpisodeResult runReturnEpisode(Planner& planner, const EvalConfig& config, uint6
   result.terminated = env.terminated();
   result.executed.conservativeResize(t + 1, Eigen::NoChange);
   result.planned.conservativeResize(t + 1, Eigen::NoChange);
-  result.replans = loop.replans();
-  result.replan_seconds = loop.replanSeconds();
-  if (result.replans > 0) result.replan_seconds /= result.replans;
-  result.score = planner.scene().referenceScores().normalize(result.episode_return);
-  result.plan = plan;
+  finishResult(planner, loop, result);
   return result;
 }
 

@@ -1,6 +1,7 @@
 #include "hmd_planner/planning/trained_models.h"
 
 #include "hmd_planner/planning/model_files.h"
+#include "hmd_planner/planning/planner.h"
 
 namespace hmd_planner {
 namespace {
@@ -173,14 +174,7 @@ Eigen::MatrixXd inferActions(const HeadModel& head, const Eigen::MatrixXd& from,
   const torch::Tensor pairs = torch::cat(
       {n.normalizeColumns(rowsAsTensor(from), da), n.normalizeColumns(rowsAsTensor(to), da)}, 1);
   Mlp mlp = head.mlp;  // a handle on the same module: forward is not const
-  const torch::Tensor actions =
-      n.unnormalizeColumns(mlp->forward(pairs), 0).to(torch::kFloat64).contiguous();
-  const auto values = actions.accessor<double, 2>();
-  Eigen::MatrixXd result(actions.size(0), da);
-  for (int64_t r = 0; r < actions.size(0); ++r) {
-    for (int c = 0; c < da; ++c) result(r, c) = values[r][c];
-  }
-  return result;
+  return toEigen(n.unnormalizeColumns(mlp->forward(pairs), 0));
 }
 
 Eigen::VectorXd inferRewards(const HeadModel& head, const Eigen::MatrixXd& states,
@@ -201,11 +195,7 @@ Eigen::VectorXd inferRewards(const HeadModel& head, const Eigen::MatrixXd& state
       {n.normalizeColumns(rowsAsTensor(states), da), n.normalizeColumns(rowsAsTensor(actions), 0)},
       1);
   Mlp mlp = head.mlp;  // a handle on the same module: forward is not const
-  const torch::Tensor rewards = mlp->forward(inputs).to(torch::kFloat64).contiguous();
-  const auto values = rewards.accessor<double, 2>();
-  Eigen::VectorXd result(rewards.size(0));
-  for (int64_t r = 0; r < rewards.size(0); ++r) result[r] = values[r][0];
-  return result;
+  return toEigen(mlp->forward(inputs)).col(0);
 }
 
 }  // namespace hmd_planner

@@ -98,6 +98,29 @@ std::optional<hmd_msgs::Observation> ControllerNode::waitForObservation(
   return latest_;
 }
 
+std::optional<hmd_msgs::Observation> ControllerNode::actAndObserve(
+    const Eigen::VectorXd& command, const hmd_msgs::Observation& current, const std::string& run,
+    std::string& why) {
+  hmd_msgs::Action action;
+  action.header.stamp = ros::Time::now();
+  action.data.assign(command.data(), command.data() + command.size());
+  action_pub_.publish(action);
+  const std::optional<hmd_msgs::Observation> next =
+      waitForObservation([&](const hmd_msgs::Observation& o) {
+        return o.episode != current.episode || o.step > current.step;
+      });
+  if (!next) {
+    why = "the simulator stopped answering actions";
+    return std::nullopt;
+  }
+  if (next->episode != current.episode) {
+    why = "the simulator was reset during the " + run + " (episode " +
+          std::to_string(next->episode) + ")";
+    return std::nullopt;
+  }
+  return next;
+}
+
 PlanResult ControllerNode::planOverRos(const PlanRequest& request) {
   hmd_msgs::GetPlan srv;
   srv.request.start.assign(request.start.data(), request.start.data() + request.start.size());
@@ -198,18 +221,9 @@ void ControllerNode::execute(const hmd_msgs::GoToGoalGoalConstPtr& goal) {
     } catch (const std::exception& e) {
       return abort(e.what());
     }
-    hmd_msgs::Action action;
-    action.header.stamp = ros::Time::now();
-    action.data.assign(command.data(), command.data() + command.size());
-    const uint64_t acted_at = observation->step;
-    action_pub_.publish(action);
-    observation = waitForObservation(
-        [&](const hmd_msgs::Observation& o) { return o.episode != episode || o.step > acted_at; });
-    if (!observation) return abort("the simulator stopped answering actions");
-    if (observation->episode != episode) {
-      return abort("the simulator was reset during the goal (episode " +
-                   std::to_string(observation->episode) + ")");
-    }
+    std::string why;
+    observation = actAndObserve(command, *observation, "goal", why);
+    if (!observation) return abort(why);
     result.total_reward += observation->reward;
     const double distance = (stateOf(*observation).head<2>() - target).norm();
     reached = reached || scene->goalReached(stateOf(*observation), target);
@@ -281,7 +295,6 @@ void ControllerNode::runEpisode(const hmd_msgs::RunEpisodeGoalConstPtr& goal) {
   reset.request.seed = goal->seed;
   if (!reset_client_.call(reset)) return abort("reset is not available");
   if (!reset.response.success) return abort("reset refused: " + reset.response.message);
-  const uint64_t episode = reset.response.observation.episode;
   std::optional<hmd_msgs::Observation> observation = reset.response.observation;
   ClosedLoop loop(
       [this](const PlanRequest& r) { return planOverRos(r); }, scene,
@@ -327,18 +340,9 @@ void ControllerNode::runEpisode(const hmd_msgs::RunEpisodeGoalConstPtr& goal) {
       ++decisions;
       feedback.decision_seconds = static_cast<float>(seconds);
     }
-    hmd_msgs::Action action;
-    action.header.stamp = ros::Time::now();
-    action.data.assign(command.data(), command.data() + command.size());
-    const uint64_t acted_at = observation->step;
-    action_pub_.publish(action);
-    observation = waitForObservation(
-        [&](const hmd_msgs::Observation& o) { return o.episode != episode || o.step > acted_at; });
-    if (!observation) return abort("the simulator stopped answering actions");
-    if (observation->episode != episode) {
-      return abort("the simulator was reset during the episode (episode " +
-                   std::to_string(observation->episode) + ")");
-    }
+    std::string why;
+    observation = actAndObserve(command, *observation, "episode", why);
+    if (!observation) return abort(why);
     ++step;
     result.total_reward += observation->reward;
     feedback.step = step;

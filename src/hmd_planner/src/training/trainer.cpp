@@ -13,16 +13,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-void writeTextAtomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << text;
-    if (!out) throw ModelError(tmp + ": could not write");
-  }
-  fs::rename(tmp, path);
-}
-
 void copyModuleState(torch::nn::Module& from, torch::nn::Module& to) {
   torch::NoGradGuard no_grad;
   auto src = from.parameters();

@@ -67,9 +67,9 @@ class TargetIndex {
   int64_t rows_ = 0;                 // cells along y
   std::vector<int64_t> cell_start_;  // CSR: entries of cell c are [cell_start_[c], [c + 1])
   std::vector<Entry> entries_;
-  std::vector<float> coords_;   // entries_.size() x dims_.size() reach coordinates, entries_' order
+  std::vector<float> coords_;   // the grid's reach coordinates, entries_.size() x dims_.size()
   std::vector<float> scale_;    // per reach dimension
-  std::optional<KdTree> tree_;  // more than two reach dimensions: over coords_, entries_' order
+  std::optional<KdTree> tree_;  // more than two reach dimensions: the coordinates, entries_' order
 };
 
 }  // namespace hmd_pte

@@ -21,6 +21,8 @@ class CliArgs {
 
   std::string text(const std::string& flag, const std::string& fallback) const;
   std::string requiredText(const std::string& flag) const;
+  //! A required comma-separated list (`--data a.bag,b.bag`); an empty item throws naming the flag.
+  std::vector<std::string> requiredList(const std::string& flag) const;
   int64_t integer(const std::string& flag, int64_t fallback, int64_t min, int64_t max) const;
   uint64_t unsignedInteger(const std::string& flag, uint64_t fallback) const;
   double real(const std::string& flag, double fallback, double min, double max) const;

@@ -25,6 +25,10 @@ void saveWeights(torch::nn::Module& module, const std::string& path);
 //! truncated or mismatched file throws ModelError naming the file and the tensor.
 void loadWeights(torch::nn::Module& module, const std::string& path);
 
+//! Writes `text` to `path` atomically (a temporary file beside it, then rename), so a reader
+//! never sees half a file; ModelError names the file when it cannot be written.
+void writeTextAtomically(const std::string& path, const std::string& text);
+
 //! Parses a YAML file; ModelError names the file when it is missing or malformed.
 YAML::Node loadYamlFile(const std::string& path);
 

@@ -13,6 +13,7 @@
 #include <functional>
 #include <mutex>
 #include <optional>
+#include <string>
 
 #include "hmd_planner/planning/planner.h"
 
@@ -47,6 +48,12 @@ class ControllerNode {
   //! Waits (wall time) until the latest observation is `usable`; empty on timeout.
   std::optional<hmd_msgs::Observation> waitForObservation(
       const std::function<bool(const hmd_msgs::Observation&)>& usable);
+  //! Publishes `command` for the state in `current` and waits for the observation it produced.
+  //! Empty, with `why` saying so, when the simulator stops answering or starts another episode
+  //! (`run` names what was running: "goal", "episode").
+  std::optional<hmd_msgs::Observation> actAndObserve(const Eigen::VectorXd& command,
+                                                     const hmd_msgs::Observation& current,
+                                                     const std::string& run, std::string& why);
   //! Plans through the get_plan service (the closed loop's PlanFunction); throws
   //! std::runtime_error saying why when the service is missing or refuses.
   PlanResult planOverRos(const PlanRequest& request);
