@@ -32,7 +32,7 @@ network:
       conditions:
         - [0, 38]
 trainer:
-  steps: 23100
+  steps: 46200
   batch: 64
   learning_rate: 0.00050000000000000001
   ema_decay: 0.995
@@ -51,10 +51,10 @@ provenance:
     - /work/main/data/reproduce-maze2d-large/pte-linear/round-03.bag
     - /work/main/data/reproduce-maze2d-large/pte-linear/round-04.bag
     - /work/main/data/reproduce-maze2d-large/pte-linear/round-05.bag
-  steps: 23100
+  steps: 46200
   seed: 0
-  git_commit: e49d9af
-  train_seconds: 5765.3655855890001
-  written: 2026-12-17T05:49:47Z
+  git_commit: c533c5f
+  train_seconds: 17137.558563394003
+  written: 2026-12-17T11:11:32Z
 weights_dtype: fp16
 parameters: 997124

@@ -1,0 +1,9 @@
+stage: hd-x-high-2
+scene: maze2d-large
+artifact: src/hmd_planner/models/extendable/maze2d-large/hd-x/high
+seconds: 2162
+threads: 1
+host_cpus: 2
+git_commit: c533c5f
+finished: 2026-12-17T11:11:35Z
+steps: 46200
