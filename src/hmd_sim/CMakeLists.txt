@@ -51,11 +51,17 @@ add_library(hmd_sim
   src/scenes/maze2d/reference_scores.cpp
   src/scenes/maze2d/maze2d_adapter.cpp
   src/scenes/locomotion/locomotion_env.cpp
-  src/scenes/locomotion/locomotion_adapter.cpp)
+  src/scenes/locomotion/locomotion_adapter.cpp
+  src/scenes/kitchen/kitchen_spec.cpp
+  src/scenes/kitchen/kitchen_env.cpp
+  src/scenes/kitchen/kitchen_demonstrator.cpp
+  src/scenes/kitchen/kitchen_dataset.cpp
+  src/scenes/kitchen/kitchen_adapter.cpp)
 target_include_directories(hmd_sim PUBLIC include ${EIGEN3_INCLUDE_DIR})
 target_compile_definitions(hmd_sim PRIVATE
   HMD_SIM_SCENE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models/maze2d"
-  HMD_SIM_LOCOMOTION_SCENE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models/locomotion")
+  HMD_SIM_LOCOMOTION_SCENE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models/locomotion"
+  HMD_SIM_KITCHEN_SCENE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models/kitchen")
 target_link_libraries(hmd_sim PUBLIC mujoco::mujoco yaml-cpp ${OpenCV_LIBS} Threads::Threads)
 
 # Datasets as rosbags of hmd_msgs/Trajectory (needs rosbag, not a running ROS master).
@@ -106,6 +112,8 @@ if(CATKIN_ENABLE_TESTING)
     test/scenes/maze2d/test_collector.cpp
     test/scenes/maze2d/test_cell_coverage.cpp
     test/scenes/locomotion/test_locomotion_env.cpp
+    test/scenes/kitchen/test_kitchen_env.cpp
+    test/scenes/kitchen/test_kitchen_demonstrator.cpp
     test/test_cli_args.cpp)
   target_link_libraries(test_hmd_sim hmd_sim GTest::gtest_main)
   catkin_add_gtest(test_family_includes test/test_family_includes.cpp)

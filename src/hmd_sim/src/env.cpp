@@ -44,6 +44,11 @@ StepResult Env::step(const Eigen::VectorXd& action) {
   return {observation(), last_reward_, terminated_, truncated_, info()};
 }
 
+void Env::setTaskSet(const std::string& task) {
+  throw std::invalid_argument("task: scene '" + name() + "' has no task sets, so '" + task +
+                              "' cannot be chosen; leave the task empty");
+}
+
 void Env::setState(const Eigen::VectorXd& state) {
   writeState(state);
   terminated_ = isTerminal();

@@ -21,6 +21,19 @@ void MujocoEnv::simulate() {
   }
 }
 
+void MujocoEnv::simulateCompensatingBias(int dofs) {
+  mjModel* model = model_.get();
+  mjData* data = data_.get();
+  for (int i = 0; i < frame_skip_; ++i) {
+    // mj_step1 computes qfrc_bias at the current state; the applied force cancels it before the
+    // integration in mj_step2.
+    mj_step1(model, data);
+    for (int dof = 0; dof < dofs; ++dof) data->qfrc_applied[dof] = data->qfrc_bias[dof];
+    mj_step2(model, data);
+    throwOnStepWarnings(data);
+  }
+}
+
 std::vector<std::string> MujocoEnv::jointNames() const {
   std::vector<std::string> names;
   for (int j = 0; j < model_->njnt; ++j) {

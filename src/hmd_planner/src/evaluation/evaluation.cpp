@@ -140,6 +140,8 @@ EpisodeResult runGoalEpisode(Planner& planner, const EvalConfig& config, uint64_
 EpisodeResult runReturnEpisode(Planner& planner, const EvalConfig& config, uint64_t seed) {
   const std::unique_ptr<hmd_sim::MujocoEnv> scene_env = planner.scene().makeEnv();
   hmd_sim::Env& env = *scene_env;
+  // A scene with task sets (Kitchen) scores the episode on the evaluation task.
+  if (!env.taskSets().empty()) env.setTaskSet(config.task);
   const EpisodeSetup setup{env.reset(hmd_sim::ResetRequest{seed, std::nullopt, std::nullopt}),
                            Eigen::VectorXd()};
   std::unique_ptr<Controller> controller;

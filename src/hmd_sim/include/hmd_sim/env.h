@@ -51,7 +51,7 @@ class EpisodeEndedError : public std::logic_error {
   using std::logic_error::logic_error;
 };
 
-//! The interface every scene implements (Maze2D, Hopper, Walker2d; Kitchen next).
+//! The interface every scene implements (Maze2D, Hopper, Walker2d, Kitchen).
 //!
 //! The base class owns the episode bookkeeping that every scene shares (step counting, the time
 //! limit, termination, the refusal to step an ended episode); a scene implements the physics.
@@ -99,6 +99,16 @@ class Env {
   virtual std::vector<std::string> layoutRows() const { return {}; }
   //! How to draw the goal (Maze2D: the disc the agent must reach); empty without one.
   virtual std::vector<SceneShape> goalShapes() const { return {}; }
+
+  //! The task sets the scene scores an episode on, the default first (Kitchen: partial, mixed,
+  //! complete); empty for scenes with a single objective.
+  virtual std::vector<std::string> taskSets() const { return {}; }
+  //! Chooses the task set the episodes from the next reset() are scored on. Throws
+  //! std::invalid_argument naming `task` and listing taskSets() for one the scene does not have
+  //! (every name, for scenes without task sets).
+  virtual void setTaskSet(const std::string& task);
+  //! The task set episodes are scored on; empty for scenes without task sets.
+  virtual std::string taskSet() const { return {}; }
 
   //! The full simulator state (may hold more than the observation: Hopper's x position and its
   //! unclipped velocities).

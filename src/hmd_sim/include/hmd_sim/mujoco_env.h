@@ -40,6 +40,10 @@ class MujocoEnv : public Env {
   //! Runs frameSkip() physics steps under the current ctrl; throws MujocoError when MuJoCo warns
   //! of a diverged state (it would otherwise reset the data silently).
   void simulate();
+  //! simulate(), with the bias forces (gravity, Coriolis) of the first `dofs` degrees of freedom
+  //! cancelled at every physics step, as a robot's own controller compensates gravity (MuJoCo 2.2
+  //! has no gravcomp attribute).
+  void simulateCompensatingBias(int dofs);
 
  private:
   MjModelPtr model_;

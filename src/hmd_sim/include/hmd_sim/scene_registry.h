@@ -9,10 +9,11 @@
 
 namespace hmd_sim {
 
-//! Every scene of every family, sorted within each family: maze2d-*, then hopper, walker2d.
+//! Every scene of every family, sorted within each family: maze2d-*, then hopper, walker2d, then
+//! kitchen.
 std::vector<std::string> knownSceneNames();
 
-//! The family a scene belongs to ("maze2d", "locomotion"); throws std::invalid_argument
+//! The family a scene belongs to ("maze2d", "locomotion", "kitchen"); throws std::invalid_argument
 //! listing knownSceneNames() for an unknown scene.
 std::string sceneFamily(const std::string& scene);
 

@@ -69,9 +69,18 @@ bool SimNode::init() {
   }
   try {
     env_ = makeEnv(scene);
-    env_->reset(ResetRequest{static_cast<uint64_t>(seed), std::nullopt, std::nullopt, time_limit_});
   } catch (const std::exception& e) {
     ROS_FATAL("sim_node: cannot load ~scene '%s': %s", scene.c_str(), e.what());
+    return false;
+  }
+  // ~task: the task set a scene with several scores (Kitchen: partial, mixed, complete); empty
+  // keeps the scene's default.
+  const std::string task = pnh_.param<std::string>("task", "");
+  try {
+    if (!task.empty()) env_->setTaskSet(task);
+    env_->reset(ResetRequest{static_cast<uint64_t>(seed), std::nullopt, std::nullopt, time_limit_});
+  } catch (const std::exception& e) {
+    ROS_FATAL("sim_node: ~task '%s': %s", task.c_str(), e.what());
     return false;
   }
   held_action_ = Eigen::VectorXd::Zero(env_->actionDim());
