@@ -86,12 +86,15 @@ rviz-snapshot: build
 
 # Datasets: make collect SCENE=<scene> KIND=<kind> [N=1000000] [SEED=0] [OUT=data/<scene>-<kind>.bag]
 #   Maze2D KIND=base|standard (waypoint expert); hopper|walker2d KIND=random|medium|medium-replay|
-#   expert|medium-expert, each optionally -segments (10-step pieces), from the committed SAC actors.
+#   expert|medium-expert, each optionally -segments (10-step pieces), from the committed SAC actors;
+#   kitchen KIND=partial|mixed|complete[-segments] (scripted demonstrator, N defaults to 137000).
 LOCOMOTION_SCENES := hopper walker2d
 collect: build
 	@mkdir -p $(dir $(OUT))
 ifneq ($(filter $(SCENE),$(LOCOMOTION_SCENES)),)
 	@$(ENV) && $(DEVEL)/hmd_planner/hmd_collect_policy --scene $(SCENE) --kind $(KIND) --n $(N) --seed $(SEED) --out $(OUT)
+else ifeq ($(SCENE),kitchen)
+	@$(ENV) && $(DEVEL)/hmd_sim/hmd_collect_kitchen --scene $(SCENE) --kind $(KIND) --n $(if $(filter file,$(origin N)),137000,$(N)) --seed $(SEED) --out $(OUT)
 else
 	@$(ENV) && $(DEVEL)/hmd_sim/hmd_collect --scene $(SCENE) --kind $(KIND) --n $(N) --seed $(SEED) --out $(OUT)
 endif

@@ -76,6 +76,10 @@ foreach(tool hmd_collect hmd_reference_scores)
   add_executable(${tool} tools/scenes/maze2d/${tool}.cpp)
   target_link_libraries(${tool} hmd_sim_dataset)
 endforeach()
+foreach(tool hmd_collect_kitchen hmd_kitchen_demos)
+  add_executable(${tool} tools/scenes/kitchen/${tool}.cpp)
+  target_link_libraries(${tool} hmd_sim_dataset)
+endforeach()
 
 # Screenshots of an X display (rviz under Xvfb for `make rviz-snapshot`).
 find_package(X11 REQUIRED)
