@@ -120,6 +120,9 @@ if(CATKIN_ENABLE_TESTING)
     test/scenes/kitchen/test_kitchen_demonstrator.cpp
     test/test_cli_args.cpp)
   target_link_libraries(test_hmd_sim hmd_sim GTest::gtest_main)
+  # The Panda's URDF against the kitchen MJCF, parsed with urdfdom (liburdfdom-dev).
+  catkin_add_gtest(test_panda_urdf test/scenes/kitchen/test_panda_urdf.cpp)
+  target_link_libraries(test_panda_urdf hmd_sim urdfdom_model GTest::gtest_main)
   catkin_add_gtest(test_family_includes test/test_family_includes.cpp)
   target_compile_definitions(test_family_includes PRIVATE
     HMD_SOURCE_ROOT="${CMAKE_CURRENT_SOURCE_DIR}/..")
