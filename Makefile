@@ -78,7 +78,7 @@ eval: build
 bench: build
 	@$(ENV) && bash $(ROOT)/scripts/bench
 
-# rviz under Xvfb: make rviz-snapshot [SCENE=maze2d-large|hopper|walker2d] [SEED=7] [OUT=png];
+# rviz under Xvfb: make rviz-snapshot [SCENE=maze2d-large|hopper|walker2d|kitchen] [SEED=7] [OUT=png];
 # saves rviz's window (the Maze2D demo's plan levels, or a walker under random actions) into
 # docs/ (rviz-maze2d-large-levels.png, rviz-<scene>.png).
 rviz-snapshot: build

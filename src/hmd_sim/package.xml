@@ -17,5 +17,8 @@
   <depend>tf2_ros</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
+  <!-- The kitchen Panda in rviz: robot_state_publisher reads its URDF (models/kitchen). -->
+  <exec_depend>robot_state_publisher</exec_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>urdfdom</test_depend>
 </package>

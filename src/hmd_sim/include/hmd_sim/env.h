@@ -109,6 +109,9 @@ class Env {
   virtual void setTaskSet(const std::string& task);
   //! The task set episodes are scored on; empty for scenes without task sets.
   virtual std::string taskSet() const { return {}; }
+  //! The task's progress as text lines for display (Kitchen: each subtask of the task set, done
+  //! or not); empty for scenes without such a task.
+  virtual std::vector<std::string> statusLines() const { return {}; }
 
   //! The full simulator state (may hold more than the observation: Hopper's x position and its
   //! unclipped velocities).

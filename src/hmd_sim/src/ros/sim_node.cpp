@@ -94,6 +94,8 @@ bool SimNode::init() {
   joint_state_pub_ = nh_.advertise<sensor_msgs::JointState>("joint_states", 100);
   scene_markers_pub_ =
       nh_.advertise<visualization_msgs::MarkerArray>("scene_markers", 1, /*latch=*/true);
+  status_markers_pub_ =
+      nh_.advertise<visualization_msgs::MarkerArray>("status_markers", 1, /*latch=*/true);
   tf_broadcaster_ = std::make_unique<tf2_ros::TransformBroadcaster>();
 
   {
@@ -296,6 +298,26 @@ void SimNode::publishLocked(const hmd_msgs::Observation& observation) {
     transforms.push_back(transform);
   }
   tf_broadcaster_->sendTransform(transforms);
+
+  const std::vector<std::string> status = env_->statusLines();
+  if (!status.empty()) {
+    // One text marker above the scene; rviz shows it in the world frame.
+    visualization_msgs::Marker text;
+    text.header = observation.header;
+    text.header.frame_id = frame_id_;
+    text.ns = "status";
+    text.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
+    text.action = visualization_msgs::Marker::ADD;
+    text.pose.position.z = kStatusHeight;
+    text.pose.orientation.w = 1.0;
+    text.scale.z = 0.06;
+    text.color.r = text.color.g = text.color.b = 0.1F;
+    text.color.a = 1.0F;
+    for (const auto& line : status) text.text += (text.text.empty() ? "" : "\n") + line;
+    visualization_msgs::MarkerArray markers;
+    markers.markers.push_back(text);
+    status_markers_pub_.publish(markers);
+  }
 }
 
 void SimNode::publishSceneMarkersLocked() {

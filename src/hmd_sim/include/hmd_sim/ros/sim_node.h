@@ -39,7 +39,10 @@ SimMode parseSimMode(const std::string& text);
 //! ~tf_skip_bodies ([]: bodies whose tf another publisher, e.g. robot_state_publisher, owns).
 //! Subscribes `action`; publishes `observation`, `joint_states`, `scene_markers` (latched
 //! MarkerArray of the scene's geoms in their body frames, and its goal), tf frame_id -> every
-//! body, and /clock when /use_sim_time is true; serves `reset`, `set_state`, `get_info`.
+//! body (but ~tf_skip_bodies, which robot_state_publisher draws from joint_states),
+//! `status_markers` (the task's progress as text, for scenes with one: Kitchen), and /clock when
+//! /use_sim_time is true; serves `reset`, `set_state`, `get_info`. ~task picks the task set of a
+//! scene with several (Kitchen: partial, mixed, complete).
 //! Simulation time is kStartOffset + total_steps * dt and never goes back, not even on a reset.
 //! Bad actions (and, in lockstep, actions after the episode ended) are refused with a warning
 //! and counted; bad requests answer success=false with the library's message. Neither changes
@@ -49,6 +52,9 @@ class SimNode {
   //! Simulation time of step 0: ros::Time(0) means "no time yet" under /use_sim_time, and rosbag
   //! refuses messages stamped 0.
   static constexpr double kStartOffset = 1.0;
+  //! Height (m) of the status text above the world origin: over the tallest scene (the
+  //! kitchen's wall cabinets reach 2.8 m).
+  static constexpr double kStatusHeight = 3.1;
 
   //! Takes the node handle for topics and services and the private one for parameters.
   SimNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh);
@@ -86,6 +92,7 @@ class SimNode {
   ros::Publisher clock_pub_;
   ros::Publisher joint_state_pub_;
   ros::Publisher scene_markers_pub_;
+  ros::Publisher status_markers_pub_;  //!< the task's progress as text (Env::statusLines)
   ros::ServiceServer reset_srv_;
   ros::ServiceServer set_state_srv_;
   ros::ServiceServer get_info_srv_;

@@ -79,6 +79,19 @@ EnvInfo KitchenEnv::info() const {
   return info;
 }
 
+std::vector<std::string> KitchenEnv::statusLines() const {
+  const size_t total = task_set_.subtasks.size();
+  std::vector<std::string> lines{"task set " + task_set_.name + ": " +
+                                 std::to_string(total - remaining_.size()) + " of " +
+                                 std::to_string(total) + " done"};
+  for (const auto& subtask : task_set_.subtasks) {
+    const bool remaining =
+        std::find(remaining_.begin(), remaining_.end(), subtask) != remaining_.end();
+    lines.push_back(subtask + (remaining ? ": to do" : ": done"));
+  }
+  return lines;
+}
+
 void KitchenEnv::setTaskSet(const std::string& task) {
   task_set_ = spec_.taskSet(task);
   remaining_ = task_set_.subtasks;

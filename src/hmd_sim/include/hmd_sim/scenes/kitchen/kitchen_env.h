@@ -47,6 +47,9 @@ class KitchenEnv : public MujocoEnv {
   void setTaskSet(const std::string& task) override;
   std::string taskSet() const override { return task_set_.name; }
 
+  //! "task set <name>: <n> of <m> done", then "<subtask>: done" or "<subtask>: to do" per subtask.
+  std::vector<std::string> statusLines() const override;
+
   const KitchenSpec& spec() const { return spec_; }
   //! The goal part of the observation for the current task set (30 values).
   Eigen::VectorXd goalCoordinates() const;
