@@ -79,7 +79,7 @@ bench: build
 	@$(ENV) && bash $(ROOT)/scripts/bench
 
 # rviz under Xvfb: make rviz-snapshot [SCENE=maze2d-large|hopper|walker2d|kitchen] [SEED=7] [OUT=png];
-# saves rviz's window (the Maze2D demo's plan levels, or a walker under random actions) into
+# saves rviz's window (the Maze2D demo's plan levels, a walker under random actions, or the kitchen) into
 # docs/ (rviz-maze2d-large-levels.png, rviz-<scene>.png).
 rviz-snapshot: build
 	@$(ENV) && SCENE=$(SCENE) SEED=$(or $(SEED),0) bash $(ROOT)/scripts/rviz-snapshot $(if $(OUT_GIVEN),$(OUT))

@@ -127,7 +127,7 @@ TEST(KitchenSimNode, ScoresTheTaskSetAndPosesThePandaThroughTheUrdf) {
     }
   }
   ASSERT_TRUE(found) << "no world -> panda0_hand transform at the last step: " << why;
-  // Within a millimetre (measured 0.2 mm: the URDF's six-digit origins and joint_states' path).
+  // Within a millimetre (measured: 0.2 mm).
   EXPECT_NEAR(transform.transform.translation.x, expected[0], 1e-3);
   EXPECT_NEAR(transform.transform.translation.y, expected[1], 1e-3);
   EXPECT_NEAR(transform.transform.translation.z, expected[2], 1e-3);
