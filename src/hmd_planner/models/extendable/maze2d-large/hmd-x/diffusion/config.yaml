@@ -48,7 +48,7 @@ network:
       conditions:
         - [0, 38]
 trainer:
-  steps: 56800
+  steps: 85200
   batch: 64
   learning_rate: 0.00050000000000000001
   ema_decay: 0.995
@@ -67,10 +67,10 @@ provenance:
     - /work/main/data/reproduce-maze2d-large/pte-linear/round-03.bag
     - /work/main/data/reproduce-maze2d-large/pte-linear/round-04.bag
     - /work/main/data/reproduce-maze2d-large/pte-linear/round-05.bag
-  steps: 56800
+  steps: 85200
   seed: 0
-  git_commit: fb2e0d4
-  train_seconds: 15179.714740495985
-  written: 2026-12-17T09:04:24Z
+  git_commit: c533c5f
+  train_seconds: 21685.805649594979
+  written: 2026-12-17T11:53:22Z
 weights_dtype: fp16
 parameters: 1001764

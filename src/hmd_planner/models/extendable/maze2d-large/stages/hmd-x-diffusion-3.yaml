@@ -1,0 +1,9 @@
+stage: hmd-x-diffusion-3
+scene: maze2d-large
+artifact: src/hmd_planner/models/extendable/maze2d-large/hmd-x/diffusion
+seconds: 4672
+threads: 1
+host_cpus: 2
+git_commit: aa68c11
+finished: 2026-12-17T11:53:25Z
+steps: 85200
