@@ -94,14 +94,32 @@ TEST(KitchenSimNode, ScoresTheTaskSetAndPosesThePandaThroughTheUrdf) {
   EXPECT_FLOAT_EQ(reset.observation.state[30 + 11], -0.88F);  // mixed: the bottom burner
   EXPECT_FLOAT_EQ(reset.observation.state[30 + 19], 0.0F);    // not the slide cabinet
 
-  // A few steps lifting the shoulder, so the pose differs from the start.
+  // Steps lifting the shoulder until tf has this step's transform (the listener's subscription
+  // may still be connecting for the first steps: /tf is not latched).
   std::vector<float> action(9, 0.0F);
-  action[1] = 0.5F;
+  action[1] = 0.1F;
   hmd_msgs::Observation last;
-  for (uint64_t step = 1; step <= 3; ++step) {
+  geometry_msgs::TransformStamped transform;
+  std::string why;
+  int steps = 0;
+  bool found = false;
+  while (!found && steps < 40) {
     link.act(action);
-    ASSERT_TRUE(link.waitForStep(step, last)) << "no observation of step " << step;
+    ++steps;
+    ASSERT_TRUE(link.waitForStep(static_cast<uint64_t>(steps), last)) << "no step " << steps;
+    // Sim time stands still between steps in lockstep, so wait in wall time, not with tf's
+    // (sim-time) timeout.
+    for (int attempt = 0; attempt < 20 && !found; ++attempt) {
+      try {
+        transform = buffer.lookupTransform("world", "panda0_hand", last.header.stamp);
+        found = true;
+      } catch (const tf2::TransformException& e) {
+        why = e.what();
+        std::this_thread::sleep_for(50ms);
+      }
+    }
   }
+  ASSERT_TRUE(found) << "no world -> panda0_hand transform in " << steps << " steps: " << why;
   // The same reset and actions in the library give the simulator's pose.
   hmd_sim::KitchenEnv env("kitchen");
   env.setTaskSet("mixed");
@@ -109,24 +127,10 @@ TEST(KitchenSimNode, ScoresTheTaskSetAndPosesThePandaThroughTheUrdf) {
   request.seed = 4;
   env.reset(request);
   Eigen::VectorXd library_action = Eigen::VectorXd::Zero(9);
-  library_action[1] = 0.5;
-  for (int step = 0; step < 3; ++step) env.step(library_action);
+  library_action[1] = 0.1;
+  for (int step = 0; step < steps; ++step) env.step(library_action);
   const int hand = mj_name2id(env.model(), mjOBJ_BODY, "panda0_hand");
   const mjtNum* expected = env.data()->xpos + 3 * hand;
-
-  geometry_msgs::TransformStamped transform;
-  bool found = false;
-  std::string why;
-  for (int attempt = 0; attempt < 100 && !found; ++attempt) {
-    try {
-      transform = buffer.lookupTransform("world", "panda0_hand", last.header.stamp);
-      found = true;
-    } catch (const tf2::TransformException& e) {
-      why = e.what();
-      std::this_thread::sleep_for(50ms);
-    }
-  }
-  ASSERT_TRUE(found) << "no world -> panda0_hand transform at the last step: " << why;
   // Within a millimetre (measured: 0.2 mm).
   EXPECT_NEAR(transform.transform.translation.x, expected[0], 1e-3);
   EXPECT_NEAR(transform.transform.translation.y, expected[1], 1e-3);
