@@ -109,7 +109,12 @@ std::vector<TrajectoryRecord> kitchenDataset(const std::vector<KitchenDemo>& poo
   const Eigen::VectorXd goal = env.goalCoordinates();
   std::vector<TrajectoryRecord> records;
   for (const auto& demo : pool) {
-    if (kind == "complete" && demo.sequence != kitchenCompleteSequence()) continue;
+    // D4RL's complete data holds only positive demonstrations of the sequence.
+    if (kind == "complete" &&
+        (demo.sequence != kitchenCompleteSequence() ||
+         std::find(demo.done.begin(), demo.done.end(), false) != demo.done.end())) {
+      continue;
+    }
     TrajectoryRecord record = demo.record;
     const int length = record.length();
     if (length == 0) continue;

@@ -140,13 +140,23 @@ TEST(KitchenPool, IsTheSameForAnyThreadCountAndRelabelsAsD4rl) {
       ASSERT_FLOAT_EQ(relabelled.rewards[t], record.rewards[t]) << t;
     }
   }
-  // complete keeps only the complete sequence's demonstrations.
-  for (const auto& record : hmd_sim::kitchenDataset(one, "complete", spec)) {
-    const auto it = std::find_if(one.begin(), one.end(),
+  // complete keeps only the complete sequence's demonstrations that did all four, in order.
+  std::vector<hmd_sim::KitchenDemo> with_complete = one;
+  with_complete.push_back(one.front());
+  with_complete.back().sequence = hmd_sim::kitchenCompleteSequence();
+  with_complete.back().done = {true, true, true, true};
+  with_complete.push_back(with_complete.back());
+  with_complete.back().done[2] = false;  // missed the light switch
+  with_complete.back().record.id = 999;
+  const auto complete = hmd_sim::kitchenDataset(with_complete, "complete", spec);
+  for (const auto& record : complete) {
+    const auto it = std::find_if(with_complete.begin(), with_complete.end(),
                                  [&](const auto& demo) { return demo.record.id == record.id; });
-    ASSERT_NE(it, one.end());
+    ASSERT_NE(it, with_complete.end());
     EXPECT_EQ(it->sequence, hmd_sim::kitchenCompleteSequence());
+    EXPECT_EQ(it->done, (std::vector<bool>{true, true, true, true}));
   }
+  EXPECT_GE(complete.size(), 1U);
   EXPECT_THROW(hmd_sim::kitchenDataset(one, "breakfast", spec), std::invalid_argument);
 }
 

@@ -214,6 +214,23 @@ TEST(KitchenEnv, RewardsEachSubtaskOnceAndTerminatesWhenTheSetIsDone) {
   EXPECT_EQ(env.referenceScores().normalize(2.0), 50.0);
 }
 
+TEST(KitchenEnv, CompletesEachSubtaskExactlyAtItsThreshold) {
+  KitchenEnv env("kitchen");
+  const double threshold = env.spec().bonus_threshold;
+  for (const auto& subtask : env.spec().subtasks) {
+    SCOPED_TRACE(subtask.name);
+    // Off the goal along the subtask's first coordinate by just under and just over 0.3.
+    Eigen::VectorXd coordinates = env.spec().init_qpos;
+    for (size_t k = 0; k < subtask.indices.size(); ++k) {
+      coordinates[subtask.indices[k]] = subtask.goal[k];
+    }
+    coordinates[subtask.indices[0]] = subtask.goal[0] + threshold - 1e-6;
+    EXPECT_TRUE(env.subtaskSatisfied(subtask.name, coordinates));
+    coordinates[subtask.indices[0]] = subtask.goal[0] + threshold + 1e-6;
+    EXPECT_FALSE(env.subtaskSatisfied(subtask.name, coordinates));
+  }
+}
+
 TEST(KitchenEnv, CouplesEachKnobToItsBurner) {
   KitchenEnv env("kitchen");
   makeQuiet(env);

@@ -56,8 +56,8 @@ std::vector<std::string> mismatches(const urdf::ModelInterface& model, const mjM
       report(name + ": no MJCF joint of that name on " + joint->child_link_name);
       continue;
     }
-    const auto type = m->jnt_type[j] == mjJNT_SLIDE ? urdf::Joint::PRISMATIC
-                                                    : urdf::Joint::REVOLUTE;
+    const auto type =
+        m->jnt_type[j] == mjJNT_SLIDE ? urdf::Joint::PRISMATIC : urdf::Joint::REVOLUTE;
     if (joint->type != type) report(name + ": type");
     const mjtNum* a = m->jnt_axis + 3 * j;
     if (!near(joint->axis.x, a[0], 1e-9) || !near(joint->axis.y, a[1], 1e-9) ||
@@ -69,8 +69,8 @@ std::vector<std::string> mismatches(const urdf::ModelInterface& model, const mjM
       report(name + ": limits");
     }
   }
-  if (joints != 10) report("expected 10 joints (7 arm, the hand, 2 fingers), got " +
-                           std::to_string(joints));
+  if (joints != 10)
+    report("expected 10 joints (7 arm, the hand, 2 fingers), got " + std::to_string(joints));
   for (const auto& [name, link] : model.links_) {
     const int body = mj_name2id(m, mjOBJ_BODY, name.c_str());
     if (body < 0) {
@@ -112,7 +112,7 @@ TEST(PandaUrdf, TheCheckSeesAMovedJointAndATurnedAxis) {
   ASSERT_TRUE(model);
   const hmd_sim::KitchenEnv env("kitchen");
   const std::vector<std::string> found = mismatches(*model, env.model());
-  EXPECT_EQ(found, (std::vector<std::string>{"panda0_finger_joint1: axis",
-                                             "panda0_joint1: origin xyz"}))
+  EXPECT_EQ(found,
+            (std::vector<std::string>{"panda0_finger_joint1: axis", "panda0_joint1: origin xyz"}))
       << joined(found);
 }

@@ -55,7 +55,7 @@ std::vector<KitchenDemo> collectKitchenPool(const KitchenPoolConfig& config,
 //! The kitchen datasets D4RL made from its pool, by kind:
 //! - partial: every demonstration, task set partial;
 //! - mixed: every demonstration, task set mixed;
-//! - complete: only demonstrations of the complete sequence, task set complete.
+//! - complete: only demonstrations of the complete sequence that did all four, task set complete.
 //! Each step's reward is the number of the task set's subtasks satisfied in the (noisy) object
 //! observation after it, the goal part of every observation is the task set's goal, and a
 //! demonstration is terminal on its last step. Throws std::invalid_argument for another kind.
