@@ -67,7 +67,7 @@ std::vector<SceneShape> MujocoEnv::geomShapes(double infinite_plane) const {
   std::vector<SceneShape> shapes;
   for (int g = 0; g < model->ngeom; ++g) {
     SceneShape shape;
-    const mjtNum* size = model->geom_size + 3 * g;
+    const mjtNum* size = model->geom_size + 3 * static_cast<ptrdiff_t>(g);
     switch (model->geom_type[g]) {
       case mjGEOM_SPHERE:
         shape.kind = SceneShape::Kind::kSphere;
@@ -101,11 +101,11 @@ std::vector<SceneShape> MujocoEnv::geomShapes(double infinite_plane) const {
     shape.name = name != nullptr && name[0] != '\0' ? name : "geom_" + std::to_string(g);
     const int body = model->geom_bodyid[g];
     shape.body = body == 0 ? "" : bodyName(body);
-    const mjtNum* pos = model->geom_pos + 3 * g;
-    const mjtNum* quat = model->geom_quat + 4 * g;
+    const mjtNum* pos = model->geom_pos + 3 * static_cast<ptrdiff_t>(g);
+    const mjtNum* quat = model->geom_quat + 4 * static_cast<ptrdiff_t>(g);
     shape.position = Eigen::Vector3d(pos[0], pos[1], pos[2]);
     shape.orientation = Eigen::Quaterniond(quat[0], quat[1], quat[2], quat[3]);
-    const float* rgba = model->geom_rgba + 4 * g;
+    const float* rgba = model->geom_rgba + 4 * static_cast<ptrdiff_t>(g);
     shape.rgba = {rgba[0], rgba[1], rgba[2], rgba[3]};
     shapes.push_back(shape);
   }

@@ -286,8 +286,8 @@ void SimNode::publishLocked(const hmd_msgs::Observation& observation) {
     transform.header = observation.header;
     transform.child_frame_id = env_->bodyName(body);
     if (tf_skip_bodies_.count(transform.child_frame_id) > 0) continue;
-    const mjtNum* pos = data->xpos + 3 * body;
-    const mjtNum* quat = data->xquat + 4 * body;
+    const mjtNum* pos = data->xpos + 3 * static_cast<ptrdiff_t>(body);
+    const mjtNum* quat = data->xquat + 4 * static_cast<ptrdiff_t>(body);
     transform.transform.translation.x = pos[0];
     transform.transform.translation.y = pos[1];
     transform.transform.translation.z = pos[2];

@@ -32,7 +32,9 @@ KitchenAdapter::KitchenAdapter(KitchenSpec spec) : spec_(std::move(spec)) {
   for (int j = 0; j < m->njnt; ++j) {
     const int type = m->jnt_type[j];
     if (!m->jnt_limited[j] || (type != mjJNT_HINGE && type != mjJNT_SLIDE)) continue;
-    limits_.push_back({m->jnt_qposadr[j], {m->jnt_range[2 * j], m->jnt_range[2 * j + 1]}});
+    limits_.push_back({m->jnt_qposadr[j],
+                       {m->jnt_range[2 * static_cast<ptrdiff_t>(j)],
+                        m->jnt_range[2 * static_cast<ptrdiff_t>(j) + 1]}});
   }
   control_period_ = env.dt();
 }
@@ -157,7 +159,7 @@ std::vector<Eigen::Vector3d> KitchenAdapter::tracePath(const TrajectoryRecord& r
     const float* s = record.stateAt(t);
     for (int i = 0; i < env.stateDim(); ++i) state[i] = s[i];
     env.setState(state);
-    const mjtNum* p = env.data()->site_xpos + 3 * site;
+    const mjtNum* p = env.data()->site_xpos + 3 * static_cast<ptrdiff_t>(site);
     points.emplace_back(p[0], p[1], p[2]);
   }
   return points;

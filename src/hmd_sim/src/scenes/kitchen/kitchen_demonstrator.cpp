@@ -102,12 +102,12 @@ KitchenDemonstrator::KitchenDemonstrator(KitchenEnv& env, KitchenDemoStyle style
 }
 
 Eigen::Vector3d KitchenDemonstrator::handPosition() const {
-  const mjtNum* p = env_.data()->site_xpos + 3 * site_;
+  const mjtNum* p = env_.data()->site_xpos + 3 * static_cast<ptrdiff_t>(site_);
   return {p[0], p[1], p[2]};
 }
 
 Eigen::Quaterniond KitchenDemonstrator::handOrientation() const {
-  const mjtNum* m = env_.data()->site_xmat + 9 * site_;
+  const mjtNum* m = env_.data()->site_xmat + 9 * static_cast<ptrdiff_t>(site_);
   Eigen::Matrix3d rotation;
   rotation << m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8];
   return Eigen::Quaterniond(rotation);
@@ -116,7 +116,7 @@ Eigen::Quaterniond KitchenDemonstrator::handOrientation() const {
 Eigen::Vector3d KitchenDemonstrator::geomPosition(const char* geom) const {
   const int id = mj_name2id(env_.model(), mjOBJ_GEOM, geom);
   if (id < 0) throw std::invalid_argument(env_.spec().model_file + ": no geom '" + geom + "'");
-  const mjtNum* p = env_.data()->geom_xpos + 3 * id;
+  const mjtNum* p = env_.data()->geom_xpos + 3 * static_cast<ptrdiff_t>(id);
   return {p[0], p[1], p[2]};
 }
 
@@ -142,7 +142,7 @@ Eigen::VectorXd KitchenDemonstrator::actionToward(const HandWaypoint& target) co
   twist << position_error, rotation_error;
   twist *= kErrorGain / dt;
 
-  std::vector<mjtNum> jacp(3 * m->nv), jacr(3 * m->nv);
+  std::vector<mjtNum> jacp(3 * static_cast<size_t>(m->nv)), jacr(3 * static_cast<size_t>(m->nv));
   mj_jacSite(m, d, jacp.data(), jacr.data(), site_);
   Eigen::Matrix<double, 6, kArmJoints> jacobian;
   for (int r = 0; r < 3; ++r) {
@@ -157,8 +157,8 @@ Eigen::VectorXd KitchenDemonstrator::actionToward(const HandWaypoint& target) co
   Eigen::Matrix<double, kArmJoints, 1> posture;
   for (int j = 0; j < kArmJoints; ++j) {
     const int joint = m->dof_jntid[j];
-    const double low = m->jnt_range[2 * joint] + kLimitMargin;
-    const double high = m->jnt_range[2 * joint + 1] - kLimitMargin;
+    const double low = m->jnt_range[2 * static_cast<ptrdiff_t>(joint)] + kLimitMargin;
+    const double high = m->jnt_range[2 * static_cast<ptrdiff_t>(joint) + 1] - kLimitMargin;
     const double rest = std::clamp(env_.spec().init_qpos[j], low, high);
     posture[j] = kPostureGain * (rest - d->qpos[j]) / dt;
   }
@@ -184,8 +184,10 @@ Eigen::VectorXd KitchenDemonstrator::actionToward(const HandWaypoint& target) co
         continue;
       }
       const int joint = m->dof_jntid[j];
-      const bool at_low = d->qpos[j] < m->jnt_range[2 * joint] + kLimitMargin;
-      const bool at_high = d->qpos[j] > m->jnt_range[2 * joint + 1] - kLimitMargin;
+      const bool at_low =
+          d->qpos[j] < m->jnt_range[2 * static_cast<ptrdiff_t>(joint)] + kLimitMargin;
+      const bool at_high =
+          d->qpos[j] > m->jnt_range[2 * static_cast<ptrdiff_t>(joint) + 1] - kLimitMargin;
       if ((at_low && joint_velocity[j] < 0.0) || (at_high && joint_velocity[j] > 0.0)) {
         locked[j] = true;
         changed = true;
@@ -214,8 +216,8 @@ std::vector<HandWaypoint> KitchenDemonstrator::program(const std::string& subtas
   const int wrist_joint = env_.model()->dof_jntid[kArmJoints - 1];
   const auto facing = [&](const Eigen::Vector3d& approach, const Eigen::Vector3d& across) {
     return handFacing(approach, across, now, d->qpos[kArmJoints - 1],
-                      env_.model()->jnt_range[2 * wrist_joint],
-                      env_.model()->jnt_range[2 * wrist_joint + 1]);
+                      env_.model()->jnt_range[2 * static_cast<ptrdiff_t>(wrist_joint)],
+                      env_.model()->jnt_range[2 * static_cast<ptrdiff_t>(wrist_joint) + 1]);
   };
   const Eigen::Vector3d up(0, 0, 1);
   const auto speed = [&](double seconds) { return seconds / speed_; };
@@ -249,7 +251,7 @@ std::vector<HandWaypoint> KitchenDemonstrator::program(const std::string& subtas
   };
   const auto hinge_anchor = [&](const char* joint) {
     const int j = mj_name2id(env_.model(), mjOBJ_JOINT, joint);
-    const mjtNum* a = d->xanchor + 3 * j;
+    const mjtNum* a = d->xanchor + 3 * static_cast<ptrdiff_t>(j);
     return Eigen::Vector3d(a[0], a[1], a[2]);
   };
 
@@ -344,8 +346,9 @@ std::vector<HandWaypoint> KitchenDemonstrator::program(const std::string& subtas
     const Eigen::Quaterniond q = facing(down, Eigen::Vector3d(0, 1, 0));
     const Eigen::Vector3d site = handle + kPadBehindSite * down;
     const int kettle = mj_name2id(env_.model(), mjOBJ_BODY, "kettle");
-    const Eigen::Vector3d body(d->xpos[3 * kettle], d->xpos[3 * kettle + 1],
-                               d->xpos[3 * kettle + 2]);
+    const Eigen::Vector3d body(d->xpos[3 * static_cast<ptrdiff_t>(kettle)],
+                               d->xpos[3 * static_cast<ptrdiff_t>(kettle) + 1],
+                               d->xpos[3 * static_cast<ptrdiff_t>(kettle) + 2]);
     const Eigen::Vector3d goal(-0.23, 0.75, 1.62);
     const Eigen::Vector3d carry = goal - body;
     w.push_back({site + Eigen::Vector3d(0, 0, 0.14) + jitter(), q, kOpen, speed(1.6), 0.3,

@@ -22,7 +22,8 @@ KitchenEnv::KitchenEnv(KitchenSpec spec)
                                 ", nu " + std::to_string(m->nu));
   }
   for (int i = 0; i < spec_.robot_dofs; ++i) {
-    if (m->actuator_trntype[i] != mjTRN_JOINT || m->jnt_qposadr[m->actuator_trnid[2 * i]] != i) {
+    if (m->actuator_trntype[i] != mjTRN_JOINT ||
+        m->jnt_qposadr[m->actuator_trnid[2 * static_cast<ptrdiff_t>(i)]] != i) {
       throw std::invalid_argument(spec_.model_file + ": actuator " + std::to_string(i) +
                                   " must drive robot joint " + std::to_string(i));
     }
@@ -130,7 +131,8 @@ double KitchenEnv::advance(const Eigen::VectorXd& action) {
                                        -spec_.velocity_limit, spec_.velocity_limit);
     const auto& [low, high] = spec_.position_bounds[i];
     const double target = std::clamp(observation_[i] + velocity * dt(), low, high);
-    d->ctrl[i] = std::clamp(target, m->actuator_ctrlrange[2 * i], m->actuator_ctrlrange[2 * i + 1]);
+    d->ctrl[i] = std::clamp(target, m->actuator_ctrlrange[2 * static_cast<ptrdiff_t>(i)],
+                            m->actuator_ctrlrange[2 * static_cast<ptrdiff_t>(i) + 1]);
   }
   simulateCompensatingBias(spec_.robot_dofs);
   observe();

@@ -22,8 +22,9 @@ Eigen::VectorXd requireVector(const YAML::Node& root, const std::string& field,
   Eigen::VectorXd vector(size);
   for (int i = 0; i < size; ++i) {
     if (!std::isfinite(values[i])) {
-      throw std::invalid_argument(file + ": field '" + field + "' entry " + std::to_string(i) +
-                                  " is not finite");
+      std::string message = file;
+      message += ": field '" + field + "' entry " + std::to_string(i) + " is not finite";
+      throw std::invalid_argument(message);
     }
     vector[i] = values[i];
   }
@@ -48,8 +49,10 @@ KitchenSubtask parseSubtask(const std::string& name, const YAML::Node& node,
   }
   for (const int index : subtask.indices) {
     if (index < 9 || index >= kSimulatorCoordinates) {
-      throw std::invalid_argument(file + ": field '" + field + ".indices' holds " +
-                                  std::to_string(index) + ", expected object coordinates 9..29");
+      std::string message = file;
+      message += ": field '" + field + ".indices' holds " + std::to_string(index) +
+                 ", expected object coordinates 9..29";
+      throw std::invalid_argument(message);
     }
   }
   subtask.goal = requireVector(node, "goal", file + " (" + field + ")",

@@ -192,8 +192,9 @@ TEST(KitchenAdapter, TracesTheHandFromRecordedStates) {
   // It starts at the start pose's hand and reaches the light switch's lever.
   EXPECT_LT((path.front() - Eigen::Vector3d(-0.432, 0.119, 2.024)).norm(), 0.02);
   double nearest = 1e9;
-  for (const auto& p : path)
+  for (const auto& p : path) {
     nearest = std::min(nearest, (p - Eigen::Vector3d(-0.374, 0.626, 2.28)).norm());
+  }
   EXPECT_LT(nearest, 0.1);
   hmd_sim::TrajectoryRecord stateless = record;
   stateless.states.clear();

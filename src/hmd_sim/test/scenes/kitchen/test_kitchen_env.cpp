@@ -29,7 +29,7 @@ int jointId(const mjModel* m, const char* name) {
 Eigen::Vector3d geomAt(const KitchenEnv& env, const char* name) {
   const int id = mj_name2id(env.model(), mjOBJ_GEOM, name);
   EXPECT_GE(id, 0) << name;
-  const mjtNum* p = env.data()->geom_xpos + 3 * id;
+  const mjtNum* p = env.data()->geom_xpos + 3 * static_cast<ptrdiff_t>(id);
   return {p[0], p[1], p[2]};
 }
 
@@ -88,15 +88,15 @@ TEST(KitchenScene, HasD4rlsCoordinatesTimingAndPandaChain) {
   for (const auto& [name, low, high] : ranges) {
     const int j = jointId(m, name);
     EXPECT_TRUE(m->jnt_limited[j]) << name;
-    EXPECT_NEAR(m->jnt_range[2 * j], low, 1e-9) << name;
-    EXPECT_NEAR(m->jnt_range[2 * j + 1], high, 1e-9) << name;
+    EXPECT_NEAR(m->jnt_range[2 * static_cast<ptrdiff_t>(j)], low, 1e-9) << name;
+    EXPECT_NEAR(m->jnt_range[2 * static_cast<ptrdiff_t>(j) + 1], high, 1e-9) << name;
   }
   // actuator0.xml: kp and force ranges; assets.xml: damping.
   const std::vector<std::tuple<int, double, double>> servos = {
       {0, 870, 87}, {3, 870, 87}, {4, 120, 12}, {6, 120, 12}, {7, 500, 70}, {8, 500, 70}};
   for (const auto& [i, kp, force] : servos) {
-    EXPECT_DOUBLE_EQ(m->actuator_gainprm[mjNGAIN * i], kp) << i;
-    EXPECT_DOUBLE_EQ(m->actuator_forcerange[2 * i + 1], force) << i;
+    EXPECT_DOUBLE_EQ(m->actuator_gainprm[mjNGAIN * static_cast<ptrdiff_t>(i)], kp) << i;
+    EXPECT_DOUBLE_EQ(m->actuator_forcerange[2 * static_cast<ptrdiff_t>(i) + 1], force) << i;
   }
   EXPECT_DOUBLE_EQ(m->dof_damping[0], 100.0);
   EXPECT_DOUBLE_EQ(m->dof_damping[5], 10.0);
@@ -119,7 +119,7 @@ TEST(KitchenScene, PlacesTheHandlesWhereD4rlsWorldPosesPutThem) {
     EXPECT_LT((geomAt(env, geom) - world).norm(), 0.01) << geom;
   }
   const int kettle = mj_name2id(env.model(), mjOBJ_SITE, "kettle_handle_site");
-  const mjtNum* handle = env.data()->site_xpos + 3 * kettle;
+  const mjtNum* handle = env.data()->site_xpos + 3 * static_cast<ptrdiff_t>(kettle);
   EXPECT_NEAR(handle[2], 1.6194 + 0.259, 0.005);  // the kettle's handle above its base
 }
 
@@ -153,8 +153,8 @@ TEST(KitchenEnv, TurnsActionsIntoServoTargetsFromTheObservedPose) {
     const double a = std::clamp(action[i], -1.0, 1.0);
     const auto& [low, high] = env.spec().position_bounds[i];
     double target = std::clamp(observed[i] + a * 2.0 * 0.08, low, high);
-    target = std::clamp(target, env.model()->actuator_ctrlrange[2 * i],
-                        env.model()->actuator_ctrlrange[2 * i + 1]);
+    target = std::clamp(target, env.model()->actuator_ctrlrange[2 * static_cast<ptrdiff_t>(i)],
+                        env.model()->actuator_ctrlrange[2 * static_cast<ptrdiff_t>(i) + 1]);
     EXPECT_NEAR(env.data()->ctrl[i], target, 1e-12) << i;
   }
 }

@@ -35,14 +35,14 @@ std::vector<std::string> mismatches(const urdf::ModelInterface& model, const mjM
     }
     // Origin: the child body's place and orientation in its parent.
     const urdf::Pose& origin = joint->parent_to_joint_origin_transform;
-    const mjtNum* p = m->body_pos + 3 * child;
+    const mjtNum* p = m->body_pos + 3 * static_cast<ptrdiff_t>(child);
     if (!near(origin.position.x, p[0], 1e-5) || !near(origin.position.y, p[1], 1e-5) ||
         !near(origin.position.z, p[2], 1e-5)) {
       report(name + ": origin xyz");
     }
     double w = 0, x = 0, y = 0, z = 0;
     origin.rotation.getQuaternion(x, y, z, w);
-    const mjtNum* q = m->body_quat + 4 * child;
+    const mjtNum* q = m->body_quat + 4 * static_cast<ptrdiff_t>(child);
     if (Eigen::Quaterniond(w, x, y, z).angularDistance(Eigen::Quaterniond(q[0], q[1], q[2], q[3])) >
         1e-5) {
       report(name + ": origin rpy");
@@ -59,18 +59,20 @@ std::vector<std::string> mismatches(const urdf::ModelInterface& model, const mjM
     const auto type =
         m->jnt_type[j] == mjJNT_SLIDE ? urdf::Joint::PRISMATIC : urdf::Joint::REVOLUTE;
     if (joint->type != type) report(name + ": type");
-    const mjtNum* a = m->jnt_axis + 3 * j;
+    const mjtNum* a = m->jnt_axis + 3 * static_cast<ptrdiff_t>(j);
     if (!near(joint->axis.x, a[0], 1e-9) || !near(joint->axis.y, a[1], 1e-9) ||
         !near(joint->axis.z, a[2], 1e-9)) {
       report(name + ": axis");
     }
-    if (!joint->limits || !near(joint->limits->lower, m->jnt_range[2 * j], 1e-6) ||
-        !near(joint->limits->upper, m->jnt_range[2 * j + 1], 1e-6)) {
+    if (!joint->limits ||
+        !near(joint->limits->lower, m->jnt_range[2 * static_cast<ptrdiff_t>(j)], 1e-6) ||
+        !near(joint->limits->upper, m->jnt_range[2 * static_cast<ptrdiff_t>(j) + 1], 1e-6)) {
       report(name + ": limits");
     }
   }
-  if (joints != 10)
+  if (joints != 10) {
     report("expected 10 joints (7 arm, the hand, 2 fingers), got " + std::to_string(joints));
+  }
   for (const auto& [name, link] : model.links_) {
     const int body = mj_name2id(m, mjOBJ_BODY, name.c_str());
     if (body < 0) {
