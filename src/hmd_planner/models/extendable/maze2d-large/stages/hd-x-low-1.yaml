@@ -1,0 +1,9 @@
+stage: hd-x-low-1
+scene: maze2d-large
+artifact: src/hmd_planner/models/extendable/maze2d-large/hd-x/low
+seconds: 6493
+threads: 1
+host_cpus: 2
+git_commit: bb64ac0
+finished: 2026-12-17T12:59:48Z
+steps: 51600
