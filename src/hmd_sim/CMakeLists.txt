@@ -39,6 +39,7 @@ add_library(hmd_sim
   src/line_chart.cpp
   src/progress.cpp
   src/cli_args.cpp
+  src/text_file.cpp
   src/worker_pool.cpp
   # Scene families: one folder each, listed only by scene_registry.cpp.
   src/scenes/maze2d/maze_layout.cpp

@@ -13,6 +13,23 @@ YAML::Node loadYamlFile(const std::string& file) {
   }
 }
 
+std::string requireSceneName(const YAML::Node& root, const std::string& expected,
+                             const std::string& file) {
+  const auto name = requireYamlField<std::string>(root, "name", file);
+  if (name != expected) {
+    throw std::invalid_argument(file + ": field 'name' is '" + name + "', expected '" + expected +
+                                "'");
+  }
+  return name;
+}
+
+std::string requireSiblingFile(const YAML::Node& root, const std::string& field,
+                               const std::string& file) {
+  return (std::filesystem::path(file).parent_path() /
+          requireYamlField<std::string>(root, field, file))
+      .string();
+}
+
 std::vector<std::string> yamlFileStems(const std::string& dir) {
   std::vector<std::string> names;
   std::error_code ec;

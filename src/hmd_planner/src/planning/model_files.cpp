@@ -1,7 +1,6 @@
 #include "hmd_planner/planning/model_files.h"
 
 #include <filesystem>
-#include <fstream>
 
 namespace hmd_planner {
 namespace {
@@ -28,16 +27,6 @@ void saveWeights(torch::nn::Module& module, const std::string& path) {
   }
   const std::string tmp = path + ".tmp";
   archive.save_to(tmp);
-  std::filesystem::rename(tmp, path);
-}
-
-void writeTextAtomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << text;
-    if (!out) throw ModelError(tmp + ": could not write");
-  }
   std::filesystem::rename(tmp, path);
 }
 

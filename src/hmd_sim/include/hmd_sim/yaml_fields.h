@@ -22,6 +22,15 @@ T requireYamlField(const YAML::Node& root, const std::string& field, const std::
   }
 }
 
+//! A scene file's field 'name', which must be `expected` (the file's stem); throws
+//! std::invalid_argument naming the file otherwise.
+std::string requireSceneName(const YAML::Node& root, const std::string& expected,
+                             const std::string& file);
+
+//! A field naming a file beside `file` (a scene's MJCF), as an absolute path.
+std::string requireSiblingFile(const YAML::Node& root, const std::string& field,
+                               const std::string& file);
+
 //! Parses a YAML file; throws std::invalid_argument naming the file when it is not valid YAML.
 YAML::Node loadYamlFile(const std::string& file);
 

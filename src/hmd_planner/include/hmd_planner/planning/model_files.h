@@ -10,6 +10,7 @@
 #include "hmd_planner/diffusion/mlp_heads.h"
 #include "hmd_planner/guidance/value_function.h"
 #include "hmd_planner/training/trajectory_dataset.h"
+#include "hmd_sim/text_file.h"
 
 namespace hmd_planner {
 
@@ -25,9 +26,9 @@ void saveWeights(torch::nn::Module& module, const std::string& path);
 //! truncated or mismatched file throws ModelError naming the file and the tensor.
 void loadWeights(torch::nn::Module& module, const std::string& path);
 
-//! Writes `text` to `path` atomically (a temporary file beside it, then rename), so a reader
-//! never sees half a file; ModelError names the file when it cannot be written.
-void writeTextAtomically(const std::string& path, const std::string& text);
+// Model directories' text files (config, logs, planner.yaml) are written with hmd_sim's atomic
+// writer.
+using hmd_sim::writeTextAtomically;
 
 //! Parses a YAML file; ModelError names the file when it is missing or malformed.
 YAML::Node loadYamlFile(const std::string& path);

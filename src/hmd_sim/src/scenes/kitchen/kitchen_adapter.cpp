@@ -13,19 +13,6 @@
 #include "hmd_sim/scenes/kitchen/kitchen_env.h"
 
 namespace hmd_sim {
-namespace {
-
-double subtaskDistance(const KitchenSubtask& subtask, const Eigen::VectorXd& observation) {
-  double squared = 0.0;
-  for (size_t k = 0; k < subtask.indices.size(); ++k) {
-    const double error = observation[subtask.indices[k]] - subtask.goal[k];
-    squared += error * error;
-  }
-  return std::sqrt(squared);
-}
-
-}  // namespace
-
 KitchenAdapter::KitchenAdapter(KitchenSpec spec) : spec_(std::move(spec)) {
   const KitchenEnv env(spec_);
   const mjModel* m = env.model();
@@ -98,7 +85,7 @@ std::string KitchenAdapter::describeDataset(const std::vector<TrajectoryRecord>&
       const float* last = record.observationAt(record.length() - 1);
       Eigen::VectorXd observation(KitchenEnv::kCoordinates);
       for (int i = 0; i < KitchenEnv::kCoordinates; ++i) observation[i] = last[i];
-      done += subtaskDistance(subtask, observation) < spec_.bonus_threshold;
+      done += spec_.subtaskSatisfied(subtask.name, observation);
     }
     char share[64];
     std::snprintf(share, sizeof(share), " %s %.0f%%", subtask.name.c_str(),
@@ -126,7 +113,7 @@ void KitchenAdapter::plotEpisode(const EpisodePicture& picture, const std::strin
     LineChart::Series executed{subtask.name, {}, plotPalette(colour), false};
     for (Eigen::Index t = 0; t < picture.executed.rows(); ++t) {
       executed.points.emplace_back(static_cast<double>(t),
-                                   subtaskDistance(subtask, picture.executed.row(t).transpose()));
+                                   subtask.distance(picture.executed.row(t).transpose()));
     }
     chart.add(std::move(executed));
     if (picture.plan.empty()) continue;
@@ -134,7 +121,7 @@ void KitchenAdapter::plotEpisode(const EpisodePicture& picture, const std::strin
     LineChart::Series planned{subtask.name + " (plan)", {}, plotPalette(colour), true};
     for (Eigen::Index t = 0; t < dense.rows(); ++t) {
       planned.points.emplace_back(static_cast<double>(t),
-                                  subtaskDistance(subtask, dense.row(t).transpose()));
+                                  subtask.distance(dense.row(t).transpose()));
     }
     chart.add(std::move(planned));
   }

@@ -15,11 +15,11 @@ namespace {
 
 constexpr int kSubtasksPerDemo = 4;
 
-int satisfiedCount(const KitchenEnv& env, const KitchenTaskSet& set, const float* observation) {
-  Eigen::VectorXd coordinates(KitchenEnv::kCoordinates);
-  for (int i = 0; i < KitchenEnv::kCoordinates; ++i) coordinates[i] = observation[i];
+int satisfiedCount(const KitchenSpec& spec, const KitchenTaskSet& set, const float* observation) {
+  Eigen::VectorXd coordinates(KitchenSpec::kCoordinates);
+  for (int i = 0; i < KitchenSpec::kCoordinates; ++i) coordinates[i] = observation[i];
   int count = 0;
-  for (const auto& subtask : set.subtasks) count += env.subtaskSatisfied(subtask, coordinates);
+  for (const auto& subtask : set.subtasks) count += spec.subtaskSatisfied(subtask, coordinates);
   return count;
 }
 
@@ -99,14 +99,8 @@ std::vector<KitchenDemo> collectKitchenPool(const KitchenPoolConfig& config,
 
 std::vector<TrajectoryRecord> kitchenDataset(const std::vector<KitchenDemo>& pool,
                                              const std::string& kind, const KitchenSpec& spec) {
-  if (kind != "partial" && kind != "mixed" && kind != "complete") {
-    throw std::invalid_argument("kind: '" + kind +
-                                "' is not a kitchen dataset, expected partial, mixed or complete");
-  }
-  KitchenEnv env(spec);
-  env.setTaskSet(kind);
-  const KitchenTaskSet& set = spec.taskSet(kind);
-  const Eigen::VectorXd goal = env.goalCoordinates();
+  const KitchenTaskSet& set = spec.taskSet(kind);  // refuses other kinds, listing the sets
+  const Eigen::VectorXd goal = spec.goalCoordinates(kind);
   std::vector<TrajectoryRecord> records;
   for (const auto& demo : pool) {
     // D4RL's complete data holds only positive demonstrations of the sequence.
@@ -129,7 +123,7 @@ std::vector<TrajectoryRecord> kitchenDataset(const std::vector<KitchenDemo>& poo
         demo.final_observation.data() + demo.final_observation.size());
     for (int t = 0; t < length; ++t) {
       const float* next = t + 1 < length ? record.observationAt(t + 1) : final_observation.data();
-      record.rewards[t] = static_cast<float>(satisfiedCount(env, set, next));
+      record.rewards[t] = static_cast<float>(satisfiedCount(spec, set, next));
     }
     record.goal.assign(goal.data(), goal.data() + goal.size());
     records.push_back(std::move(record));
@@ -139,11 +133,9 @@ std::vector<TrajectoryRecord> kitchenDataset(const std::vector<KitchenDemo>& poo
 
 bool labelKitchenRewards(TrajectoryRecord& record, const KitchenSpec& spec) {
   if (record.obs_dim != 2 * KitchenEnv::kCoordinates || record.length() == 0) return false;
-  KitchenEnv env(spec);
   const float* goal_part = record.observationAt(0) + KitchenEnv::kCoordinates;
   for (const auto& set : spec.task_sets) {
-    env.setTaskSet(set.name);
-    const Eigen::VectorXd goal = env.goalCoordinates();
+    const Eigen::VectorXd goal = spec.goalCoordinates(set.name);
     bool matches = true;
     for (int i = 0; i < KitchenEnv::kCoordinates && matches; ++i) {
       matches = std::abs(goal_part[i] - goal[i]) < 1e-4;
@@ -151,7 +143,7 @@ bool labelKitchenRewards(TrajectoryRecord& record, const KitchenSpec& spec) {
     if (!matches) continue;
     for (int t = 0; t < record.length(); ++t) {
       const int next = std::min(t + 1, record.length() - 1);
-      record.rewards[t] = static_cast<float>(satisfiedCount(env, set, record.observationAt(next)));
+      record.rewards[t] = static_cast<float>(satisfiedCount(spec, set, record.observationAt(next)));
     }
     return true;
   }

@@ -386,7 +386,6 @@ bool KitchenDemonstrator::follow(const std::vector<HandWaypoint>& waypoints,
       HandWaypoint target = to;
       target.position = from.position + blend * (to.position - from.position);
       target.orientation = from.orientation.slerp(blend, to.orientation);
-      target.fingers = to.fingers;
       Eigen::VectorXd action = actionToward(target);
       for (int i = 0; i < action.size(); ++i) action[i] += noise(rng_);
       action = action.cwiseMax(-1.0).cwiseMin(1.0);
@@ -419,8 +418,7 @@ std::vector<bool> KitchenDemonstrator::run(const std::vector<std::string>& seque
       speed_ = speed(rng_);
       running = follow(program(subtask), record);
     }
-    Eigen::VectorXd coordinates = env_.state().head(KitchenEnv::kCoordinates);
-    satisfied.push_back(env_.subtaskSatisfied(subtask, coordinates));
+    satisfied.push_back(env_.spec().subtaskSatisfied(subtask, env_.state()));
   }
   return satisfied;
 }

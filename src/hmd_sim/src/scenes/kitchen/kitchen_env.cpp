@@ -13,6 +13,7 @@ KitchenEnv::KitchenEnv(KitchenSpec spec)
     : MujocoEnv(loadModelFromFile(spec.model_file), spec.frame_skip),
       spec_(std::move(spec)),
       task_set_(spec_.task_sets.front()),
+      goal_(spec_.goalCoordinates(task_set_.name)),
       noise_enabled_(spec_.observation_noise) {
   const mjModel* m = model();
   // The observation, the action mapping and the subtask indices read qpos as D4RL lays it out.
@@ -49,32 +50,12 @@ Eigen::VectorXd KitchenEnv::state() const {
   return s;
 }
 
-Eigen::VectorXd KitchenEnv::goalCoordinates() const {
-  Eigen::VectorXd goal = Eigen::VectorXd::Zero(kCoordinates);
-  for (const auto& name : task_set_.subtasks) {
-    const KitchenSubtask& subtask = spec_.subtask(name);
-    for (size_t k = 0; k < subtask.indices.size(); ++k) goal[subtask.indices[k]] = subtask.goal[k];
-  }
-  return goal;
-}
-
-bool KitchenEnv::subtaskSatisfied(const std::string& name,
-                                  const Eigen::VectorXd& coordinates) const {
-  const KitchenSubtask& subtask = spec_.subtask(name);
-  double squared = 0.0;
-  for (size_t k = 0; k < subtask.indices.size(); ++k) {
-    const double error = coordinates[subtask.indices[k]] - subtask.goal[k];
-    squared += error * error;
-  }
-  return std::sqrt(squared) < spec_.bonus_threshold;
-}
-
 EnvInfo KitchenEnv::info() const {
   Eigen::VectorXd coordinates(kCoordinates);
   for (int i = 0; i < kCoordinates; ++i) coordinates[i] = data()->qpos[i];
   EnvInfo info;
   for (const auto& subtask : spec_.subtasks) {
-    info[subtask.name] = subtaskSatisfied(subtask.name, coordinates) ? 1.0 : 0.0;
+    info[subtask.name] = spec_.subtaskSatisfied(subtask.name, coordinates) ? 1.0 : 0.0;
   }
   info["completed"] = static_cast<double>(task_set_.subtasks.size() - remaining_.size());
   return info;
@@ -95,6 +76,7 @@ std::vector<std::string> KitchenEnv::statusLines() const {
 
 void KitchenEnv::setTaskSet(const std::string& task) {
   task_set_ = spec_.taskSet(task);
+  goal_ = spec_.goalCoordinates(task);
   remaining_ = task_set_.subtasks;
   observe();
 }
@@ -140,7 +122,7 @@ double KitchenEnv::advance(const Eigen::VectorXd& action) {
   double reward = 0.0;
   std::vector<std::string> still_remaining;
   for (const auto& subtask : remaining_) {
-    if (subtaskSatisfied(subtask, observation_.head(kCoordinates))) {
+    if (spec_.subtaskSatisfied(subtask, observation_)) {
       reward += 1.0;
     } else {
       still_remaining.push_back(subtask);
@@ -172,7 +154,7 @@ void KitchenEnv::observe() {
         i < spec_.robot_dofs ? spec_.robot_noise[i] : spec_.object_noise[i - spec_.robot_dofs];
     observation_[i] = d->qpos[i] + (noise_enabled_ ? amplitude * unit(noise_rng_) : 0.0);
   }
-  observation_.tail(kCoordinates) = goalCoordinates();
+  observation_.tail(kCoordinates) = goal_;
 }
 
 }  // namespace hmd_sim

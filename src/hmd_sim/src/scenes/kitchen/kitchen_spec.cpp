@@ -1,7 +1,6 @@
 #include "hmd_sim/scenes/kitchen/kitchen_spec.h"
 
 #include <cmath>
-#include <filesystem>
 #include <set>
 #include <stdexcept>
 
@@ -9,8 +8,6 @@
 
 namespace hmd_sim {
 namespace {
-
-constexpr int kSimulatorCoordinates = 30;  // qpos: 9 robot joints + 21 object coordinates
 
 Eigen::VectorXd requireVector(const YAML::Node& root, const std::string& field,
                               const std::string& file, int size) {
@@ -48,7 +45,7 @@ KitchenSubtask parseSubtask(const std::string& name, const YAML::Node& node,
     throw std::invalid_argument(file + ": field '" + field + ".indices' must not be empty");
   }
   for (const int index : subtask.indices) {
-    if (index < 9 || index >= kSimulatorCoordinates) {
+    if (index < 9 || index >= KitchenSpec::kCoordinates) {
       std::string message = file;
       message += ": field '" + field + ".indices' holds " + std::to_string(index) +
                  ", expected object coordinates 9..29";
@@ -61,6 +58,31 @@ KitchenSubtask parseSubtask(const std::string& name, const YAML::Node& node,
 }
 
 }  // namespace
+
+double KitchenSubtask::distance(const Eigen::VectorXd& coordinates) const {
+  double squared = 0.0;
+  for (size_t k = 0; k < indices.size(); ++k) {
+    const double error = coordinates[indices[k]] - goal[static_cast<Eigen::Index>(k)];
+    squared += error * error;
+  }
+  return std::sqrt(squared);
+}
+
+bool KitchenSpec::subtaskSatisfied(const std::string& name,
+                                   const Eigen::VectorXd& coordinates) const {
+  return subtask(name).distance(coordinates) < bonus_threshold;
+}
+
+Eigen::VectorXd KitchenSpec::goalCoordinates(const std::string& task_set) const {
+  Eigen::VectorXd goal = Eigen::VectorXd::Zero(kCoordinates);
+  for (const auto& name : taskSet(task_set).subtasks) {
+    const KitchenSubtask& target = subtask(name);
+    for (size_t k = 0; k < target.indices.size(); ++k) {
+      goal[target.indices[k]] = target.goal[static_cast<Eigen::Index>(k)];
+    }
+  }
+  return goal;
+}
 
 const KitchenSubtask& KitchenSpec::subtask(const std::string& name) const {
   for (const auto& candidate : subtasks) {
@@ -92,14 +114,8 @@ KitchenSpec loadKitchenSpec(const std::string& name, const std::string& dir) {
   const std::string file = sceneFilePath(name, dir);
   const YAML::Node root = loadYamlFile(file);
   KitchenSpec spec;
-  spec.name = requireYamlField<std::string>(root, "name", file);
-  if (spec.name != name) {
-    throw std::invalid_argument(file + ": field 'name' is '" + spec.name + "', expected '" + name +
-                                "'");
-  }
-  spec.model_file = (std::filesystem::path(file).parent_path() /
-                     requireYamlField<std::string>(root, "model", file))
-                        .string();
+  spec.name = requireSceneName(root, name, file);
+  spec.model_file = requireSiblingFile(root, "model", file);
   spec.frame_skip = requireYamlField<int>(root, "frame_skip", file);
   spec.episode_steps = requireYamlField<int>(root, "episode_steps", file);
   spec.robot_dofs = requireYamlField<int>(root, "robot_dofs", file);
@@ -109,7 +125,7 @@ KitchenSpec loadKitchenSpec(const std::string& name, const std::string& dir) {
   if (spec.robot_dofs != 9) {
     throw std::invalid_argument(file + ": field 'robot_dofs' must be 9 (7 arm joints, 2 fingers)");
   }
-  spec.init_qpos = requireVector(root, "init_qpos", file, kSimulatorCoordinates);
+  spec.init_qpos = requireVector(root, "init_qpos", file, KitchenSpec::kCoordinates);
   spec.action_scale = requireYamlField<double>(root, "action_scale", file);
   spec.velocity_limit = requireYamlField<double>(root, "velocity_limit", file);
   if (!(spec.action_scale > 0.0) || !(spec.velocity_limit > 0.0) ||
@@ -135,7 +151,7 @@ KitchenSpec loadKitchenSpec(const std::string& name, const std::string& dir) {
   spec.observation_noise = requireYamlField<bool>(root, "observation_noise", file);
   spec.robot_noise = requireVector(root, "robot_noise", file, spec.robot_dofs);
   spec.object_noise =
-      requireVector(root, "object_noise", file, kSimulatorCoordinates - spec.robot_dofs);
+      requireVector(root, "object_noise", file, KitchenSpec::kCoordinates - spec.robot_dofs);
   if ((spec.robot_noise.array() < 0.0).any() || (spec.object_noise.array() < 0.0).any()) {
     throw std::invalid_argument(file + ": fields 'robot_noise'/'object_noise' must be >= 0");
   }

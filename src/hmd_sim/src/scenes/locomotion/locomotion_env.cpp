@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <limits>
 #include <random>
 #include <stdexcept>
@@ -40,14 +39,8 @@ LocomotionSpec loadLocomotionSpec(const std::string& name, const std::string& di
   const std::string file = sceneFilePath(name, dir);
   const YAML::Node root = loadYamlFile(file);
   LocomotionSpec spec;
-  spec.name = requireYamlField<std::string>(root, "name", file);
-  if (spec.name != name) {
-    throw std::invalid_argument(file + ": field 'name' is '" + spec.name + "', expected '" + name +
-                                "'");
-  }
-  spec.model_file = (std::filesystem::path(file).parent_path() /
-                     requireYamlField<std::string>(root, "model", file))
-                        .string();
+  spec.name = requireSceneName(root, name, file);
+  spec.model_file = requireSiblingFile(root, "model", file);
   spec.frame_skip = requireYamlField<int>(root, "frame_skip", file);
   spec.episode_steps = requireYamlField<int>(root, "episode_steps", file);
   spec.forward_reward_weight = requireYamlField<double>(root, "forward_reward_weight", file);

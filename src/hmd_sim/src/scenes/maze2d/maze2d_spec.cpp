@@ -14,16 +14,12 @@ std::vector<std::string> maze2dScenes(const std::string& dir) { return yamlFileS
 Maze2dSpec loadMaze2dSpec(const std::string& name, const std::string& dir) {
   const std::string file = sceneFilePath(name, dir);
   const YAML::Node root = loadYamlFile(file);
-  Maze2dSpec spec{requireYamlField<std::string>(root, "name", file),
+  Maze2dSpec spec{requireSceneName(root, name, file),
                   MazeLayout{},
                   requireYamlField<int>(root, "episode_steps", file),
                   {requireYamlField<double>(root, "ref_min_score", file),
                    requireYamlField<double>(root, "ref_max_score", file)},
                   requireYamlField<std::string>(root, "ref_source", file)};
-  if (spec.name != name) {
-    throw std::invalid_argument(file + ": field 'name' is '" + spec.name + "', expected '" + name +
-                                "'");
-  }
   try {
     spec.layout =
         MazeLayout::fromRows(requireYamlField<std::vector<std::string>>(root, "layout", file));

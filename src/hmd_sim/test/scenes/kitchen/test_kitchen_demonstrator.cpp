@@ -128,7 +128,7 @@ TEST(KitchenPool, IsTheSameForAnyThreadCountAndRelabelsAsD4rl) {
       for (int i = 0; i < 30; ++i) next[i] = record.observationAt(t + 1)[i];
       int satisfied = 0;
       for (const auto& subtask : spec.taskSet("partial").subtasks) {
-        satisfied += env.subtaskSatisfied(subtask, next);
+        satisfied += env.spec().subtaskSatisfied(subtask, next);
       }
       ASSERT_FLOAT_EQ(record.rewards[t], static_cast<float>(satisfied)) << k << " " << t;
     }

@@ -225,9 +225,9 @@ TEST(KitchenEnv, CompletesEachSubtaskExactlyAtItsThreshold) {
       coordinates[subtask.indices[k]] = subtask.goal[k];
     }
     coordinates[subtask.indices[0]] = subtask.goal[0] + threshold - 1e-6;
-    EXPECT_TRUE(env.subtaskSatisfied(subtask.name, coordinates));
+    EXPECT_TRUE(env.spec().subtaskSatisfied(subtask.name, coordinates));
     coordinates[subtask.indices[0]] = subtask.goal[0] + threshold + 1e-6;
-    EXPECT_FALSE(env.subtaskSatisfied(subtask.name, coordinates));
+    EXPECT_FALSE(env.spec().subtaskSatisfied(subtask.name, coordinates));
   }
 }
 

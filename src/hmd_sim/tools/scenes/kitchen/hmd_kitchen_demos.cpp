@@ -3,7 +3,6 @@
 //   hmd_kitchen_demos --tries 30 [--subtasks microwave,kettle] [--out docs/kitchen-demos.json]
 #include <atomic>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <mutex>
@@ -12,6 +11,7 @@
 #include "hmd_sim/cli_args.h"
 #include "hmd_sim/progress.h"
 #include "hmd_sim/scenes/kitchen/kitchen_demonstrator.h"
+#include "hmd_sim/text_file.h"
 #include "hmd_sim/worker_pool.h"
 
 int main(int argc, char** argv) {
@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
     }
     json << "\n  }\n}\n";
     if (args.has("out")) {
-      std::ofstream(args.requiredText("out")) << json.str();
+      writeTextAtomically(args.requiredText("out"), json.str());
       std::printf("wrote %s\n", args.requiredText("out").c_str());
     }
     return 0;

@@ -26,7 +26,7 @@ class KitchenEnv : public MujocoEnv {
   //! Loads the shipped scene file of that name.
   explicit KitchenEnv(const std::string& scene);
 
-  static constexpr int kCoordinates = 30;  //!< qpos: 9 robot + 21 object coordinates
+  static constexpr int kCoordinates = KitchenSpec::kCoordinates;
 
   const std::string& name() const override { return spec_.name; }
   int obsDim() const override { return 2 * kCoordinates; }
@@ -51,12 +51,8 @@ class KitchenEnv : public MujocoEnv {
   std::vector<std::string> statusLines() const override;
 
   const KitchenSpec& spec() const { return spec_; }
-  //! The goal part of the observation for the current task set (30 values).
-  Eigen::VectorXd goalCoordinates() const;
   //! The task set's subtasks not yet done this episode, in the set's order.
   const std::vector<std::string>& remainingSubtasks() const { return remaining_; }
-  //! Whether `subtask` is within the threshold of its goal in these 30 coordinates.
-  bool subtaskSatisfied(const std::string& subtask, const Eigen::VectorXd& coordinates) const;
   //! Turns observation noise on or off (the spec's default on); takes effect at the next
   //! observation.
   void setObservationNoise(bool enabled) { noise_enabled_ = enabled; }
@@ -79,6 +75,7 @@ class KitchenEnv : public MujocoEnv {
 
   KitchenSpec spec_;
   KitchenTaskSet task_set_;
+  Eigen::VectorXd goal_;  //!< the task set's goal coordinates, the observation's tail
   std::vector<std::string> remaining_;
   bool noise_enabled_ = true;
   bool terminate_when_done_ = true;

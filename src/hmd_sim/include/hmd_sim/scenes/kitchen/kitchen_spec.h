@@ -15,6 +15,10 @@ struct KitchenSubtask {
   std::string name;          //!< microwave, kettle, light_switch, slide_cabinet, ...
   std::vector<int> indices;  //!< into the 30 simulator coordinates (robot 0-8, objects 9-29)
   Eigen::VectorXd goal;
+
+  //! ‖coordinates[indices] − goal‖; `coordinates` holds at least the 30 simulator coordinates (an
+  //! observation does).
+  double distance(const Eigen::VectorXd& coordinates) const;
 };
 
 //! The subtasks one episode is scored on (D4RL: partial and complete share one set, mixed has
@@ -26,6 +30,8 @@ struct KitchenTaskSet {
 
 //! Everything the kitchen scene file (models/kitchen/kitchen.yaml) says.
 struct KitchenSpec {
+  static constexpr int kCoordinates = 30;  //!< qpos: 9 robot + 21 object coordinates
+
   std::string name;
   std::string model_file;  //!< absolute path of the MJCF
   int frame_skip = 40;
@@ -50,6 +56,11 @@ struct KitchenSpec {
   //! known sets.
   const KitchenTaskSet& taskSet(const std::string& name) const;
   std::vector<std::string> taskSetNames() const;
+  //! Whether `subtask` lies within the bonus threshold of its goal in these coordinates (at
+  //! least 30 values; an observation's first 30 are the coordinates).
+  bool subtaskSatisfied(const std::string& subtask, const Eigen::VectorXd& coordinates) const;
+  //! The goal part of an observation for a task set (30 values: zeros except its subtasks').
+  Eigen::VectorXd goalCoordinates(const std::string& task_set) const;
 };
 
 //! Directory of the shipped kitchen scene file.
