@@ -109,11 +109,15 @@ docs: build
 	@bash $(ROOT)/scripts/make-dataset-docs
 
 # Progressive Trajectory Extension: make pte SCENE=<scene> STRATEGY=linear|exponential ROUNDS=5
-#   BASE=<D0 bag> PTE_MODELS=<dir with stitcher/ and inverse_dynamics/> OUT=<run dir>
-#   [STITCHES=2000 | TRANSITIONS=1000000]. Rerunning resumes at the first incomplete round.
+#   BASE=<D0 bag> PTE_MODELS=<dir with stitcher/ and inverse_dynamics/ [and reward/]> OUT=<run dir>
+#   [STITCHES=2000 | TRANSITIONS=1000000] [PTE_CONFIG=src/hmd_pte/config/<family>-pte.yaml]. A
+#   PTE_CONFIG gives the family's settings (locomotion: exponential, 3 rounds of 1M transitions,
+#   10-step bridges); STRATEGY, ROUNDS, STITCHES, TRANSITIONS given beside it override the file.
+#   Rerunning resumes at the first incomplete round.
 pte: build
-	@$(ENV) && $(DEVEL)/hmd_pte/hmd_pte --scene $(SCENE) --strategy $(STRATEGY) --rounds $(ROUNDS) \
-	  --base $(BASE) --models $(PTE_MODELS) --out $(PTE_OUT) \
+	@$(ENV) && $(DEVEL)/hmd_pte/hmd_pte --scene $(SCENE) --base $(BASE) --models $(PTE_MODELS) --out $(PTE_OUT) \
+	  $(if $(PTE_CONFIG),--config $(PTE_CONFIG) $(if $(filter command line,$(origin STRATEGY)),--strategy $(STRATEGY)) \
+	    $(if $(filter command line,$(origin ROUNDS)),--rounds $(ROUNDS)),--strategy $(STRATEGY) --rounds $(ROUNDS)) \
 	  $(if $(STITCHES),--stitches $(STITCHES)) $(if $(TRANSITIONS),--transitions $(TRANSITIONS))
 
 # The seed's extendable Maze2D table for one scene, in stages of at most about an hour on one core

@@ -71,7 +71,10 @@ BridgeVerdict BridgeCheck::check(const float* states, int obs_dim, int first, in
   Eigen::VectorXd state(obs_dim);
   for (int t = first; t < last; ++t) {
     const float* s = states + static_cast<size_t>(t) * static_cast<size_t>(obs_dim);
-    for (int d = 0; d < obs_dim; ++d) state[d] = s[d];
+    for (int d = 0; d < obs_dim; ++d) {
+      if (!std::isfinite(s[d])) return BridgeVerdict::kWall;
+      state[d] = s[d];
+    }
     if (!scene_->stateFits(state)) return BridgeVerdict::kWall;
     if (t > first && scaledReachDistance(s - obs_dim, s, reach_dims_, scale_) > max_step_) {
       return BridgeVerdict::kStep;

@@ -1,6 +1,9 @@
 #include "hmd_pte/pte_config.h"
 
+#include <set>
 #include <stdexcept>
+
+#include "hmd_planner/planning/model_files.h"
 
 namespace hmd_pte {
 
@@ -40,6 +43,73 @@ void PteConfig::validate() const {
   require(stitch.sampler == "ddim" || stitch.sampler == "ddpm", "sampler", "ddim or ddpm");
   require(stitch.steps >= 1, "steps", ">= 1");
   require(stitch.batch >= 1 && stitch.batch <= 4096, "batch", "in [1, 4096]");
+}
+
+namespace {
+
+void requireKnownFields(const YAML::Node& node, const std::set<std::string>& known,
+                        const std::string& where) {
+  if (!node.IsMap()) throw hmd_planner::ModelError(where + ": expected a map of settings");
+  for (const auto& entry : node) {
+    const std::string key = entry.first.as<std::string>();
+    if (known.count(key) == 0) {
+      std::string expected;
+      for (const auto& k : known) expected += (expected.empty() ? "" : ", ") + k;
+      throw hmd_planner::ModelError(where + ": unknown field '" + key + "', expected one of " +
+                                    expected);
+    }
+  }
+}
+
+}  // namespace
+
+PteConfig loadPteConfig(const std::string& path) {
+  using hmd_planner::optionalField;
+  const YAML::Node root = hmd_planner::loadYamlFile(path);
+  requireKnownFields(root,
+                     {"strategy", "rounds", "stitches", "transitions", "seed", "threads",
+                      "max_attempts_per_stitch", "stitch"},
+                     path);
+  PteConfig c;
+  try {
+    c.strategy = parseStrategy(optionalField<std::string>(root, "strategy", "linear", path));
+  } catch (const std::invalid_argument& e) {
+    throw hmd_planner::ModelError(path + ": field 'strategy': " + e.what());
+  }
+  c.rounds = optionalField(root, "rounds", c.rounds, path);
+  c.transitions = optionalField(root, "transitions", c.transitions, path);
+  c.stitches = optionalField(root, "stitches", c.transitions > 0 ? int64_t{0} : c.stitches, path);
+  c.seed = optionalField(root, "seed", c.seed, path);
+  c.threads = optionalField(root, "threads", c.threads, path);
+  c.max_attempts_per_stitch =
+      optionalField(root, "max_attempts_per_stitch", c.max_attempts_per_stitch, path);
+  if (const YAML::Node node = root["stitch"]) {
+    const std::string where = path + " (stitch)";
+    requireKnownFields(
+        node,
+        {"delta", "candidates", "source_context", "max_prefix", "min_bridge_index", "max_step",
+         "step_margin", "normalize_reach", "smooth_iterations", "sampler", "steps", "batch"},
+        where);
+    StitchConfig& s = c.stitch;
+    s.delta = optionalField(node, "delta", s.delta, where);
+    s.candidates = optionalField(node, "candidates", s.candidates, where);
+    s.source_context = optionalField(node, "source_context", s.source_context, where);
+    s.max_prefix = optionalField(node, "max_prefix", s.max_prefix, where);
+    s.min_bridge_index = optionalField(node, "min_bridge_index", s.min_bridge_index, where);
+    s.max_step = optionalField(node, "max_step", s.max_step, where);
+    s.step_margin = optionalField(node, "step_margin", s.step_margin, where);
+    s.normalize_reach = optionalField(node, "normalize_reach", s.normalize_reach, where);
+    s.smooth_iterations = optionalField(node, "smooth_iterations", s.smooth_iterations, where);
+    s.sampler = optionalField(node, "sampler", s.sampler, where);
+    s.steps = optionalField(node, "steps", s.steps, where);
+    s.batch = optionalField(node, "batch", s.batch, where);
+  }
+  try {
+    c.validate();
+  } catch (const std::invalid_argument& e) {
+    throw hmd_planner::ModelError(path + ": " + e.what());
+  }
+  return c;
 }
 
 void emitConfig(YAML::Emitter& out, const PteConfig& config) {

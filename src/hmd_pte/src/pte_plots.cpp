@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <limits>
 #include <opencv2/imgproc.hpp>
 
 #include "hmd_pte/pte_run.h"
@@ -26,6 +27,43 @@ void plotLengthHistograms(const std::vector<RoundStats>& rounds, const std::stri
                                         static_cast<double>(r.dataset.trajectories));
     }
     chart.add(std::move(s));
+  }
+  cv::Mat image(480, 800, CV_8UC3, cv::Scalar(255, 255, 255));
+  chart.draw(image, {0, 0, image.cols, image.rows});
+  hmd_sim::savePng(image, path);
+}
+
+void plotReturnPerStepHistograms(const std::vector<std::vector<double>>& per_round,
+                                 const std::string& title, const std::string& path) {
+  constexpr int kBins = 30;
+  double lo = std::numeric_limits<double>::max();
+  double hi = std::numeric_limits<double>::lowest();
+  for (const auto& values : per_round) {
+    for (const double v : values) {
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  }
+  hmd_sim::LineChart chart(title, "return per step", "share of trajectories (%)");
+  if (hi >= lo) {
+    const double width = hi > lo ? (hi - lo) / kBins : 1.0;
+    for (size_t r = 0; r < per_round.size(); ++r) {
+      const auto& values = per_round[r];
+      if (values.empty()) continue;
+      std::vector<int64_t> counts(kBins, 0);
+      for (const double v : values) {
+        ++counts[static_cast<size_t>(std::clamp(static_cast<int>((v - lo) / width), 0, kBins - 1))];
+      }
+      hmd_sim::LineChart::Series s;
+      s.label = r == 0 ? "base D0" : "round " + std::to_string(r);
+      s.colour = hmd_sim::plotPalette(static_cast<int>(r));
+      for (int i = 0; i < kBins; ++i) {
+        s.points.emplace_back(lo + (i + 0.5) * width,
+                              100.0 * static_cast<double>(counts[static_cast<size_t>(i)]) /
+                                  static_cast<double>(values.size()));
+      }
+      chart.add(std::move(s));
+    }
   }
   cv::Mat image(480, 800, CV_8UC3, cv::Scalar(255, 255, 255));
   chart.draw(image, {0, 0, image.cols, image.rows});
@@ -73,6 +111,7 @@ std::vector<std::string> plotRun(const std::string& out_dir, const std::string& 
                                  const hmd_sim::SceneAdapter& scene, const std::string& label) {
   const std::vector<RoundStats> rounds = loadRunStats(out_dir);
   std::vector<std::string> written;
+  std::vector<std::vector<double>> return_per_step;
   for (const auto& r : rounds) {
     char name[48];
     std::snprintf(name, sizeof(name), "/coverage-round-%02d.png", r.round);
@@ -81,9 +120,20 @@ std::vector<std::string> plotRun(const std::string& out_dir, const std::string& 
     hmd_sim::DatasetPicture picture;
     picture.title = title;
     picture.coverage_map = true;
-    scene.plotDataset(hmd_sim::readDatasetBag(bag), picture, out_dir + name);
+    const std::vector<hmd_sim::TrajectoryRecord> records = hmd_sim::readDatasetBag(bag);
+    scene.plotDataset(records, picture, out_dir + name);
     written.push_back(out_dir + name);
+    auto& values = return_per_step.emplace_back();
+    for (const auto& record : records) {
+      if (record.length() == 0) continue;
+      double total = 0.0;
+      for (const float reward : record.rewards) total += reward;
+      values.push_back(total / record.length());
+    }
   }
+  plotReturnPerStepHistograms(return_per_step, label + ": return per step per round",
+                              out_dir + "/return-per-step.png");
+  written.push_back(out_dir + "/return-per-step.png");
   plotLengthHistograms(rounds, label + ": trajectory lengths per round", out_dir + "/lengths.png");
   written.push_back(out_dir + "/lengths.png");
   return written;

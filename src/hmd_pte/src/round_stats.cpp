@@ -24,6 +24,7 @@ void saveRoundStats(const RoundStats& stats, const std::string& path) {
   out << YAML::Key << "min_length" << YAML::Value << d.min_length;
   out << YAML::Key << "mean_length" << YAML::Value << d.mean_length;
   out << YAML::Key << "max_length" << YAML::Value << d.max_length;
+  out << YAML::Key << "mean_return_per_step" << YAML::Value << d.mean_return_per_step;
   out << YAML::Key << "coverage" << YAML::Value << d.coverage;
   out << YAML::Key << "covered_pairs" << YAML::Value << d.covered_pairs;
   out << YAML::Key << "total_pairs" << YAML::Value << d.total_pairs;
@@ -64,6 +65,8 @@ RoundStats loadRoundStats(const std::string& path) {
   d.min_length = requireField<int>(node, "min_length", path);
   d.mean_length = requireField<double>(node, "mean_length", path);
   d.max_length = requireField<int>(node, "max_length", path);
+  // Absent from statistics written before it was recorded.
+  d.mean_return_per_step = hmd_planner::optionalField(node, "mean_return_per_step", 0.0, path);
   d.coverage = requireField<double>(node, "coverage", path);
   d.covered_pairs = requireField<int64_t>(node, "covered_pairs", path);
   d.total_pairs = requireField<int64_t>(node, "total_pairs", path);
@@ -92,13 +95,13 @@ RoundStats loadRoundStats(const std::string& path) {
 std::string formatRoundStats(const RoundStats& stats) {
   const auto& d = stats.dataset;
   const auto& c = stats.counts;
-  char line[384];
+  char line[512];
   if (stats.round == 0) {
     std::snprintf(line, sizeof(line),
                   "round 0 (base): %lld trajectories, %lld transitions, mean length %.1f, max %d, "
-                  "coverage %.2f%%",
+                  "return per step %.3f, coverage %.2f%%",
                   static_cast<long long>(d.trajectories), static_cast<long long>(d.transitions),
-                  d.mean_length, d.max_length, 100.0 * d.coverage);
+                  d.mean_length, d.max_length, d.mean_return_per_step, 100.0 * d.coverage);
   } else {
     const double rate = c.seconds > 0.0 ? static_cast<double>(c.accepted) / c.seconds : 0.0;
     char union_part[48] = "";
@@ -108,11 +111,11 @@ std::string formatRoundStats(const RoundStats& stats) {
     }
     std::snprintf(line, sizeof(line),
                   "round %d: %lld trajectories, %lld transitions, mean length %.1f, max %d, "
-                  "coverage %.2f%%%s, mean gap %.3f, kept %lld of %lld (no target %lld, wall %lld, "
-                  "step %lld), %.1f stitches/s, denoising %.0f%% of %.1f s",
+                  "return per step %.3f, coverage %.2f%%%s, mean gap %.3f, kept %lld of %lld (no "
+                  "target %lld, wall %lld, step %lld), %.1f stitches/s, denoising %.0f%% of %.1f s",
                   stats.round, static_cast<long long>(d.trajectories),
                   static_cast<long long>(d.transitions), d.mean_length, d.max_length,
-                  100.0 * d.coverage, union_part, stats.mean_gap(),
+                  d.mean_return_per_step, 100.0 * d.coverage, union_part, stats.mean_gap(),
                   static_cast<long long>(c.accepted), static_cast<long long>(c.attempted),
                   static_cast<long long>(c.no_target), static_cast<long long>(c.wall),
                   static_cast<long long>(c.step), rate,

@@ -25,6 +25,17 @@ StitchRoundResult runStitchRound(Stitcher& stitcher,
   if (targets.empty()) {
     throw std::invalid_argument("round " + std::to_string(round) + ": T is empty");
   }
+  // A source that ended by termination (a fallen hopper) has no future to extend.
+  std::vector<const hmd_sim::TrajectoryRecord*> open;
+  open.reserve(sources.size());
+  for (const auto& s : sources) {
+    if (!s.terminated) open.push_back(&s);
+  }
+  if (open.empty()) {
+    throw std::invalid_argument("round " + std::to_string(round) +
+                                ": every trajectory of S ended by termination; none can be "
+                                "extended");
+  }
   const auto start = std::chrono::steady_clock::now();
   const uint64_t seed = roundSeed(config.seed, round);
   std::mt19937_64 rng(seed);
@@ -33,14 +44,14 @@ StitchRoundResult runStitchRound(Stitcher& stitcher,
   const int64_t budget = by_transitions ? config.transitions : config.stitches;
   // Attempts are bounded by stitches: a transition budget counts one stitch per source length.
   int64_t mean_source = 0;
-  for (const auto& s : sources) mean_source += s.length();
-  mean_source = std::max<int64_t>(1, mean_source / static_cast<int64_t>(sources.size()));
+  for (const auto* s : open) mean_source += s->length();
+  mean_source = std::max<int64_t>(1, mean_source / static_cast<int64_t>(open.size()));
   const int64_t stitch_equivalent = by_transitions ? budget / mean_source + 1 : budget;
   const int64_t max_attempts = stitch_equivalent * config.max_attempts_per_stitch;
 
   StitchRoundResult result;
   int64_t transitions = 0;
-  std::uniform_int_distribution<size_t> pick_source(0, sources.size() - 1);
+  std::uniform_int_distribution<size_t> pick_source(0, open.size() - 1);
   auto met = [&] {
     return by_transitions ? transitions >= budget
                           : static_cast<int64_t>(result.trajectories.size()) >= budget;
@@ -62,7 +73,7 @@ StitchRoundResult runStitchRound(Stitcher& stitcher,
     const int64_t batch = std::min<int64_t>(config.stitch.batch, std::max<int64_t>(remaining, 1));
     std::vector<const hmd_sim::TrajectoryRecord*> chosen;
     chosen.reserve(static_cast<size_t>(batch));
-    for (int64_t b = 0; b < batch; ++b) chosen.push_back(&sources[pick_source(rng)]);
+    for (int64_t b = 0; b < batch; ++b) chosen.push_back(open[pick_source(rng)]);
     auto stitched = stitcher.stitchBatch(chosen, targets, index, rng, generator, result.counts);
     for (auto& s : stitched) {
       if (met()) break;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <stdexcept>
 
 #include "hmd_planner/planning/model_files.h"
@@ -41,14 +42,22 @@ StitchModels loadStitchModels(const std::string& dir) {
   const auto& s = models.stitcher.header;
   const auto& id = models.inverse_dynamics.header;
   const std::string id_where = dir + "/inverse_dynamics/config.yaml";
-  if (id.scene != s.scene) {
-    throw ModelError(id_where + ": field 'scene' is '" + id.scene + "', the stitcher's is '" +
-                     s.scene + "'");
-  }
-  if (id.obs_dim != s.obs_dim || id.action_dim != s.action_dim) {
-    throw ModelError(id_where + ": fields 'obs_dim'/'action_dim' (" + std::to_string(id.obs_dim) +
-                     ", " + std::to_string(id.action_dim) + ") do not match the stitcher's (" +
-                     std::to_string(s.obs_dim) + ", " + std::to_string(s.action_dim) + ")");
+  auto requireSameData = [&](const hmd_planner::ModelHeader& head, const std::string& head_where) {
+    if (head.scene != s.scene) {
+      throw ModelError(head_where + ": field 'scene' is '" + head.scene + "', the stitcher's is '" +
+                       s.scene + "'");
+    }
+    if (head.obs_dim != s.obs_dim || head.action_dim != s.action_dim) {
+      throw ModelError(head_where + ": fields 'obs_dim'/'action_dim' (" +
+                       std::to_string(head.obs_dim) + ", " + std::to_string(head.action_dim) +
+                       ") do not match the stitcher's (" + std::to_string(s.obs_dim) + ", " +
+                       std::to_string(s.action_dim) + ")");
+    }
+  };
+  requireSameData(id, id_where);
+  if (std::filesystem::exists(dir + "/reward")) {
+    models.reward = hmd_planner::loadHeadModel(dir + "/reward", "reward");
+    requireSameData(models.reward->header, dir + "/reward/config.yaml");
   }
   return models;
 }
@@ -131,6 +140,24 @@ void Stitcher::smoothPath(std::vector<float>& path) const {
           static_cast<float>((path[q * obs_dim_ + d] - path[(q - 1) * obs_dim_ + d]) / dt_);
     }
   }
+}
+
+std::vector<float> Stitcher::bridgeRewards(const std::vector<std::vector<float>>& paths,
+                                           const float* actions) const {
+  int64_t count = 0;
+  for (const auto& path : paths) count += static_cast<int64_t>(path.size()) / obs_dim_ - 1;
+  Eigen::MatrixXd states(count, obs_dim_);
+  Eigen::MatrixXd taken(count, action_dim_);
+  int64_t i = 0;
+  for (const auto& path : paths) {
+    const int rows = static_cast<int>(path.size()) / obs_dim_;
+    for (int q = 0; q + 1 < rows; ++q, ++i) {
+      for (int d = 0; d < obs_dim_; ++d) states(i, d) = path[q * obs_dim_ + d];
+      for (int a = 0; a < action_dim_; ++a) taken(i, a) = actions[i * action_dim_ + a];
+    }
+  }
+  const Eigen::VectorXd rewards = hmd_planner::inferRewards(*models_.reward, states, taken);
+  return {rewards.data(), rewards.data() + rewards.size()};
 }
 
 torch::Tensor Stitcher::sampleBridges(const hmd_planner::Inpainting& condition,
@@ -281,6 +308,12 @@ std::vector<StitchedTrajectory> Stitcher::stitchBatch(
   }
 
   const float* action = actions.data_ptr<float>();
+  // Scenes whose reward needs more than the states (locomotion's x velocity) keep the recorded
+  // rewards of source and target and label only the bridge's transitions with the reward head.
+  const bool learned_rewards = models_.reward.has_value();
+  const std::vector<float> bridge_rewards =
+      learned_rewards ? bridgeRewards(paths, action) : std::vector<float>{};
+  const float* bridge_reward = bridge_rewards.data();
   for (size_t i = 0; i < kept.size(); ++i) {
     const auto* s = sources[static_cast<size_t>(kept[i].source)];
     const auto& t = targets[static_cast<size_t>(kept[i].hit.target)];
@@ -301,10 +334,19 @@ std::vector<StitchedTrajectory> Stitcher::stitchBatch(
     action += bridge_values;
     out.actions.insert(out.actions.end(), t.actions.begin(), t.actions.end());
     out.goal = t.goal;
+    out.terminated = t.terminated;
+    out.truncated = t.truncated;
     if (!scene_->labelRewardsFromStates(out)) {
-      throw std::invalid_argument("stitcher: scene '" + scene_->scene() +
-                                  "' needs a learned reward head to label stitched rewards");
+      if (!learned_rewards) {
+        throw std::invalid_argument("stitcher: scene '" + scene_->scene() +
+                                    "' needs a learned reward head to label stitched rewards: "
+                                    "train one (kind: reward) into the models' reward/ directory");
+      }
+      out.rewards.assign(s->rewards.begin(), s->rewards.end() - 1);
+      out.rewards.insert(out.rewards.end(), bridge_reward, bridge_reward + bridge_actions);
+      out.rewards.insert(out.rewards.end(), t.rewards.begin(), t.rewards.end());
     }
+    if (learned_rewards) bridge_reward += bridge_actions;
     stitched.push_back({std::move(out), kept[i].hit.distance});
   }
   counts.accepted += static_cast<int64_t>(kept.size());

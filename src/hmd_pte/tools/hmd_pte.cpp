@@ -1,8 +1,9 @@
 // Progressive Trajectory Extension from the command line:
 // `hmd_pte --scene maze2d-large --strategy linear --rounds 5 --base d0.bag --models DIR --out DIR`.
 // Resumes a killed run at its first incomplete round; writes per-round bags, statistics and plots.
-// `--normalize-reach` measures delta and the step limit in units of D0's spread per reach
-// dimension (full-state scenes: locomotion).
+// `--config config/<scene>-pte.yaml` reads a scene's settings (its bridge geometry); flags given
+// beside it override the file. `--normalize-reach` measures delta and the step limit in units of
+// D0's spread per reach dimension (full-state scenes: locomotion).
 #include <iostream>
 #include <memory>
 
@@ -15,13 +16,30 @@
 int main(int argc, char** argv) {
   using namespace hmd_pte;
   try {
-    const hmd_sim::CliArgs args(
-        argc, argv, {"scene",         "strategy",   "rounds",           "base",         "models",
-                     "out",           "stitches",   "transitions",      "seed",         "delta",
-                     "candidates",    "max-prefix", "min-bridge-index", "max-step",     "sampler",
-                     "steps",         "batch",      "threads",          "max-attempts", "smooth",
-                     "source-context"},
-        {"no-plots", "normalize-reach"});
+    const hmd_sim::CliArgs args(argc, argv,
+                                {"scene",
+                                 "strategy",
+                                 "rounds",
+                                 "base",
+                                 "models",
+                                 "out",
+                                 "stitches",
+                                 "transitions",
+                                 "seed",
+                                 "delta",
+                                 "candidates",
+                                 "max-prefix",
+                                 "min-bridge-index",
+                                 "max-step",
+                                 "sampler",
+                                 "steps",
+                                 "batch",
+                                 "threads",
+                                 "max-attempts",
+                                 "smooth",
+                                 "source-context",
+                                 "config"},
+                                {"no-plots", "normalize-reach"});
     PteRunSpec spec;
     spec.scene = args.requiredText("scene");
     const auto scene = hmd_sim::makeSceneAdapter(spec.scene);
@@ -29,11 +47,14 @@ int main(int argc, char** argv) {
     spec.models_dir = args.requiredText("models");
     spec.out_dir = args.requiredText("out");
     PteConfig& c = spec.config;
-    c.strategy = parseStrategy(args.text("strategy", "linear"));
+    if (args.has("config")) c = loadPteConfig(args.requiredText("config"));
+    c.strategy = parseStrategy(args.text("strategy", toString(c.strategy)));
     c.rounds = static_cast<int>(args.integer("rounds", c.rounds, 1, 100));
-    c.transitions = args.integer("transitions", 0, 0, 1'000'000'000);
-    c.stitches = args.integer("stitches", c.transitions > 0 ? 0 : c.stitches, 0, 100'000'000);
-    c.seed = args.unsignedInteger("seed", 0);
+    const bool transitions_given = args.has("transitions");
+    c.transitions = args.integer("transitions", c.transitions, 0, 1'000'000'000);
+    c.stitches = args.integer("stitches", transitions_given || c.transitions > 0 ? 0 : c.stitches,
+                              0, 100'000'000);
+    c.seed = args.unsignedInteger("seed", c.seed);
     c.threads = static_cast<int>(args.integer("threads", c.threads, 1, 64));
     c.max_attempts_per_stitch =
         static_cast<int>(args.integer("max-attempts", c.max_attempts_per_stitch, 1, 10000));
@@ -44,7 +65,7 @@ int main(int argc, char** argv) {
     s.min_bridge_index =
         static_cast<int>(args.integer("min-bridge-index", s.min_bridge_index, 1, 10000));
     s.max_step = args.real("max-step", s.max_step, 0.0, 100.0);
-    s.normalize_reach = args.isSet("normalize-reach");
+    s.normalize_reach = s.normalize_reach || args.isSet("normalize-reach");
     s.sampler = args.text("sampler", s.sampler);
     s.source_context = static_cast<int>(args.integer("source-context", s.source_context, 1, 10000));
     s.smooth_iterations = static_cast<int>(args.integer("smooth", s.smooth_iterations, 0, 10000));

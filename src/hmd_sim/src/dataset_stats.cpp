@@ -20,12 +20,17 @@ DatasetStats computeDatasetStats(const std::vector<TrajectoryRecord>& records,
   }
   if (records.empty()) return stats;
   stats.min_length = std::numeric_limits<int>::max();
+  double reward_sum = 0.0;
   for (const auto& record : records) {
+    for (const float r : record.rewards) reward_sum += r;
     stats.transitions += record.length();
     stats.min_length = std::min(stats.min_length, record.length());
     stats.max_length = std::max(stats.max_length, record.length());
   }
   stats.mean_length = static_cast<double>(stats.transitions) / static_cast<double>(records.size());
+  if (stats.transitions > 0) {
+    stats.mean_return_per_step = reward_sum / static_cast<double>(stats.transitions);
+  }
 
   LengthHistogram& hist = stats.histogram;
   if (bin_width <= 0) {

@@ -11,8 +11,10 @@ namespace hmd_pte {
 //! Why a sampled bridge is refused.
 enum class BridgeVerdict {
   kValid,
-  kWall,  //!< a state the scene does not accept (SceneAdapter::stateFits; Maze2D: in a wall)
-  kStep   //!< a step longer than the dynamics allow
+  //! a state the scene does not accept (SceneAdapter::stateFits; Maze2D: in a wall; locomotion:
+  //! a joint beyond its limit or a velocity beyond the clip) or one that is not finite
+  kWall,
+  kStep  //!< a step longer than the dynamics allow
 };
 
 //! What a stitched trajectory must satisfy: every state fits the scene

@@ -73,6 +73,15 @@ struct PteConfig {
   void validate() const;
 };
 
+//! Reads a scene's PTE settings file (config/<scene>-pte.yaml): optional top-level strategy,
+//! rounds, stitches, transitions, seed, threads and max_attempts_per_stitch, and an optional
+//! `stitch` map of StitchConfig's fields by name; what the file leaves out keeps its default.
+//! The bridge geometry differs per scene family (Maze2D's 80-state bridges against
+//! locomotion's 10-state segments), so it lives in these files rather than in one set of
+//! defaults. Throws hmd_planner::ModelError naming the file and the field for an unknown,
+//! mistyped or invalid field.
+PteConfig loadPteConfig(const std::string& path);
+
 //! The settings that must not change when a run resumes (everything but rounds and threads).
 void emitConfig(YAML::Emitter& out, const PteConfig& config);
 

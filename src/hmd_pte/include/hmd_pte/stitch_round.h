@@ -21,9 +21,10 @@ struct RoundProgress {
 };
 using RoundProgressFn = std::function<void(const RoundProgress&)>;
 
-//! One PTE round: stitch sources drawn uniformly from S onto targets of T until the budget is
-//! met, batch by batch. Trajectory ids are (round << 40) | i, so ids of all rounds are unique
-//! together; every trajectory carries `round` and the run's seed.
+//! One PTE round: stitch sources drawn uniformly from the trajectories of S that did not end by
+//! termination onto targets of T until the budget is met, batch by batch. Trajectory ids are (round
+//! << 40) | i, so ids of all rounds are unique together; every trajectory carries `round` and the
+//! run's seed.
 struct StitchRoundResult {
   std::vector<hmd_sim::TrajectoryRecord> trajectories;
   StitchCounts counts;

@@ -3,6 +3,7 @@
 #include <ATen/core/Generator.h>
 
 #include <cstdint>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -17,14 +18,17 @@
 namespace hmd_pte {
 
 //! The networks PTE needs, from one directory: `stitcher/` (a Diffuser over fixed-length
-//! observation windows of D0) and `inverse_dynamics/` (labels the bridge's actions).
+//! observation windows of D0), `inverse_dynamics/` (labels the bridge's actions) and, for scenes
+//! whose reward is not a function of the states (locomotion), `reward/` (r(s, a), labels the
+//! bridge's rewards).
 struct StitchModels {
   hmd_planner::DiffusionModel stitcher;
   hmd_planner::HeadModel inverse_dynamics;
-  int horizon = 0;  //!< bridge window length
+  std::optional<hmd_planner::HeadModel> reward;  //!< present when `reward/` exists
+  int horizon = 0;                               //!< bridge window length
 };
 
-//! Loads and cross-checks both models: same scene, same observation and action sizes, a
+//! Loads and cross-checks the models: same scene, same observation and action sizes, a
 //! stitcher with one unconditioned observation-only stride-1 window. Throws
 //! hmd_planner::ModelError naming the file and the field.
 StitchModels loadStitchModels(const std::string& dir);
@@ -54,8 +58,10 @@ struct StitchedTrajectory {
 //! One PTE stitch, batched: for each source, a bridge from its last state; the reachability
 //! filter on the target index; a uniform choice of target and its state k closest to the
 //! bridge; a refined bridge pinned to the source's last state and the target's first k + 1
-//! states; actions from inverse dynamics, rewards from the scene against the target's goal;
-//! source || bridge || target. Both denoising passes of a batch are one call each.
+//! states; actions from inverse dynamics; rewards from the scene against the target's goal, or
+//! (scenes without a state reward) the source's and target's recorded rewards around the reward
+//! head's labels of the bridge; source || bridge || target, ending as the target ended
+//! (terminated / truncated). Both denoising passes of a batch are one call each.
 class Stitcher {
  public:
   //! max_step: see StitchConfig; the caller resolves 0 to the value derived from D0. The scene
@@ -88,6 +94,9 @@ class Stitcher {
   //! Smooths the reach dimensions of the free rows [1, rows - 1) of a bridge path and rewrites
   //! the velocities that belong to them.
   void smoothPath(std::vector<float>& path) const;
+  //! The reward head's r(s, a) for every (bridge state, bridge action) pair, in path order.
+  std::vector<float> bridgeRewards(const std::vector<std::vector<float>>& paths,
+                                   const float* actions) const;
 
   StitchModels models_;
   std::shared_ptr<const hmd_sim::SceneAdapter> scene_;

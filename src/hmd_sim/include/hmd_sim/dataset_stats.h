@@ -21,6 +21,9 @@ struct DatasetStats {
   int min_length = 0;
   int max_length = 0;
   double mean_length = 0.0;
+  //! Sum of rewards over transitions: what a step of the data earns on average (locomotion: the
+  //! quantity PTE's rounds are judged by; Maze2D: the share of steps at the goal).
+  double mean_return_per_step = 0.0;
   LengthHistogram histogram;
   //! The scene's DatasetCoverage of the set (Maze2D: the share of ordered pairs of distinct free
   //! cells such that some trajectory visits the first and later the second, the start-goal pairs
