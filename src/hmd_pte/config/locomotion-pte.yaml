@@ -11,7 +11,7 @@ stitch:
   # Reachability and steps in units of D0's spread per observation dimension: joint angles and
   # velocities differ in scale by orders of magnitude.
   normalize_reach: true
-  delta: 1.0
+  delta: 0.5
   # Velocities are in the observation, so the source's last state carries its motion.
   source_context: 1
   # A 10-state bridge: the source's last state, then at least 5 free states, then the target's

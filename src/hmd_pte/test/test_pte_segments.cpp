@@ -93,6 +93,8 @@ class PteSegmentsTest : public ::testing::Test {
     s.config.threads = 1;
     s.config.max_attempts_per_stitch = 400;
     s.config.stitch.batch = 64;
+    // Round 2's T is round 1's 24 trajectories, not 1M transitions: a wider reach finds them.
+    s.config.stitch.delta = 1.5;
     return s;
   }
 

@@ -50,7 +50,9 @@ int main(int argc, char** argv) {
     if (args.has("config")) c = loadPteConfig(args.requiredText("config"));
     c.strategy = parseStrategy(args.text("strategy", toString(c.strategy)));
     c.rounds = static_cast<int>(args.integer("rounds", c.rounds, 1, 100));
+    // A budget flag replaces the file's budget: --stitches alone means a stitch budget.
     const bool transitions_given = args.has("transitions");
+    if (args.has("stitches") && !transitions_given) c.transitions = 0;
     c.transitions = args.integer("transitions", c.transitions, 0, 1'000'000'000);
     c.stitches = args.integer("stitches", transitions_given || c.transitions > 0 ? 0 : c.stitches,
                               0, 100'000'000);
