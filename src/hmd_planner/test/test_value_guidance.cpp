@@ -171,6 +171,43 @@ TEST_F(ValueGuidanceTest, ValueHeadRanksWindowsByTheirReturn) {
   EXPECT_GT(rankCorrelation(want, got), 0.8);
 }
 
+// HD's and HM-Diffuser's top levels plan observations `stride` steps apart: the value head of
+// such windows (stride 2, no actions) must rank them by the return-to-go from their first step.
+TEST_F(ValueGuidanceTest, ValueHeadOnJumpyStateWindowsRanksThemByTheirReturn) {
+  const TrajectoryDataset dataset(toyRecords(200, 1), Normalizer::Kind::kLimits);
+  ValueConfig config = toyValueConfig(dataset.obsDim());
+  config.stride = 2;
+  config.include_actions = false;
+  ValueObjective objective(dataset, config, 20, ValueTargetConfig{0.9, -100.0}, 3);
+  Trainer(objective, dataset.normalizer(), toyTrainer(400),
+          {"toy", dataset.obsDim(), dataset.actionDim(), {}, "test", {}}, (dir_ / "value").string())
+      .run(false);
+  const ValueModel value = loadValueModel((dir_ / "value").string());
+  EXPECT_EQ(value.value->config().stride, 2);
+  EXPECT_FALSE(value.value->config().include_actions);
+  const TrajectoryDataset held_out(toyRecords(64, 99), dataset.normalizer());
+  WindowSampler windows(held_out, WindowSpec{8, 2, false}, 5);
+  std::vector<std::pair<int64_t, int>> origins;
+  const torch::Tensor x = windows.sample(64, &origins);
+  ASSERT_EQ(x.size(2), 2);
+  const auto truth = discountedReturns(held_out, ValueTargetConfig{0.9, -100.0});
+  torch::NoGradGuard no_grad;
+  const torch::Tensor predicted = value(x, torch::zeros({64}, torch::kLong));
+  std::vector<double> want;
+  std::vector<double> got;
+  for (int64_t b = 0; b < 64; ++b) {
+    const auto& [trajectory, start] = origins[static_cast<size_t>(b)];
+    want.push_back(truth[static_cast<size_t>(trajectory)][static_cast<size_t>(start)]);
+    got.push_back(predicted[b].item<double>());
+  }
+  EXPECT_GT(rankCorrelation(want, got), 0.8);
+  // Channels that count the actions are refused when the windows hold none.
+  ValueConfig counting_actions = config;
+  counting_actions.transition_dim = dataset.actionDim() + dataset.obsDim();
+  EXPECT_THROW(ValueObjective(dataset, counting_actions, 20, ValueTargetConfig{}, 3),
+               std::invalid_argument);
+}
+
 TEST_F(ValueGuidanceTest, GuidanceRaisesTheValueOfSampledWindows) {
   const TrajectoryDataset dataset(randomWalkRecords(300, 1), Normalizer::Kind::kLimits);
   const ValueModel value = trainValue(dataset, 400);

@@ -99,7 +99,9 @@ void emitConfig(YAML::Emitter& out, const ValueConfig& c) {
   out << YAML::BeginMap << YAML::Key << "transition_dim" << YAML::Value << c.transition_dim
       << YAML::Key << "horizon" << YAML::Value << c.horizon << YAML::Key << "base_dim"
       << YAML::Value << c.base_dim << YAML::Key << "dim_mults" << YAML::Value << YAML::Flow
-      << c.dim_mults << YAML::Key << "kernel_size" << YAML::Value << c.kernel_size << YAML::EndMap;
+      << c.dim_mults << YAML::Key << "kernel_size" << YAML::Value << c.kernel_size << YAML::Key
+      << "stride" << YAML::Value << c.stride << YAML::Key << "include_actions" << YAML::Value
+      << c.include_actions << YAML::EndMap;
 }
 
 UNetConfig parseUNetConfig(const YAML::Node& node, const std::string& where) {
@@ -171,8 +173,12 @@ ValueConfig parseValueConfig(const YAML::Node& node, const std::string& where) {
   c.base_dim = optionalField<int>(node, "base_dim", c.base_dim, where);
   c.dim_mults = optionalField<std::vector<int>>(node, "dim_mults", c.dim_mults, where);
   c.kernel_size = optionalField<int>(node, "kernel_size", c.kernel_size, where);
+  // Heads written before these fields existed score dense windows of actions and observations.
+  c.stride = optionalField<int>(node, "stride", c.stride, where);
+  c.include_actions = optionalField<bool>(node, "include_actions", c.include_actions, where);
   if (c.transition_dim <= 0) throw ModelError(where + ": field 'transition_dim' must be > 0");
   if (c.horizon < 1) throw ModelError(where + ": field 'horizon' must be >= 1");
+  if (c.stride < 1) throw ModelError(where + ": field 'stride' must be >= 1");
   if (c.base_dim <= 0 || c.base_dim % 8 != 0) {
     throw ModelError(where + ": field 'base_dim' must be a positive multiple of 8");
   }

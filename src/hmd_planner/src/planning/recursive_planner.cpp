@@ -254,11 +254,13 @@ FlatPlanner::FlatPlanner(std::shared_ptr<const hmd_sim::SceneAdapter> scene, Dif
   if (!value_) return;
   const ValueConfig& v = value_->value->config();
   const int horizon = model_.levels.front().window.horizon;
-  if (v.horizon != horizon || v.transition_dim != action_dim_ + obs_dim_) {
+  if (v.horizon != horizon || v.transition_dim != action_dim_ + obs_dim_ || v.stride != 1 ||
+      !v.include_actions) {
     throw std::invalid_argument("value: the head scores windows of " + std::to_string(v.horizon) +
-                                " x " + std::to_string(v.transition_dim) + ", the model plans " +
+                                " x " + std::to_string(v.transition_dim) + " (stride " +
+                                std::to_string(v.stride) + "), the model plans " +
                                 std::to_string(horizon) + " x " +
-                                std::to_string(action_dim_ + obs_dim_));
+                                std::to_string(action_dim_ + obs_dim_) + " (stride 1)");
   }
   if (value_->n_steps != model_.diffusion->config().n_steps) {
     throw std::invalid_argument(

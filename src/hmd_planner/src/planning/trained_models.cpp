@@ -126,9 +126,13 @@ ValueModel loadValueModel(const std::string& dir) {
   const YAML::Node network = requireMap(root, "network", file);
   const ValueConfig config =
       parseValueConfig(requireMap(network, "value", file), file + ": network.value");
-  if (config.transition_dim != model.header.action_dim + model.header.obs_dim) {
+  const int channels =
+      (config.include_actions ? model.header.action_dim : 0) + model.header.obs_dim;
+  if (config.transition_dim != channels) {
     throw ModelError(file + ": network.value.transition_dim is " +
-                     std::to_string(config.transition_dim) + ", expected action_dim + obs_dim");
+                     std::to_string(config.transition_dim) + ", expected " +
+                     (config.include_actions ? "action_dim + obs_dim" : "obs_dim") + " = " +
+                     std::to_string(channels));
   }
   model.n_steps = requireField<int>(requireMap(network, "diffusion", file), "n_steps", file);
   model.targets.discount = requireField<double>(network, "discount", file);

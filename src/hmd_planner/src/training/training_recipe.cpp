@@ -74,7 +74,10 @@ std::unique_ptr<TrainingObjective> makeObjective(const TrainingRecipe& recipe,
       throw ModelError(where + ": field 'network.value' must be a map");
     }
     if (!value_node["transition_dim"]) {
-      value_node["transition_dim"] = dataset.actionDim() + dataset.obsDim();
+      // A mistyped include_actions is named by parseValueConfig below.
+      const bool actions =
+          optionalField<bool>(value_node, "include_actions", true, where + ": network.value");
+      value_node["transition_dim"] = (actions ? dataset.actionDim() : 0) + dataset.obsDim();
     }
     const ValueConfig value = parseValueConfig(value_node, where + ": network.value");
     ValueTargetConfig targets;

@@ -32,17 +32,18 @@ ValueObjective::ValueObjective(const TrajectoryDataset& dataset, ValueConfig net
     : config_(network),
       targets_(targets),
       schedule_(n_steps),
-      action_dim_(dataset.actionDim()),
+      obs_offset_(network.include_actions ? dataset.actionDim() : 0),
       value_(nullptr),
-      sampler_(dataset, WindowSpec{network.horizon, 1, true}, seed),
+      sampler_(dataset, WindowSpec{network.horizon, network.stride, network.include_actions}, seed),
       returns_(discountedReturns(dataset, targets)) {
   if (!(targets.discount > 0.0 && targets.discount <= 1.0)) {
     throw std::invalid_argument("value: field 'discount' must be in (0, 1]");
   }
-  if (network.transition_dim != dataset.actionDim() + dataset.obsDim()) {
-    throw std::invalid_argument("value: transition_dim " + std::to_string(network.transition_dim) +
-                                " is not the data's action_dim + obs_dim (" +
-                                std::to_string(dataset.actionDim() + dataset.obsDim()) + ")");
+  if (network.transition_dim != obs_offset_ + dataset.obsDim()) {
+    throw std::invalid_argument(
+        "value: transition_dim " + std::to_string(network.transition_dim) + " is not the data's " +
+        (network.include_actions ? "action_dim + obs_dim (" : "obs_dim (include_actions false: ") +
+        std::to_string(obs_offset_ + dataset.obsDim()) + ")");
   }
   torch::manual_seed(seed);
   value_ = ValueFunction(network);
@@ -51,7 +52,7 @@ ValueObjective::ValueObjective(const TrajectoryDataset& dataset, ValueConfig net
   double square = 0.0;
   int64_t count = 0;
   for (int64_t i = 0; i < dataset.trajectories(); ++i) {
-    const int starts = dataset.length(i) - network.horizon + 1;
+    const int starts = dataset.length(i) - (network.horizon - 1) * network.stride;
     for (int t = 0; t < starts; ++t) {
       const double v = returns_[static_cast<size_t>(i)][static_cast<size_t>(t)];
       sum += v;
@@ -87,7 +88,7 @@ torch::Tensor ValueObjective::loss(int64_t batch, at::Generator& generator) {
   const torch::Tensor t = torch::randint(schedule_.steps, {batch}, generator, torch::kLong);
   const torch::Tensor noise = torch::randn(x0.sizes(), generator, x0.options());
   const torch::Tensor ac = schedule_.alphas_cumprod.index_select(0, t).view({-1, 1, 1});
-  const torch::Tensor x_t = conditionFromWindow(x0, action_dim_, ConditionMode::kStart)
+  const torch::Tensor x_t = conditionFromWindow(x0, obs_offset_, ConditionMode::kStart)
                                 .apply(torch::sqrt(ac) * x0 + torch::sqrt(1 - ac) * noise);
   return torch::mse_loss(value_->forward(x_t, t), target);
 }

@@ -14,7 +14,13 @@ namespace hmd_planner {
 struct ValueConfig {
   int transition_dim = 14;  //!< channels of one time step (actions first, then obs)
   int horizon = 32;         //!< window length the MLP's input size is built for
-  int base_dim = 32;        //!< channels of the first level; also the time embedding
+  //! Steps between the window's states in the data: 1 for Diffuser's dense windows, the level's
+  //! stride for the jumpy top-level windows of HD and HM-Diffuser.
+  int stride = 1;
+  //! Whether each step holds the action before the observation (Diffuser) or the observation
+  //! only (the state plans of HD and HM-Diffuser).
+  bool include_actions = true;
+  int base_dim = 32;  //!< channels of the first level; also the time embedding
   std::vector<int> dim_mults{1, 2, 4, 8};
   int kernel_size = 5;
 };

@@ -21,7 +21,8 @@ struct ValueTargetConfig {
 std::vector<std::vector<float>> discountedReturns(const TrajectoryDataset& dataset,
                                                   const ValueTargetConfig& targets);
 
-//! Diffuser's value training: windows (actions and observations) noised to a uniform step t,
+//! Diffuser's value training: windows (actions and observations, or for the state plans of HD's
+//! and HM-Diffuser's top levels observations `stride` steps apart) noised to a uniform step t,
 //! the first observation inpainted as the sampler would, regressed with MSE onto their
 //! return-to-go, standardised by the training data's mean and deviation (written into the
 //! model's config.yaml, so the loaded head answers in returns).
@@ -45,7 +46,7 @@ class ValueObjective : public TrainingObjective {
   ValueConfig config_;
   ValueTargetConfig targets_;
   DiffusionSchedule schedule_;
-  int action_dim_;
+  int obs_offset_;  // the observation's first column in a window step (after the actions, if any)
   ValueFunction value_;
   WindowSampler sampler_;
   std::vector<std::vector<float>> returns_;
