@@ -351,3 +351,89 @@ TEST_F(ValueGuidanceTest, ReturnObjectivePlansAHopperStartWithGuidanceAndRanksBy
     EXPECT_NE(std::string(e.what()).find("windows of 12 x 14"), std::string::npos) << e.what();
   }
 }
+
+// HM-Diffuser's return planning, the seed's Gym-MuJoCo layout j = (1, 4): the top level (8 states
+// 4 steps apart) is sampled from the start with value guidance, refined to the dense level by
+// inpainting, and the candidate the value ranks highest is kept.
+TEST_F(ValueGuidanceTest, HmdReturnObjectiveGuidesTheTopLevelAndRefinesItDensely) {
+  PolicyCollectConfig collect;
+  collect.scene = "hopper";
+  collect.actor_file = std::string(HMD_SOURCE_DIR) + "/models/policies/hopper-expert/actor.pt";
+  collect.transitions = 3000;
+  collect.seed = 4;
+  collect.threads = 1;
+  const auto records = collectPolicyEpisodes(collect);
+  const TrajectoryDataset dataset(records, Normalizer::Kind::kGaussian);
+  const Provenance provenance{"hopper", dataset.obsDim(), dataset.actionDim(), {}, "test", {}};
+  DiffusionObjective diffusion_objective(
+      dataset, UNetConfig{11, 16, {1, 2}, 5, 2}, DiffusionConfig{20, false, false, 0, 1.0},
+      {{1, WindowSpec{8, 1, false}, {{0, 4}}}, {2, WindowSpec{8, 4, false}, {{0}}}},
+      ConditionMode::kStart, 4);
+  Trainer(diffusion_objective, dataset.normalizer(), toyTrainer(30), provenance,
+          (dir_ / "diffusion").string())
+      .run(false);
+  HeadObjective idm(dataset, HeadObjective::Head::kInverseDynamics, {32}, 1);
+  Trainer(idm, dataset.normalizer(), toyTrainer(20), provenance,
+          (dir_ / "inverse_dynamics").string())
+      .run(false);
+  ValueConfig top;
+  top.transition_dim = 11;
+  top.horizon = 8;
+  top.base_dim = 16;
+  top.dim_mults = {1, 2};
+  top.stride = 4;
+  top.include_actions = false;
+  ValueObjective value_objective(dataset, top, 20, ValueTargetConfig{}, 3);
+  Trainer(value_objective, dataset.normalizer(), toyTrainer(30), provenance,
+          (dir_ / "value").string())
+      .run(false);
+
+  const auto scene = hmd_sim::makeSceneAdapter("hopper");
+  const LevelLayout layout{{1, 4}, 7, 8};
+  auto planner = [&](const std::string& value_dir) {
+    return RecursivePlanner(scene, loadDiffusionModel((dir_ / "diffusion").string()), std::nullopt,
+                            loadHeadModel((dir_ / "inverse_dynamics").string(), "inverse_dynamics"),
+                            layout, SamplerSettings{"ddpm", 20, 0.0}, 4,
+                            loadValueModel((dir_ / value_dir).string()), GuideSettings{});
+  };
+  RecursivePlanner hmd = planner("value");
+  EXPECT_TRUE(hmd.maximisesReturn());
+  PlanRequest request;
+  request.objective = "return";
+  request.start =
+      Eigen::Map<const Eigen::VectorXf>(records.front().observationAt(0), 11).cast<double>();
+  const PlanResult plan = hmd.plan(request);
+  ASSERT_EQ(plan.candidate_value.size(), 4U);
+  for (double v : plan.candidate_value) EXPECT_TRUE(std::isfinite(v));
+  ASSERT_EQ(plan.levels.size(), 2U);
+  EXPECT_EQ(plan.levels[0].level, 2);
+  EXPECT_EQ(plan.levels[0].states.rows(), 8);
+  // Seven top intervals of four steps, refined: 29 dense states from the start, through every
+  // top-level subgoal, with inverse-dynamics actions between them.
+  ASSERT_EQ(plan.dense.rows(), 29);
+  EXPECT_LT((plan.dense.row(0).transpose() - request.start).norm(), 1e-4);
+  for (int k = 0; k < 8; ++k) {
+    EXPECT_LT((plan.dense.row(4 * k) - plan.levels[0].states.row(k)).norm(), 1e-4) << k;
+  }
+  EXPECT_EQ(plan.actions.rows(), 28);
+  EXPECT_EQ(plan.actions.cols(), 3);
+
+  // A dense value head (Diffuser's windows) cannot guide the top level; the message says why.
+  ValueConfig dense = top;
+  dense.stride = 1;
+  ValueObjective dense_objective(dataset, dense, 20, ValueTargetConfig{}, 3);
+  Trainer(dense_objective, dataset.normalizer(), toyTrainer(2), provenance,
+          (dir_ / "dense_value").string())
+      .run(false);
+  try {
+    planner("dense_value");
+    FAIL() << "expected the dense value head to be refused";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("stride 4, states only"), std::string::npos) << e.what();
+  }
+  // Without a value head the same planner serves goals only.
+  RecursivePlanner goal_only(scene, loadDiffusionModel((dir_ / "diffusion").string()), std::nullopt,
+                             std::nullopt, layout, SamplerSettings{"ddpm", 20, 0.0}, 4);
+  EXPECT_FALSE(goal_only.maximisesReturn());
+  EXPECT_THROW(goal_only.plan(request), std::invalid_argument);
+}

@@ -74,23 +74,27 @@ std::unique_ptr<Planner> loadPlanner(const std::string& dir,
     std::optional<HeadModel> inverse_dynamics =
         optionalHead(root, "inverse_dynamics", "inverse_dynamics", dir, file);
     if (inverse_dynamics) requireScene(inverse_dynamics->header, scene_name, file);
-    if (kind == "diffuser") {
-      std::optional<ValueModel> value;
+    // Return-maximising planners (locomotion) name a value head and its guidance settings.
+    auto value = [&] {
+      std::optional<ValueModel> v;
       if (root["value"]) {
-        value = loadValueModel(dir + "/" + requireField<std::string>(root, "value", file));
-        requireScene(value->header, scene_name, file);
+        v = loadValueModel(dir + "/" + requireField<std::string>(root, "value", file));
+        requireScene(v->header, scene_name, file);
       }
-      GuideSettings guide;
-      if (const YAML::Node g = root["guide"]) {
-        const std::string at = file + ": guide";
-        guide.scale = optionalField<double>(g, "scale", guide.scale, at);
-        guide.n_guide_steps = optionalField<int>(g, "n_guide_steps", guide.n_guide_steps, at);
-        guide.t_stopgrad = optionalField<int>(g, "t_stopgrad", guide.t_stopgrad, at);
-        guide.scale_grad_by_std =
-            optionalField<bool>(g, "scale_grad_by_std", guide.scale_grad_by_std, at);
-      }
-      return std::make_unique<FlatPlanner>(scene, model("diffusion"), defaults, candidates,
-                                           std::move(value), guide, std::move(inverse_dynamics));
+      return v;
+    };
+    GuideSettings guide;
+    if (const YAML::Node g = root["guide"]) {
+      const std::string at = file + ": guide";
+      guide.scale = optionalField<double>(g, "scale", guide.scale, at);
+      guide.n_guide_steps = optionalField<int>(g, "n_guide_steps", guide.n_guide_steps, at);
+      guide.t_stopgrad = optionalField<int>(g, "t_stopgrad", guide.t_stopgrad, at);
+      guide.scale_grad_by_std =
+          optionalField<bool>(g, "scale_grad_by_std", guide.scale_grad_by_std, at);
+    }
+    if (kind == "diffuser") {
+      return std::make_unique<FlatPlanner>(scene, model("diffusion"), defaults, candidates, value(),
+                                           guide, std::move(inverse_dynamics));
     }
     if (kind == "hd") {
       return std::make_unique<HierarchicalPlanner>(
@@ -105,7 +109,7 @@ std::unique_ptr<Planner> loadPlanner(const std::string& dir,
       layout.window = requireField<int>(root, "window", file);
       return std::make_unique<RecursivePlanner>(
           scene, model("diffusion"), optionalHead(root, "depth", "depth", dir, file),
-          std::move(inverse_dynamics), layout, defaults, candidates);
+          std::move(inverse_dynamics), layout, defaults, candidates, value(), guide);
     }
   } catch (const std::invalid_argument& e) {
     throw ModelError(file + ": " + e.what());

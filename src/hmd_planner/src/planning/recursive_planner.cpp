@@ -64,13 +64,16 @@ int LevelLayout::intervalsFor(int level, int budget_steps) const {
 RecursivePlanner::RecursivePlanner(std::shared_ptr<const hmd_sim::SceneAdapter> scene,
                                    DiffusionModel diffusion, std::optional<HeadModel> depth,
                                    std::optional<HeadModel> inverse_dynamics, LevelLayout layout,
-                                   SamplerSettings defaults, int candidates)
+                                   SamplerSettings defaults, int candidates,
+                                   std::optional<ValueModel> value, GuideSettings guide)
     : Planner(std::move(scene), diffusion.header.obs_dim, diffusion.header.action_dim,
               std::move(defaults), candidates),
       model_(std::move(diffusion)),
       depth_(std::move(depth)),
       inverse_dynamics_(std::move(inverse_dynamics)),
-      layout_(std::move(layout)) {
+      layout_(std::move(layout)),
+      value_(std::move(value)),
+      guide_(guide) {
   layout_.validate();
   const UNetConfig& unet = model_.diffusion->model()->config();
   if (unet.num_levels != layout_.levels()) {
@@ -83,6 +86,28 @@ RecursivePlanner::RecursivePlanner(std::shared_ptr<const hmd_sim::SceneAdapter> 
     throw std::invalid_argument("hmd: the depth predictor scores " +
                                 std::to_string(depth_->mlp->config().output_dim) +
                                 " levels, the planner has " + std::to_string(layout_.levels()));
+  }
+  guide_.validate();
+  if (!value_) return;
+  const ValueConfig& v = value_->value->config();
+  const int top_stride = layout_.strides.back();
+  if (v.include_actions || v.transition_dim != obs_dim_ || v.horizon != layout_.window ||
+      v.stride != top_stride) {
+    throw std::invalid_argument(
+        "value: the head scores windows of " + std::to_string(v.horizon) + " x " +
+        std::to_string(v.transition_dim) + " (stride " + std::to_string(v.stride) +
+        (v.include_actions ? ", with actions" : "") + "), the top level plans " +
+        std::to_string(layout_.window) + " x " + std::to_string(obs_dim_) + " (stride " +
+        std::to_string(top_stride) + ", states only)");
+  }
+  if (value_->n_steps != model_.diffusion->config().n_steps) {
+    throw std::invalid_argument(
+        "value: the head was trained on " + std::to_string(value_->n_steps) +
+        " diffusion steps, the model on " + std::to_string(model_.diffusion->config().n_steps));
+  }
+  if (value_->header.scene != model_.header.scene) {
+    throw std::invalid_argument("value: trained on '" + value_->header.scene + "', the model on '" +
+                                model_.header.scene + "'");
   }
 }
 
@@ -128,6 +153,7 @@ torch::Tensor RecursivePlanner::refine(const torch::Tensor& parent, int level, b
 }
 
 PlanResult RecursivePlanner::sample(const ValidatedRequest& validated, at::Generator& generator) {
+  if (validated.request.objective == "return") return sampleForReturn(validated, generator);
   const PlanRequest& request = validated.request;
   const Eigen::VectorXd& goal = validated.goal;
   const SamplerSettings& settings = validated.settings;
@@ -157,15 +183,52 @@ PlanResult RecursivePlanner::sample(const ValidatedRequest& validated, at::Gener
   }
   PlanResult result;
   const int best = pickCandidate(dense, result);
+  return assemble(per_level, top, best, std::move(result));
+}
+
+PlanResult RecursivePlanner::assemble(const std::vector<torch::Tensor>& per_level, int top,
+                                      int best, PlanResult result) const {
   result.start_level = top;
   for (size_t i = 0; i < per_level.size(); ++i) {
     const int level = top - static_cast<int>(i);
     result.levels.push_back({level, layout_.strides[static_cast<size_t>(level - 1)],
                              toEigen(unnormalizeObs(model_, per_level[i][best]))});
   }
-  result.dense = dense[static_cast<size_t>(best)];
+  result.dense = toEigen(unnormalizeObs(model_, per_level.back()[best]));
   result.actions = inferDenseActions(inverse_dynamics_, result.dense);
   return result;
+}
+
+PlanResult RecursivePlanner::sampleForReturn(const ValidatedRequest& validated,
+                                             at::Generator& generator) {
+  const int candidates = validated.candidates;
+  const int top = layout_.levels();
+  Inpainting condition(candidates, layout_.window, obs_dim_);
+  condition.set(0, 0, normalizeObs(model_, validated.request.start));
+  const torch::Tensor top_levels = torch::full({candidates}, top, torch::kLong);
+  torch::Tensor states = sampleWith(*model_.diffusion, condition, top_levels, validated.settings,
+                                    generator, makeValueGuide(*value_, guide_, condition));
+  torch::Tensor values;
+  {
+    c10::InferenceMode outside_inference(false);
+    torch::NoGradGuard no_grad;
+    values = (*value_)(states.clone(), torch::zeros({candidates}, torch::kLong));
+  }
+  std::vector<torch::Tensor> per_level{states};
+  for (int level = top - 1; level >= 1; --level) {
+    states =
+        refine(states, level, validated.request.first_segment_only, validated.settings, generator);
+    per_level.push_back(states);
+  }
+  PlanResult result;
+  int best = 0;
+  for (int64_t c = 0; c < candidates; ++c) {
+    result.candidate_value.push_back(values[c].item<double>());
+    if (result.candidate_value.back() > result.candidate_value[static_cast<size_t>(best)]) {
+      best = static_cast<int>(c);
+    }
+  }
+  return assemble(per_level, top, best, std::move(result));
 }
 
 HierarchicalPlanner::HierarchicalPlanner(std::shared_ptr<const hmd_sim::SceneAdapter> scene,

@@ -36,15 +36,22 @@ struct LevelLayout {
 //! depth predictor choosing the start level, and an optional inverse-dynamics head for actions.
 class RecursivePlanner : public Planner {
  public:
+  //! With a value head, objective "return" samples the top level from the start with value
+  //! guidance, refines every candidate down to the dense level by inpainting as for goals, and
+  //! keeps the candidate whose top-level window the value ranks highest. The value must score
+  //! the top level's windows: `window` observations `strides.back()` steps apart, on the model's
+  //! schedule (std::invalid_argument otherwise).
   RecursivePlanner(std::shared_ptr<const hmd_sim::SceneAdapter> scene, DiffusionModel diffusion,
                    std::optional<HeadModel> depth, std::optional<HeadModel> inverse_dynamics,
-                   LevelLayout layout, SamplerSettings defaults, int candidates);
+                   LevelLayout layout, SamplerSettings defaults, int candidates,
+                   std::optional<ValueModel> value = {}, GuideSettings guide = {});
 
   std::string kind() const override { return "hmd"; }
   int levels() const override { return layout_.levels(); }
   //! A budget puts the goal at index intervalsFor(level, budget) of the top window instead of
   //! top_intervals, at the forced level or else at levelFor(budget).
   bool sizesPlan() const override { return true; }
+  bool maximisesReturn() const override { return value_.has_value(); }
   const HeadModel* inverseDynamics() const override {
     return inverse_dynamics_ ? &*inverse_dynamics_ : nullptr;
   }
@@ -55,14 +62,20 @@ class RecursivePlanner : public Planner {
 
  private:
   PlanResult sample(const ValidatedRequest& request, at::Generator& generator) override;
+  PlanResult sampleForReturn(const ValidatedRequest& request, at::Generator& generator);
   //! Refines parent states [C, Np, D] (normalised) at `level`; first_only keeps one window.
   torch::Tensor refine(const torch::Tensor& parent, int level, bool first_only,
                        const SamplerSettings& settings, at::Generator& generator);
+  //! The plan of candidate `best` from its per-level states (normalised, top level first).
+  PlanResult assemble(const std::vector<torch::Tensor>& per_level, int top, int best,
+                      PlanResult result) const;
 
   DiffusionModel model_;
   std::optional<HeadModel> depth_;
   std::optional<HeadModel> inverse_dynamics_;
   LevelLayout layout_;
+  std::optional<ValueModel> value_;
+  GuideSettings guide_;
 };
 
 //! Hierarchical Diffuser: a jumpy high-level model (stride `jump`, top_intervals + 1 states) and
