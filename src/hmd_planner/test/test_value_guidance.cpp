@@ -437,3 +437,67 @@ TEST_F(ValueGuidanceTest, HmdReturnObjectiveGuidesTheTopLevelAndRefinesItDensely
   EXPECT_FALSE(goal_only.maximisesReturn());
   EXPECT_THROW(goal_only.plan(request), std::invalid_argument);
 }
+
+// Hierarchical Diffuser's return planning: a value head of the high model's windows (8 states
+// 4 steps apart) guides the high level over its whole window; the low model fills each segment.
+TEST_F(ValueGuidanceTest, HdReturnObjectiveGuidesTheHighLevelOverItsWholeWindow) {
+  PolicyCollectConfig collect;
+  collect.scene = "hopper";
+  collect.actor_file = std::string(HMD_SOURCE_DIR) + "/models/policies/hopper-expert/actor.pt";
+  collect.transitions = 3000;
+  collect.seed = 5;
+  collect.threads = 1;
+  const auto records = collectPolicyEpisodes(collect);
+  const TrajectoryDataset dataset(records, Normalizer::Kind::kGaussian);
+  const Provenance provenance{"hopper", dataset.obsDim(), dataset.actionDim(), {}, "test", {}};
+  auto train_states = [&](const std::string& out, WindowSpec window, std::vector<int> pinned) {
+    DiffusionObjective objective(dataset, UNetConfig{11, 16, {1, 2}, 5, 0},
+                                 DiffusionConfig{20, false, false, 0, 1.0},
+                                 {{0, window, {std::move(pinned)}}}, ConditionMode::kStart, 4);
+    Trainer(objective, dataset.normalizer(), toyTrainer(20), provenance, (dir_ / out).string())
+        .run(false);
+  };
+  train_states("high", WindowSpec{8, 4, false}, {0});
+  train_states("low", WindowSpec{6, 1, false}, {0, 4});
+  ValueConfig high_value;
+  high_value.transition_dim = 11;
+  high_value.horizon = 8;
+  high_value.base_dim = 16;
+  high_value.dim_mults = {1, 2};
+  high_value.stride = 4;
+  high_value.include_actions = false;
+  ValueObjective value_objective(dataset, high_value, 20, ValueTargetConfig{}, 3);
+  Trainer(value_objective, dataset.normalizer(), toyTrainer(20), provenance,
+          (dir_ / "value").string())
+      .run(false);
+  const auto scene = hmd_sim::makeSceneAdapter("hopper");
+  HierarchicalPlanner hd(scene, loadDiffusionModel((dir_ / "high").string()),
+                         loadDiffusionModel((dir_ / "low").string()), std::nullopt, 4, 6,
+                         SamplerSettings{"ddpm", 20, 0.0}, 4,
+                         loadValueModel((dir_ / "value").string()), GuideSettings{});
+  EXPECT_TRUE(hd.maximisesReturn());
+  PlanRequest request;
+  request.objective = "return";
+  request.start =
+      Eigen::Map<const Eigen::VectorXf>(records.front().observationAt(0), 11).cast<double>();
+  const PlanResult plan = hd.plan(request);
+  ASSERT_EQ(plan.candidate_value.size(), 4U);
+  ASSERT_EQ(plan.levels.size(), 2U);
+  // The whole high window (7 segments, not the goal's top_intervals 6), filled densely.
+  EXPECT_EQ(plan.levels[0].states.rows(), 8);
+  ASSERT_EQ(plan.dense.rows(), 29);
+  EXPECT_LT((plan.dense.row(0).transpose() - request.start).norm(), 1e-4);
+  for (int k = 0; k < 8; ++k) {
+    EXPECT_LT((plan.dense.row(4 * k) - plan.levels[0].states.row(k)).norm(), 1e-3) << k;
+  }
+  // A value head of the low model's dense windows is refused.
+  try {
+    HierarchicalPlanner mismatched(scene, loadDiffusionModel((dir_ / "high").string()),
+                                   loadDiffusionModel((dir_ / "low").string()), std::nullopt, 2, 6,
+                                   SamplerSettings{"ddpm", 20, 0.0}, 4,
+                                   loadValueModel((dir_ / "value").string()), GuideSettings{});
+    FAIL() << "expected a value head of another stride to be refused";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("stride 2, states only"), std::string::npos) << e.what();
+  }
+}

@@ -100,7 +100,7 @@ std::unique_ptr<Planner> loadPlanner(const std::string& dir,
       return std::make_unique<HierarchicalPlanner>(
           scene, model("high"), model("low"), std::move(inverse_dynamics),
           requireField<int>(root, "jump", file), requireField<int>(root, "top_intervals", file),
-          defaults, candidates);
+          defaults, candidates, value(), guide);
     }
     if (kind == "hmd") {
       LevelLayout layout;

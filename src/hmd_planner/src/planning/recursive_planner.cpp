@@ -235,14 +235,17 @@ HierarchicalPlanner::HierarchicalPlanner(std::shared_ptr<const hmd_sim::SceneAda
                                          DiffusionModel high, DiffusionModel low,
                                          std::optional<HeadModel> inverse_dynamics, int jump,
                                          int top_intervals, SamplerSettings defaults,
-                                         int candidates)
+                                         int candidates, std::optional<ValueModel> value,
+                                         GuideSettings guide)
     : Planner(std::move(scene), high.header.obs_dim, high.header.action_dim, std::move(defaults),
               candidates),
       high_(std::move(high)),
       low_(std::move(low)),
       inverse_dynamics_(std::move(inverse_dynamics)),
       jump_(jump),
-      top_intervals_(top_intervals) {
+      top_intervals_(top_intervals),
+      value_(std::move(value)),
+      guide_(guide) {
   const int high_window = high_.levels.front().window.horizon;
   const int low_window = low_.levels.front().window.horizon;
   if (jump_ < 2 || top_intervals_ < 1 || top_intervals_ >= high_window || low_window < jump_ + 1) {
@@ -251,27 +254,37 @@ HierarchicalPlanner::HierarchicalPlanner(std::shared_ptr<const hmd_sim::SceneAda
                                 ") and a low window of at least "
                                 "jump + 1 states");
   }
+  guide_.validate();
+  if (!value_) return;
+  const ValueConfig& v = value_->value->config();
+  if (v.include_actions || v.transition_dim != obs_dim_ || v.horizon != high_window ||
+      v.stride != jump_) {
+    throw std::invalid_argument(
+        "value: the head scores windows of " + std::to_string(v.horizon) + " x " +
+        std::to_string(v.transition_dim) + " (stride " + std::to_string(v.stride) +
+        (v.include_actions ? ", with actions" : "") + "), the high level plans " +
+        std::to_string(high_window) + " x " + std::to_string(obs_dim_) + " (stride " +
+        std::to_string(jump_) + ", states only)");
+  }
+  if (value_->n_steps != high_.diffusion->config().n_steps) {
+    throw std::invalid_argument(
+        "value: the head was trained on " + std::to_string(value_->n_steps) +
+        " diffusion steps, the high model on " + std::to_string(high_.diffusion->config().n_steps));
+  }
+  if (value_->header.scene != high_.header.scene) {
+    throw std::invalid_argument("value: trained on '" + value_->header.scene +
+                                "', the high model on '" + high_.header.scene + "'");
+  }
 }
 
-PlanResult HierarchicalPlanner::sample(const ValidatedRequest& validated,
-                                       at::Generator& generator) {
-  const PlanRequest& request = validated.request;
-  const Eigen::VectorXd& goal = validated.goal;
-  const SamplerSettings& settings = validated.settings;
-  const int candidates = validated.candidates;
-  const int high_window = high_.levels.front().window.horizon;
+torch::Tensor HierarchicalPlanner::fillSegments(const torch::Tensor& raw, int64_t segments,
+                                                const SamplerSettings& settings,
+                                                at::Generator& generator) {
+  const int64_t candidates = raw.size(0);
   const int low_window = low_.levels.front().window.horizon;
-  Inpainting high_condition(candidates, high_window, obs_dim_);
-  high_condition.set(0, 0, normalizeObs(high_, request.start));
-  high_condition.set(top_intervals_, 0, normalizeObs(high_, goal));
-  const torch::Tensor subgoals =
-      sampleWith(*high_.diffusion, high_condition, {}, settings, generator)
-          .slice(1, 0, top_intervals_ + 1);
-  // Both models normalise with their own statistics: hand the subgoals over unnormalised.
-  const torch::Tensor raw = unnormalizeObs(high_, subgoals);
+  // Both models normalise with their own statistics: the subgoals come over unnormalised.
   const torch::Tensor low_subgoals =
       low_.header.normalizer.normalizeColumns(raw, low_.header.action_dim);
-  const int64_t segments = top_intervals_;
   Inpainting low_condition(candidates * segments, low_window, obs_dim_);
   for (int64_t c = 0; c < candidates; ++c) {
     for (int64_t k = 0; k < segments; ++k) {
@@ -285,20 +298,61 @@ PlanResult HierarchicalPlanner::sample(const ValidatedRequest& validated,
   for (int64_t k = 0; k < segments; ++k) {
     pieces.push_back(low.index({Slice(), k, Slice(1, jump_ + 1)}));
   }
-  const torch::Tensor dense_n = torch::cat(pieces, 1);
-  std::vector<Eigen::MatrixXd> dense;
-  dense.reserve(static_cast<size_t>(candidates));
-  for (int64_t c = 0; c < candidates; ++c) {
-    dense.push_back(toEigen(unnormalizeObs(low_, dense_n[c])));
-  }
-  PlanResult result;
-  const int best = pickCandidate(dense, result);
+  return torch::cat(pieces, 1);
+}
+
+PlanResult HierarchicalPlanner::assemble(const torch::Tensor& raw, int64_t segments,
+                                         const torch::Tensor& dense_n, int best,
+                                         PlanResult result) const {
   result.start_level = 2;
-  result.levels.push_back({2, jump_, toEigen(raw[best])});
-  result.levels.push_back({1, 1, dense[static_cast<size_t>(best)]});
-  result.dense = dense[static_cast<size_t>(best)];
+  result.levels.push_back({2, jump_, toEigen(raw[best].slice(0, 0, segments + 1))});
+  result.dense = toEigen(unnormalizeObs(low_, dense_n[best]));
+  result.levels.push_back({1, 1, result.dense});
   result.actions = inferDenseActions(inverse_dynamics_, result.dense);
   return result;
+}
+
+PlanResult HierarchicalPlanner::sample(const ValidatedRequest& validated,
+                                       at::Generator& generator) {
+  const PlanRequest& request = validated.request;
+  const SamplerSettings& settings = validated.settings;
+  const int candidates = validated.candidates;
+  const int high_window = high_.levels.front().window.horizon;
+  const bool for_return = request.objective == "return";
+  Inpainting high_condition(candidates, high_window, obs_dim_);
+  high_condition.set(0, 0, normalizeObs(high_, request.start));
+  // A goal pins the subgoal top_intervals; a return plan uses the whole window.
+  const int64_t segments = for_return ? high_window - 1 : top_intervals_;
+  if (!for_return) high_condition.set(top_intervals_, 0, normalizeObs(high_, validated.goal));
+  const torch::Tensor subgoals =
+      sampleWith(*high_.diffusion, high_condition, {}, settings, generator,
+                 for_return ? makeValueGuide(*value_, guide_, high_condition) : SampleGuide{});
+  PlanResult result;
+  torch::Tensor values;
+  if (for_return) {
+    c10::InferenceMode outside_inference(false);
+    torch::NoGradGuard no_grad;
+    values = (*value_)(subgoals.clone(), torch::zeros({candidates}, torch::kLong));
+  }
+  const torch::Tensor raw = unnormalizeObs(high_, subgoals.slice(1, 0, segments + 1));
+  const torch::Tensor dense_n = fillSegments(raw, segments, settings, generator);
+  int best = 0;
+  if (for_return) {
+    for (int64_t c = 0; c < candidates; ++c) {
+      result.candidate_value.push_back(values[c].item<double>());
+      if (result.candidate_value.back() > result.candidate_value[static_cast<size_t>(best)]) {
+        best = static_cast<int>(c);
+      }
+    }
+  } else {
+    std::vector<Eigen::MatrixXd> dense;
+    dense.reserve(static_cast<size_t>(candidates));
+    for (int64_t c = 0; c < candidates; ++c) {
+      dense.push_back(toEigen(unnormalizeObs(low_, dense_n[c])));
+    }
+    best = pickCandidate(dense, result);
+  }
+  return assemble(raw, segments, dense_n, best, std::move(result));
 }
 
 FlatPlanner::FlatPlanner(std::shared_ptr<const hmd_sim::SceneAdapter> scene, DiffusionModel model,

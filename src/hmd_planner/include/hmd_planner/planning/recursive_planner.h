@@ -82,23 +82,39 @@ class RecursivePlanner : public Planner {
 //! a dense low-level model of jump + 1 states per subgoal pair, all segments in one call.
 class HierarchicalPlanner : public Planner {
  public:
+  //! With a value head of the high model's windows (its horizon, observations `jump` steps
+  //! apart, no actions), objective "return" samples the whole high window from the start with
+  //! value guidance, fills every segment with the low model and keeps the candidate the value
+  //! ranks highest (std::invalid_argument for a head of other windows or another schedule).
   HierarchicalPlanner(std::shared_ptr<const hmd_sim::SceneAdapter> scene, DiffusionModel high,
                       DiffusionModel low, std::optional<HeadModel> inverse_dynamics, int jump,
-                      int top_intervals, SamplerSettings defaults, int candidates);
+                      int top_intervals, SamplerSettings defaults, int candidates,
+                      std::optional<ValueModel> value = {}, GuideSettings guide = {});
 
   std::string kind() const override { return "hd"; }
   int levels() const override { return 2; }
+  bool maximisesReturn() const override { return value_.has_value(); }
   const HeadModel* inverseDynamics() const override {
     return inverse_dynamics_ ? &*inverse_dynamics_ : nullptr;
   }
 
  private:
   PlanResult sample(const ValidatedRequest& request, at::Generator& generator) override;
+  //! The low model's dense states [C, segments * jump + 1, D] (its normalisation) between
+  //! consecutive subgoals of `raw` [C, >= segments + 1, D] (unnormalised).
+  torch::Tensor fillSegments(const torch::Tensor& raw, int64_t segments,
+                             const SamplerSettings& settings, at::Generator& generator);
+  //! The plan of candidate `best`: subgoals `raw` (unnormalised) and dense states `dense_n`.
+  PlanResult assemble(const torch::Tensor& raw, int64_t segments, const torch::Tensor& dense_n,
+                      int best, PlanResult result) const;
+
   DiffusionModel high_;
   DiffusionModel low_;
   std::optional<HeadModel> inverse_dynamics_;
   int jump_;
   int top_intervals_;
+  std::optional<ValueModel> value_;
+  GuideSettings guide_;
 };
 
 //! Diffuser: one flat model over the whole horizon (states and actions), start and goal
