@@ -1,0 +1,9 @@
+stage: diffuser-x-diffusion-1
+scene: maze2d-large
+artifact: src/hmd_planner/models/extendable/maze2d-large/diffuser-x/diffusion
+seconds: 6201
+threads: 1
+host_cpus: 2
+git_commit: c453e04
+finished: 2026-12-17T15:42:05Z
+steps: 2600
