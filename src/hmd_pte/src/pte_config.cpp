@@ -53,10 +53,15 @@ void requireKnownFields(const YAML::Node& node, const std::set<std::string>& kno
   for (const auto& entry : node) {
     const std::string key = entry.first.as<std::string>();
     if (known.count(key) == 0) {
-      std::string expected;
-      for (const auto& k : known) expected += (expected.empty() ? "" : ", ") + k;
-      throw hmd_planner::ModelError(where + ": unknown field '" + key + "', expected one of " +
-                                    expected);
+      std::string message = where;
+      message += ": unknown field '";
+      message += key;
+      message += "', expected one of ";
+      for (const auto& k : known) {
+        if (k != *known.begin()) message += ", ";
+        message += k;
+      }
+      throw hmd_planner::ModelError(message);
     }
   }
 }
