@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <numeric>
 
+#include "hmd_planner/control/action_controllers.h"
+#include "hmd_planner/control/closed_loop.h"
 #include "hmd_planner/guidance/value_guide.h"
 #include "hmd_planner/planning/model_files.h"
 #include "hmd_planner/planning/recursive_planner.h"
@@ -417,6 +419,25 @@ TEST_F(ValueGuidanceTest, HmdReturnObjectiveGuidesTheTopLevelAndRefinesItDensely
   }
   EXPECT_EQ(plan.actions.rows(), 28);
   EXPECT_EQ(plan.actions.cols(), 3);
+  // No goal sized it: a closed loop must not follow it with the goal-seeking route keeper. The
+  // loop replans every step from the observation and acts through inverse dynamics.
+  EXPECT_FALSE(plan.sized);
+  const auto env = scene->makeEnv();
+  env->reset(hmd_sim::ResetRequest{0, std::nullopt, std::nullopt});
+  ClosedLoop loop([&](const PlanRequest& r) { return hmd.plan(r); }, scene,
+                  ReplanSchedule{1, 2, 26},
+                  std::make_unique<InverseDynamicsController>(*hmd.inverseDynamics(), env->obsDim(),
+                                                              env->actionBounds()));
+  PlanRequest first = request;
+  first.start = env->observation();
+  loop.begin(first);
+  for (int t = 0; t < 3; ++t) {
+    const Eigen::VectorXd action = loop.act(env->observation());
+    ASSERT_EQ(action.size(), 3);
+    EXPECT_TRUE(action.allFinite());
+    env->step(action);
+  }
+  EXPECT_EQ(loop.replans(), 2);
 
   // A dense value head (Diffuser's windows) cannot guide the top level; the message says why.
   ValueConfig dense = top;

@@ -21,7 +21,8 @@ const PlanResult& ClosedLoop::begin(const PlanRequest& first) {
   first_plan_ = plan_(first);
   current_plan_ = first_plan_;
   route_.reset();
-  if (schedule_.replan_every > 0 && first_plan_.sized && first_plan_.dense.rows() >= 2) {
+  if (schedule_.replan_every > 0 && first_plan_.sized && first_plan_.dense.rows() >= 2 &&
+      first.goal.size() >= 2) {
     route_.emplace(first_plan_, first.goal.head<2>(), schedule_.replan_lookahead);
   }
   controller_->follow(first_plan_);

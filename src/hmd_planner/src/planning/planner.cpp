@@ -47,7 +47,8 @@ PlanResult Planner::plan(const PlanRequest& request) {
   at::Generator generator = makeGenerator(request.seed);
   PlanResult result = sample(validated, generator);
   result.feasibility = feasibility(result.dense);
-  result.sized = sizesPlan();
+  // A return plan has no goal, so no budget sized it (and no route keeper may follow it).
+  result.sized = sizesPlan() && request.objective != "return";
   result.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;
