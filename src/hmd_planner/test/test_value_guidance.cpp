@@ -132,6 +132,29 @@ double rankCorrelation(const std::vector<double>& a, const std::vector<double>& 
   return 1.0 - 6.0 * d2 / (n * (n * n - 1.0));
 }
 
+// 3000 steps of the committed hopper expert (sampled actions) for the hierarchical planners.
+std::vector<hmd_sim::TrajectoryRecord> expertHopper(uint64_t seed) {
+  PolicyCollectConfig collect;
+  collect.scene = "hopper";
+  collect.actor_file = std::string(HMD_SOURCE_DIR) + "/models/policies/hopper-expert/actor.pt";
+  collect.transitions = 3000;
+  collect.seed = seed;
+  collect.threads = 1;
+  return collectPolicyEpisodes(collect);
+}
+
+// The value head of a jumpy top level: 8 hopper observations 4 steps apart, no actions.
+ValueConfig jumpyHopperValue() {
+  ValueConfig c;
+  c.transition_dim = 11;
+  c.horizon = 8;
+  c.base_dim = 16;
+  c.dim_mults = {1, 2};
+  c.stride = 4;
+  c.include_actions = false;
+  return c;
+}
+
 }  // namespace
 
 TEST(DiscountedReturns, SumToTheTrajectorysEndWithThePenaltyOnATerminalLastStep) {
@@ -358,13 +381,7 @@ TEST_F(ValueGuidanceTest, ReturnObjectivePlansAHopperStartWithGuidanceAndRanksBy
 // 4 steps apart) is sampled from the start with value guidance, refined to the dense level by
 // inpainting, and the candidate the value ranks highest is kept.
 TEST_F(ValueGuidanceTest, HmdReturnObjectiveGuidesTheTopLevelAndRefinesItDensely) {
-  PolicyCollectConfig collect;
-  collect.scene = "hopper";
-  collect.actor_file = std::string(HMD_SOURCE_DIR) + "/models/policies/hopper-expert/actor.pt";
-  collect.transitions = 3000;
-  collect.seed = 4;
-  collect.threads = 1;
-  const auto records = collectPolicyEpisodes(collect);
+  const auto records = expertHopper(4);
   const TrajectoryDataset dataset(records, Normalizer::Kind::kGaussian);
   const Provenance provenance{"hopper", dataset.obsDim(), dataset.actionDim(), {}, "test", {}};
   DiffusionObjective diffusion_objective(
@@ -378,13 +395,7 @@ TEST_F(ValueGuidanceTest, HmdReturnObjectiveGuidesTheTopLevelAndRefinesItDensely
   Trainer(idm, dataset.normalizer(), toyTrainer(20), provenance,
           (dir_ / "inverse_dynamics").string())
       .run(false);
-  ValueConfig top;
-  top.transition_dim = 11;
-  top.horizon = 8;
-  top.base_dim = 16;
-  top.dim_mults = {1, 2};
-  top.stride = 4;
-  top.include_actions = false;
+  const ValueConfig top = jumpyHopperValue();
   ValueObjective value_objective(dataset, top, 20, ValueTargetConfig{}, 3);
   Trainer(value_objective, dataset.normalizer(), toyTrainer(30), provenance,
           (dir_ / "value").string())
@@ -462,13 +473,7 @@ TEST_F(ValueGuidanceTest, HmdReturnObjectiveGuidesTheTopLevelAndRefinesItDensely
 // Hierarchical Diffuser's return planning: a value head of the high model's windows (8 states
 // 4 steps apart) guides the high level over its whole window; the low model fills each segment.
 TEST_F(ValueGuidanceTest, HdReturnObjectiveGuidesTheHighLevelOverItsWholeWindow) {
-  PolicyCollectConfig collect;
-  collect.scene = "hopper";
-  collect.actor_file = std::string(HMD_SOURCE_DIR) + "/models/policies/hopper-expert/actor.pt";
-  collect.transitions = 3000;
-  collect.seed = 5;
-  collect.threads = 1;
-  const auto records = collectPolicyEpisodes(collect);
+  const auto records = expertHopper(5);
   const TrajectoryDataset dataset(records, Normalizer::Kind::kGaussian);
   const Provenance provenance{"hopper", dataset.obsDim(), dataset.actionDim(), {}, "test", {}};
   auto train_states = [&](const std::string& out, WindowSpec window, std::vector<int> pinned) {
@@ -480,14 +485,7 @@ TEST_F(ValueGuidanceTest, HdReturnObjectiveGuidesTheHighLevelOverItsWholeWindow)
   };
   train_states("high", WindowSpec{8, 4, false}, {0});
   train_states("low", WindowSpec{6, 1, false}, {0, 4});
-  ValueConfig high_value;
-  high_value.transition_dim = 11;
-  high_value.horizon = 8;
-  high_value.base_dim = 16;
-  high_value.dim_mults = {1, 2};
-  high_value.stride = 4;
-  high_value.include_actions = false;
-  ValueObjective value_objective(dataset, high_value, 20, ValueTargetConfig{}, 3);
+  ValueObjective value_objective(dataset, jumpyHopperValue(), 20, ValueTargetConfig{}, 3);
   Trainer(value_objective, dataset.normalizer(), toyTrainer(20), provenance,
           (dir_ / "value").string())
       .run(false);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
 
 namespace hmd_planner {
 namespace {
@@ -24,6 +25,52 @@ Eigen::MatrixXd inferDenseActions(const std::optional<HeadModel>& head,
                                   const Eigen::MatrixXd& dense) {
   if (!head || dense.rows() < 2) return {};
   return inferActions(*head, dense.topRows(dense.rows() - 1), dense.bottomRows(dense.rows() - 1));
+}
+
+// Throws std::invalid_argument unless `value` scores the windows `model` plans (`window`, with
+// `channels` per step) on the model's schedule and scene; `planner` names the planning side.
+void requireValueFits(const ValueModel& value, const DiffusionModel& model,
+                      const WindowSpec& window, int channels, const std::string& planner) {
+  const ValueConfig& v = value.value->config();
+  auto kind = [](bool actions) { return actions ? "with actions" : "states only"; };
+  if (v.horizon != window.horizon || v.transition_dim != channels || v.stride != window.stride ||
+      v.include_actions != window.include_actions) {
+    throw std::invalid_argument(
+        "value: the head scores windows of " + std::to_string(v.horizon) + " x " +
+        std::to_string(v.transition_dim) + " (stride " + std::to_string(v.stride) + ", " +
+        kind(v.include_actions) + "), " + planner + " plans " + std::to_string(window.horizon) +
+        " x " + std::to_string(channels) + " (stride " + std::to_string(window.stride) + ", " +
+        kind(window.include_actions) + ")");
+  }
+  if (value.n_steps != model.diffusion->config().n_steps) {
+    throw std::invalid_argument("value: the head was trained on " + std::to_string(value.n_steps) +
+                                " diffusion steps, " + planner + " on " +
+                                std::to_string(model.diffusion->config().n_steps));
+  }
+  if (value.header.scene != model.header.scene) {
+    throw std::invalid_argument("value: trained on '" + value.header.scene + "', " + planner +
+                                " on '" + model.header.scene + "'");
+  }
+}
+
+// Scores the final samples x [C, H, D] (normalised) with the value at t = 0 into
+// result.candidate_value and returns the most valuable candidate. The value head runs outside
+// the planners' inference mode, as guidance does.
+int keepMostValuable(const ValueModel& value, const torch::Tensor& x, PlanResult& result) {
+  torch::Tensor values;
+  {
+    c10::InferenceMode outside_inference(false);
+    torch::NoGradGuard no_grad;
+    values = value(x.clone(), torch::zeros({x.size(0)}, torch::kLong));
+  }
+  int best = 0;
+  for (int64_t c = 0; c < x.size(0); ++c) {
+    result.candidate_value.push_back(values[c].item<double>());
+    if (result.candidate_value.back() > result.candidate_value[static_cast<size_t>(best)]) {
+      best = static_cast<int>(c);
+    }
+  }
+  return best;
 }
 
 }  // namespace
@@ -88,26 +135,9 @@ RecursivePlanner::RecursivePlanner(std::shared_ptr<const hmd_sim::SceneAdapter> 
                                 " levels, the planner has " + std::to_string(layout_.levels()));
   }
   guide_.validate();
-  if (!value_) return;
-  const ValueConfig& v = value_->value->config();
-  const int top_stride = layout_.strides.back();
-  if (v.include_actions || v.transition_dim != obs_dim_ || v.horizon != layout_.window ||
-      v.stride != top_stride) {
-    throw std::invalid_argument(
-        "value: the head scores windows of " + std::to_string(v.horizon) + " x " +
-        std::to_string(v.transition_dim) + " (stride " + std::to_string(v.stride) +
-        (v.include_actions ? ", with actions" : "") + "), the top level plans " +
-        std::to_string(layout_.window) + " x " + std::to_string(obs_dim_) + " (stride " +
-        std::to_string(top_stride) + ", states only)");
-  }
-  if (value_->n_steps != model_.diffusion->config().n_steps) {
-    throw std::invalid_argument(
-        "value: the head was trained on " + std::to_string(value_->n_steps) +
-        " diffusion steps, the model on " + std::to_string(model_.diffusion->config().n_steps));
-  }
-  if (value_->header.scene != model_.header.scene) {
-    throw std::invalid_argument("value: trained on '" + value_->header.scene + "', the model on '" +
-                                model_.header.scene + "'");
+  if (value_) {
+    requireValueFits(*value_, model_, WindowSpec{layout_.window, layout_.strides.back(), false},
+                     obs_dim_, "the top level");
   }
 }
 
@@ -208,25 +238,13 @@ PlanResult RecursivePlanner::sampleForReturn(const ValidatedRequest& validated,
   const torch::Tensor top_levels = torch::full({candidates}, top, torch::kLong);
   torch::Tensor states = sampleWith(*model_.diffusion, condition, top_levels, validated.settings,
                                     generator, makeValueGuide(*value_, guide_, condition));
-  torch::Tensor values;
-  {
-    c10::InferenceMode outside_inference(false);
-    torch::NoGradGuard no_grad;
-    values = (*value_)(states.clone(), torch::zeros({candidates}, torch::kLong));
-  }
+  PlanResult result;
+  const int best = keepMostValuable(*value_, states, result);
   std::vector<torch::Tensor> per_level{states};
   for (int level = top - 1; level >= 1; --level) {
     states =
         refine(states, level, validated.request.first_segment_only, validated.settings, generator);
     per_level.push_back(states);
-  }
-  PlanResult result;
-  int best = 0;
-  for (int64_t c = 0; c < candidates; ++c) {
-    result.candidate_value.push_back(values[c].item<double>());
-    if (result.candidate_value.back() > result.candidate_value[static_cast<size_t>(best)]) {
-      best = static_cast<int>(c);
-    }
   }
   return assemble(per_level, top, best, std::move(result));
 }
@@ -255,25 +273,9 @@ HierarchicalPlanner::HierarchicalPlanner(std::shared_ptr<const hmd_sim::SceneAda
                                 "jump + 1 states");
   }
   guide_.validate();
-  if (!value_) return;
-  const ValueConfig& v = value_->value->config();
-  if (v.include_actions || v.transition_dim != obs_dim_ || v.horizon != high_window ||
-      v.stride != jump_) {
-    throw std::invalid_argument(
-        "value: the head scores windows of " + std::to_string(v.horizon) + " x " +
-        std::to_string(v.transition_dim) + " (stride " + std::to_string(v.stride) +
-        (v.include_actions ? ", with actions" : "") + "), the high level plans " +
-        std::to_string(high_window) + " x " + std::to_string(obs_dim_) + " (stride " +
-        std::to_string(jump_) + ", states only)");
-  }
-  if (value_->n_steps != high_.diffusion->config().n_steps) {
-    throw std::invalid_argument(
-        "value: the head was trained on " + std::to_string(value_->n_steps) +
-        " diffusion steps, the high model on " + std::to_string(high_.diffusion->config().n_steps));
-  }
-  if (value_->header.scene != high_.header.scene) {
-    throw std::invalid_argument("value: trained on '" + value_->header.scene +
-                                "', the high model on '" + high_.header.scene + "'");
+  if (value_) {
+    requireValueFits(*value_, high_, WindowSpec{high_window, jump_, false}, obs_dim_,
+                     "the high level");
   }
 }
 
@@ -328,23 +330,10 @@ PlanResult HierarchicalPlanner::sample(const ValidatedRequest& validated,
       sampleWith(*high_.diffusion, high_condition, {}, settings, generator,
                  for_return ? makeValueGuide(*value_, guide_, high_condition) : SampleGuide{});
   PlanResult result;
-  torch::Tensor values;
-  if (for_return) {
-    c10::InferenceMode outside_inference(false);
-    torch::NoGradGuard no_grad;
-    values = (*value_)(subgoals.clone(), torch::zeros({candidates}, torch::kLong));
-  }
+  int best = for_return ? keepMostValuable(*value_, subgoals, result) : 0;
   const torch::Tensor raw = unnormalizeObs(high_, subgoals.slice(1, 0, segments + 1));
   const torch::Tensor dense_n = fillSegments(raw, segments, settings, generator);
-  int best = 0;
-  if (for_return) {
-    for (int64_t c = 0; c < candidates; ++c) {
-      result.candidate_value.push_back(values[c].item<double>());
-      if (result.candidate_value.back() > result.candidate_value[static_cast<size_t>(best)]) {
-        best = static_cast<int>(c);
-      }
-    }
-  } else {
+  if (!for_return) {
     std::vector<Eigen::MatrixXd> dense;
     dense.reserve(static_cast<size_t>(candidates));
     for (int64_t c = 0; c < candidates; ++c) {
@@ -368,25 +357,9 @@ FlatPlanner::FlatPlanner(std::shared_ptr<const hmd_sim::SceneAdapter> scene, Dif
     throw std::invalid_argument("diffuser: the model must plan states and actions");
   }
   guide_.validate();
-  if (!value_) return;
-  const ValueConfig& v = value_->value->config();
-  const int horizon = model_.levels.front().window.horizon;
-  if (v.horizon != horizon || v.transition_dim != action_dim_ + obs_dim_ || v.stride != 1 ||
-      !v.include_actions) {
-    throw std::invalid_argument("value: the head scores windows of " + std::to_string(v.horizon) +
-                                " x " + std::to_string(v.transition_dim) + " (stride " +
-                                std::to_string(v.stride) + "), the model plans " +
-                                std::to_string(horizon) + " x " +
-                                std::to_string(action_dim_ + obs_dim_) + " (stride 1)");
-  }
-  if (value_->n_steps != model_.diffusion->config().n_steps) {
-    throw std::invalid_argument(
-        "value: the head was trained on " + std::to_string(value_->n_steps) +
-        " diffusion steps, the model on " + std::to_string(model_.diffusion->config().n_steps));
-  }
-  if (value_->header.scene != model_.header.scene) {
-    throw std::invalid_argument("value: trained on '" + value_->header.scene + "', the model on '" +
-                                model_.header.scene + "'");
+  if (value_) {
+    requireValueFits(*value_, model_, WindowSpec{model_.levels.front().window.horizon, 1, true},
+                     action_dim_ + obs_dim_, "the model");
   }
 }
 
@@ -399,21 +372,9 @@ PlanResult FlatPlanner::sampleForReturn(const ValidatedRequest& validated,
   condition.set(0, da, normalizeObs(model_, validated.request.start));
   const torch::Tensor x = sampleWith(*model_.diffusion, condition, {}, validated.settings,
                                      generator, makeValueGuide(*value_, guide_, condition));
-  torch::Tensor values;
-  {
-    c10::InferenceMode outside_inference(false);
-    torch::NoGradGuard no_grad;
-    values = (*value_)(x.clone(), torch::zeros({candidates}, torch::kLong));
-  }
-  const torch::Tensor plan = model_.header.normalizer.unnormalize(x);
   PlanResult result;
-  int best = 0;
-  for (int64_t c = 0; c < candidates; ++c) {
-    result.candidate_value.push_back(values[c].item<double>());
-    if (result.candidate_value.back() > result.candidate_value[static_cast<size_t>(best)]) {
-      best = static_cast<int>(c);
-    }
-  }
+  const int best = keepMostValuable(*value_, x, result);
+  const torch::Tensor plan = model_.header.normalizer.unnormalize(x);
   result.start_level = 1;
   result.dense = toEigen(plan[best].slice(1, da));
   result.levels.push_back({1, 1, result.dense});
