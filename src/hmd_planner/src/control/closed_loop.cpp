@@ -52,7 +52,7 @@ Eigen::VectorXd ClosedLoop::act(const Eigen::VectorXd& observation) {
     ++replans_;
     replan_seconds_ += current_plan_.seconds;
   }
-  const Eigen::VectorXd action = controller_->action(observation, since_plan_);
+  Eigen::VectorXd action = controller_->action(observation, since_plan_);
   ++since_plan_;
   ++step_;
   return action;
