@@ -28,18 +28,18 @@ class ReproduceScript : public ::testing::Test {
   }
   static void TearDownTestSuite() { fs::remove_all(root_); }
 
-  // Runs scripts/reproduce with `env` before the tiny-scale knobs; returns the exit status and
-  // the output in `log`.
+  // Runs scripts/reproduce with the tiny-scale knobs, then `env` (which overrides them); returns
+  // the exit status and the output in `log`.
   static int reproduce(const std::string& env, const std::string& args, std::string* log) {
     const fs::path script =
         fs::canonical(HMD_SOURCE_DIR).parent_path().parent_path() / "scripts" / "reproduce";
     const fs::path log_file = root_ / "reproduce.log";
     const std::string command =
-        env + " WORK=" + (root_ / "work").string() + " MODELS=" + (root_ / "models").string() +
+        "WORK=" + (root_ / "work").string() + " MODELS=" + (root_ / "models").string() +
         " DOCS=" + (root_ / "docs").string() +
         " D0_TRANSITIONS=20000 PTE_TRANSITIONS=15000 ROUNDS=3 STEP_SCALE=0.0005 SEEDS=2"
-        " THREADS=1 bash " +
-        script.string() + " " + args + " > " + log_file.string() + " 2>&1";
+        " THREADS=1 " +
+        env + " bash " + script.string() + " " + args + " > " + log_file.string() + " 2>&1";
     const int status = std::system(command.c_str());
     std::ifstream in(log_file);
     std::stringstream text;
@@ -115,6 +115,64 @@ TEST_F(ReproduceScript, RunsEveryStageAndGoesOnFromTheCommittedModelsOnAFreshMac
   EXPECT_NE(log.find("0 stage(s) run"), std::string::npos) << log;
 }
 
+// `make reproduce SCENE=hopper KIND=medium` at a tiny scale: 20k transitions of the committed
+// medium actor cut into 10-step segments, two Exponential PTE rounds of 15k with the committed
+// hopper-medium stitcher, every step count x 0.0005, 2 seeds (1 of Diffuser's own protocol, its
+// batch cut to 4).
+// Every row's stages leave their records and float16 models, and every row's planner plans for
+// return from a real hopper start.
+TEST_F(ReproduceScript, RunsEveryLocomotionStageAndEveryRowPlansForReturn) {
+  std::string log;
+  ASSERT_EQ(reproduce("ROUNDS=2 FULL_PROTOCOL_SEEDS=1 FULL_PROTOCOL_CANDIDATES=4 WORK=" + (root_ / "hopper-work").string() +
+                          " MODELS=" + (root_ / "hopper-models").string(),
+                      "hopper-medium", &log),
+            0)
+      << log;
+  const char* const stages[] = {
+      "diffuser-diffusion-1", "diffuser-value-1", "diffuser-heads",      "diffuser-eval",
+      "diffuser-x-diffusion-1", "diffuser-x-value-1", "diffuser-x-heads", "diffuser-x-eval",
+      "hd-x-high-1",          "hd-x-low-1",       "hd-x-value-1",        "hd-x-heads",
+      "hd-x-eval",            "hmd-x-diffusion-1", "hmd-x-value-1",      "hmd-x-heads",
+      "hmd-x-eval"};
+  const fs::path models = root_ / "hopper-models";
+  for (const char* stage : stages) {
+    EXPECT_TRUE(fs::exists(models / "stages" / (std::string(stage) + ".yaml"))) << stage << "\n"
+                                                                                 << log;
+  }
+  // The committed stitcher is used, not retrained.
+  EXPECT_FALSE(fs::exists(models / "stages" / "pte-stitcher-1.yaml"));
+  EXPECT_TRUE(fs::exists(root_ / "hopper-work" / "pte-exponential" / "round-02.bag"));
+  for (const char* row : {"diffuser", "diffuser-x", "hd-x", "hmd-x"}) {
+    EXPECT_EQ(YAML::LoadFile((models / row / "value" / "config.yaml").string())["weights_dtype"]
+                  .as<std::string>(),
+              "fp16")
+        << row;
+    auto planner = hmd_planner::loadPlanner((models / row).string());
+    EXPECT_TRUE(planner->maximisesReturn()) << row;
+    hmd_planner::PlanRequest request;
+    request.objective = "return";
+    request.start = Eigen::VectorXd::Zero(11);
+    request.start(0) = 1.25;  // the torso height a hopper resets to
+    const hmd_planner::PlanResult plan = planner->plan(request);
+    EXPECT_GT(plan.dense.rows(), 1) << row;
+    EXPECT_EQ(plan.candidate_value.size(), 16U) << row;
+    EXPECT_TRUE(fs::exists(root_ / "hopper-work" / ("eval-" + std::string(row) + "-return-2.json")))
+        << row;
+  }
+  EXPECT_TRUE(fs::exists(root_ / "hopper-work" / "eval-diffuser-return-full-1.json"));
+  // Diffuser plans the 8 states a segment holds, Diffuser-X Diffuser's 32.
+  EXPECT_EQ(YAML::LoadFile((models / "diffuser-x" / "diffusion" / "config.yaml").string())["levels"]
+                [0]["window"]["horizon"]
+                    .as<int>(),
+            32);
+  ASSERT_EQ(reproduce("WORK=" + (root_ / "hopper-work").string() +
+                          " MODELS=" + (root_ / "hopper-models").string(),
+                      "hopper-medium status", &log),
+            0)
+      << log;
+  EXPECT_NE(log.find("budget left: 0 core-hours"), std::string::npos) << log;
+}
+
 TEST_F(ReproduceScript, BadArgumentsNameWhatIsWrong) {
   std::string log;
   EXPECT_EQ(reproduce("", "maze2d-umaze", &log), 2);
@@ -126,4 +184,9 @@ TEST_F(ReproduceScript, BadArgumentsNameWhatIsWrong) {
   EXPECT_NE(log.find("expected status"), std::string::npos) << log;
   EXPECT_EQ(reproduce("BUDGET_CORE_HOURS=two", "maze2d-large status", &log), 2);
   EXPECT_NE(log.find("BUDGET_CORE_HOURS is 'two'"), std::string::npos) << log;
+  EXPECT_EQ(reproduce("", "hopper-expert status", &log), 2);
+  EXPECT_NE(log.find("expected hopper-<kind> or walker2d-<kind> with kind medium-replay, medium or "
+                     "medium-expert"),
+            std::string::npos)
+      << log;
 }

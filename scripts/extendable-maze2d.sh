@@ -1,5 +1,8 @@
-# Sourced by scripts/reproduce (after scripts/recipes.sh): the extendable table's plan geometry,
-# training budget and recipes per scene. Callers set: scene, work, threads, step_scale, rounds.
+# Sourced by scripts/reproduce (after scripts/recipes.sh): the extendable Maze2D table's plan
+# geometry, training budget, stages and recipes per scene. Callers set: scene, work, threads,
+# seeds, step_scale, rounds, d0_transitions, pte_transitions, pte_models, models, docs,
+# full_scale, bin.
+default_rounds=5
 
 # Spans cover each scene's longest expert path (Large 520 steps, Giant 848, XXLarge 1,065): the
 # HM-Diffuser top level (top intervals x the last stride), HD's high level (x its jump of 15)
@@ -26,6 +29,7 @@ extendable_geometry() {
        return 2 ;;
   esac
   window=$((top + 2)); hd_window=$((hd_top + 2)); d0_flat=128
+  default_pte_models="$root/src/hmd_pte/models/$1-pte"
   budget="${BUDGET_CORE_HOURS:-3}"
   [[ "$budget" =~ ^[0-9]+(\.[0-9]+)?$ ]] || { echo "BUDGET_CORE_HOURS is '$budget': expected a number of core-hours" >&2; return 2; }
   hd_high_share=0.6
@@ -40,8 +44,37 @@ extendable_geometry() {
   eval_hours=0.3
 }
 
+# The stage list: a network's stages share one recipe and split its steps, so that no stage takes
+# much over an hour on one core.
+define_stages() {
+  add_stage d0 data d0 0 0
+  if [[ ! -f "$pte_models/stitcher/weights.pt" || -f "$models/stages/pte-stitcher-1.yaml" ]]; then
+    add_network_stages pte stitcher "$stitcher_steps" "$stitcher_hours" 2
+    add_stage pte-heads pte heads 0 0.05
+  fi
+  add_stage pte data pte 0 0.1
+  add_network_stages diffuser diffusion "$diffuser_steps" "$budget" 3
+  add_stage diffuser-heads diffuser heads 0 0
+  add_stage diffuser-eval diffuser eval 0 "$eval_hours"
+  add_network_stages diffuser-x diffusion "$diffuser_x_steps" "$budget" 3
+  add_stage diffuser-x-heads diffuser-x heads 0 0
+  add_stage diffuser-x-eval diffuser-x eval 0 "$eval_hours"
+  add_network_stages hd-x high "$hd_high_steps" "$(python3 -c "print($budget * $hd_high_share)")" 2
+  add_network_stages hd-x low "$hd_low_steps" "$(python3 -c "print($budget * (1 - $hd_high_share))")" 1
+  add_stage hd-x-heads hd-x heads 0 0.1
+  add_stage hd-x-eval hd-x eval 0 "$eval_hours"
+  add_network_stages hmd-x diffusion "$hmd_steps" "$budget" 3
+  add_stage hmd-x-heads hmd-x heads 0 0.1
+  add_stage hmd-x-eval hmd-x eval 0 "$eval_hours"
+  table_targets="diffuser:diffusion=$(steps "$diffuser_steps"),diffuser-x:diffusion=$(steps "$diffuser_x_steps"),hd-x:high=$(steps "$hd_high_steps"),hd-x:low=$(steps "$hd_low_steps"),hmd-x:diffusion=$(steps "$hmd_steps")"
+}
+
 pte_union() {  # the Linear rounds 1..R the -X planners train on
   echo "[$(seq -f "$work/pte-linear/round-%02g.bag" -s ', ' 1 "$rounds")]"
+}
+
+row_datasets() {  # row_datasets ROW: what a row trains on
+  if [[ "$1" == diffuser ]]; then echo "[$work/d0.bag]"; else pte_union; fi
 }
 
 # The table's rows are the standard planners on other data, with the row's geometry and budget:
@@ -92,8 +125,49 @@ write_stitcher_recipe() {
     "$(steps "$stitcher_steps")" > "$out/recipes/stitcher.yaml"
   echo "$out/recipes/stitcher.yaml"
 }
-write_pte_head_recipe() {
+write_pte_head_recipes() {
   mkdir -p "$1/recipes"
   head_recipe inverse_dynamics "$1/inverse_dynamics" "$2" "" > "$1/recipes/inverse_dynamics.yaml"
   echo "$1/recipes/inverse_dynamics.yaml"
 }
+
+run_data_stage() {  # run_data_stage NAME WHAT TO STARTED
+  local name="$1" what="$2" to="$3" started="$4" recipe
+  case "$what" in
+    d0)
+      "$bin/hmd_sim/hmd_collect" --scene "$scene" --kind base --n "$d0_transitions" --seed 0 --out "$work/d0.bag"
+      touch "$work/.done-d0" ;;
+    pte)
+      "$bin/hmd_pte/hmd_pte" --scene "$scene" --strategy linear --rounds "$rounds" --base "$work/d0.bag" \
+        --models "$pte_models" --out "$work/pte-linear" --transitions "$pte_transitions" --threads 2
+      touch "$work/.done-pte" ;;
+    stitcher)
+      recipe=$(write_stitcher_recipe "$work/models/pte" "[$work/d0.bag]")
+      train_stage "$recipe" "$work/models/pte/stitcher" "$pte_models/stitcher" "$to"
+      record_stage "$name" "$pte_models/stitcher" "$started" "steps: $to"
+      commit_paths "reproduce $scene: stage $name (stitcher to step $to, fp16)" "$pte_models" "$models/stages/$name.yaml" ;;
+    heads)
+      recipe=$(write_pte_head_recipes "$work/models/pte" "[$work/d0.bag]")
+      train "$recipe"
+      "$bin/hmd_planner/hmd_pack_model" --in "$work/models/pte/inverse_dynamics" --out "$pte_models/inverse_dynamics" --dtype fp16
+      record_stage "$name" "$pte_models/inverse_dynamics" "$started"
+      commit_paths "reproduce $scene: stage $name (PTE inverse dynamics, fp16)" "$pte_models" "$models/stages/$name.yaml" ;;
+  esac
+}
+
+eval_tasks() { echo "single multi"; }  # eval_tasks ROW: every row is scored on both tasks
+eval_doc_json() { echo "$docs/eval-$scene-extendable-$1-$2-$seeds.json"; }  # eval_doc_json ROW TASK
+eval_work_json() { echo "$work/eval-$1-$2-$seeds.json"; }  # eval_work_json ROW TASK
+
+eval_row() {  # eval_row ROW: both tasks on the committed planner, JSON and log into docs
+  local row="$1" task out
+  for task in single multi; do
+    out=$(eval_work_json "$row" "$task")
+    "$bin/hmd_planner/hmd_eval" --planner "$models/$row" --seeds "$seeds" --task "$task" \
+      --threads "$threads" --out "$out.tmp" | tee "$work/eval-$row-$task.log"
+    mv "$out.tmp" "$out"
+    if (( full_scale )); then cp "$out" "$(eval_doc_json "$row" "$task")"; fi
+  done
+}
+
+write_table() { "$root/scripts/extendable-table" "$scene" "$models" "$docs" "$budget" "$table_targets"; }

@@ -1,0 +1,321 @@
+# Sourced by scripts/reproduce (after scripts/recipes.sh): the extendable Gym-MuJoCo table (the
+# seed's Table 2 locomotion rows) for one scene and dataset, SCENE-KIND (hopper-medium, ...).
+# Callers set: scene (the tag), work, threads, seeds, step_scale, rounds, d0_transitions,
+# pte_transitions, pte_models, models, docs, full_scale, bin.
+#
+# D0 is the dataset's 10-step segments (the parent episodes withheld); the -X rows train on the
+# union of the Exponential PTE rounds grown from them (src/hmd_pte/config/locomotion-pte.yaml:
+# minimum lengths 20 / 40 / 80, each round 1M transitions). Every row plans for return, guided
+# by a value head of its own windows:
+#   Diffuser (D0)   flat, 8 states + actions (the longest window a 10-step segment holds)
+#   Diffuser-X      flat, 32 states + actions (Diffuser's locomotion horizon)
+#   HD-X            high 8 states 4 steps apart (29 steps), low 8 states pinned at 0 and 4
+#   HM-Diffuser-X   one U-Net for the seed's Gym-MuJoCo levels j = (1, 4), 8-state windows
+# Diffuser rows act through their planned actions, HD-X and HM-Diffuser-X through inverse
+# dynamics on the plan. All replan every step with 16 guided candidates and DDIM 5 (the lighter
+# protocol); the Diffuser rows add a few seeds of Diffuser's own (64 candidates, DDPM 20).
+#
+# Budget: BUDGET_CORE_HOURS (default 1) of diffusion training per planner (HD's two U-Nets share
+# it 50 / 50) and VALUE_CORE_HOURS (default 0.5) for each row's value head, converted to steps
+# with the rates measured here at one thread with the other core training (batch 32, hmd_train
+# on the hopper-medium rounds; docs/pte-table-SCENE.md states them); inverse dynamics and the
+# PTE models are apart.
+default_rounds=3
+
+extendable_geometry() {
+  case "$1" in
+    hopper-medium|hopper-medium-replay|hopper-medium-expert|walker2d-medium|walker2d-medium-replay|walker2d-medium-expert) ;;
+    *) echo "scene '$1' is not an extendable locomotion scene: expected hopper-<kind> or walker2d-<kind> with kind medium-replay, medium or medium-expert" >&2
+       return 2 ;;
+  esac
+  env_scene="${1%%-*}"
+  dataset_kind="${1#*-}"
+  default_pte_models="$root/src/hmd_pte/models/$1-segments-pte"
+  budget="${BUDGET_CORE_HOURS:-1}"
+  value_budget="${VALUE_CORE_HOURS:-0.5}"
+  budget_note=", $value_budget for each value head"
+  local hours
+  for hours in "$budget" "$value_budget"; do
+    [[ "$hours" =~ ^[0-9]+(\.[0-9]+)?$ ]] || { echo "BUDGET_CORE_HOURS / VALUE_CORE_HOURS is '$hours': expected a number of core-hours" >&2; return 2; }
+  done
+  # Diffuser's own protocol for a few seeds beside the lighter one; its batch is a knob only so
+  # that a quick pass of the pipeline can shrink it.
+  full_seeds="${FULL_PROTOCOL_SEEDS:-3}"
+  full_candidates="${FULL_PROTOCOL_CANDIDATES:-64}"
+  local count
+  for count in "$full_seeds" "$full_candidates"; do
+    [[ "$count" =~ ^[1-9][0-9]*$ ]] || { echo "FULL_PROTOCOL_SEEDS / FULL_PROTOCOL_CANDIDATES is '$count': expected a positive integer" >&2; return 2; }
+  done
+  # steps/s at one thread, batch 32, the other core training.
+  rate_diffuser=19.7; rate_diffuser_x=14.1; rate_hd_high=17.6; rate_hd_low=23.3; rate_hmd=21.9
+  rate_value=33.0; rate_value_x=19.7; rate_value_jumpy=37.6
+  hd_high_share=0.5
+  budget_steps() { python3 -c "print(max(500, int(round($1 * 3600 * $2 / 500.0)) * 500))"; }
+  diffuser_steps=$(budget_steps "$budget" "$rate_diffuser")
+  diffuser_x_steps=$(budget_steps "$budget" "$rate_diffuser_x")
+  hd_high_steps=$(budget_steps "$budget * $hd_high_share" "$rate_hd_high")
+  hd_low_steps=$(budget_steps "$budget * (1 - $hd_high_share)" "$rate_hd_low")
+  hmd_steps=$(budget_steps "$budget" "$rate_hmd")
+  value_steps=$(budget_steps "$value_budget" "$rate_value")
+  value_x_steps=$(budget_steps "$value_budget" "$rate_value_x")
+  value_jumpy_steps=$(budget_steps "$value_budget" "$rate_value_jumpy")
+  # The committed hopper-medium stitcher's recipe (17 min on one core).
+  stitcher_steps=20000; stitcher_hours=0.3
+  eval_hours=0.6
+}
+
+define_stages() {
+  add_stage d0 data d0 0 0
+  if [[ ! -f "$pte_models/stitcher/weights.pt" || -f "$models/stages/pte-stitcher-1.yaml" ]]; then
+    add_network_stages pte stitcher "$stitcher_steps" "$stitcher_hours" 1
+    add_stage pte-heads pte heads 0 0.05
+  fi
+  add_stage pte data pte 0 0.25
+  add_network_stages diffuser diffusion "$diffuser_steps" "$budget" 1
+  add_network_stages diffuser value "$value_steps" "$value_budget" 1
+  add_stage diffuser-heads diffuser heads 0 0
+  add_stage diffuser-eval diffuser eval 0 "$eval_hours"
+  add_network_stages diffuser-x diffusion "$diffuser_x_steps" "$budget" 1
+  add_network_stages diffuser-x value "$value_x_steps" "$value_budget" 1
+  add_stage diffuser-x-heads diffuser-x heads 0 0
+  add_stage diffuser-x-eval diffuser-x eval 0 "$eval_hours"
+  add_network_stages hd-x high "$hd_high_steps" "$(python3 -c "print($budget * $hd_high_share)")" 1
+  add_network_stages hd-x low "$hd_low_steps" "$(python3 -c "print($budget * (1 - $hd_high_share))")" 1
+  add_network_stages hd-x value "$value_jumpy_steps" "$value_budget" 1
+  add_stage hd-x-heads hd-x heads 0 0.02
+  add_stage hd-x-eval hd-x eval 0 "$eval_hours"
+  add_network_stages hmd-x diffusion "$hmd_steps" "$budget" 1
+  add_network_stages hmd-x value "$value_jumpy_steps" "$value_budget" 1
+  add_stage hmd-x-heads hmd-x heads 0 0.02
+  add_stage hmd-x-eval hmd-x eval 0 "$eval_hours"
+  table_targets="diffuser:diffusion=$(steps "$diffuser_steps"),diffuser:value=$(steps "$value_steps"),diffuser-x:diffusion=$(steps "$diffuser_x_steps"),diffuser-x:value=$(steps "$value_x_steps"),hd-x:high=$(steps "$hd_high_steps"),hd-x:low=$(steps "$hd_low_steps"),hd-x:value=$(steps "$value_jumpy_steps"),hmd-x:diffusion=$(steps "$hmd_steps"),hmd-x:value=$(steps "$value_jumpy_steps")"
+}
+
+pte_union() {  # the Exponential rounds 1..R the -X planners train on
+  echo "[$(seq -f "$work/pte-exponential/round-%02g.bag" -s ', ' 1 "$rounds")]"
+}
+
+row_datasets() {  # row_datasets ROW: what a row trains on
+  if [[ "$1" == diffuser ]]; then echo "[$work/d0.bag]"; else pte_union; fi
+}
+
+locomotion_trainer() {  # locomotion_trainer STEPS
+  printf 'trainer: {steps: %s, batch: 32, learning_rate: 5.0e-4, ema_decay: 0.995, ema_start: 1000, ema_every: 10, grad_clip: 1.0, log_every: 100, checkpoint_every: 2000, seed: 0, threads: %s}\n' \
+    "$(steps "$1")" "$threads"
+}
+
+# locomotion_diffusion OUT DATA STEPS LEVELS_BLOCK: a diffusion recipe on the 20-step schedule
+# Diffuser uses for locomotion (x0 prediction, no clipping: the data is Gaussian-normalised).
+locomotion_diffusion() {
+  cat <<YAML
+kind: diffusion
+out: $1
+datasets: $2
+normalizer: gaussian
+$4
+$(locomotion_trainer "$3")
+YAML
+}
+
+# locomotion_value OUT DATA STEPS HORIZON STRIDE INCLUDE_ACTIONS: Diffuser's value head, returns
+# to the end of the training trajectory (discount 0.997, termination penalty -100).
+locomotion_value() {
+  cat <<YAML
+kind: value
+out: $1
+datasets: $2
+normalizer: gaussian
+network:
+  value: {horizon: $4, stride: $5, include_actions: $6, base_dim: 32, dim_mults: [1, 2, 4]}
+  diffusion: {n_steps: 20}
+  discount: 0.997
+  termination_penalty: -100
+$(locomotion_trainer "$3")
+YAML
+}
+
+# write_row_recipes ROW OUT DATASETS: every recipe of one table row into OUT/recipes/ (the
+# networks at the row's full budget; stages train them with --steps).
+write_row_recipes() {
+  local row="$1" out="$2" data="$3" r="$2/recipes"
+  mkdir -p "$r"
+  case "$row" in
+    diffuser|diffuser-x)
+      local horizon=8 total=$diffuser_steps value_total=$value_steps
+      if [[ "$row" == diffuser-x ]]; then horizon=32; total=$diffuser_x_steps; value_total=$value_x_steps; fi
+      locomotion_diffusion "$out/diffusion" "$data" "$total" "network:
+  unet: {base_dim: 32, dim_mults: [1, 2, 4], kernel_size: 5, num_levels: 0}
+  diffusion: {n_steps: 20, predict_epsilon: false, clip_denoised: false, action_weight: 10}
+  condition: start
+  levels:
+    - level: 0
+      window: {horizon: $horizon, stride: 1, include_actions: true}" > "$r/diffusion.yaml"
+      locomotion_value "$out/value" "$data" "$value_total" "$horizon" 1 true > "$r/value.yaml" ;;
+    hd-x)
+      locomotion_diffusion "$out/high" "$data" "$hd_high_steps" "network:
+  unet: {base_dim: 32, dim_mults: [1, 2, 4], kernel_size: 5, num_levels: 0}
+  diffusion: {n_steps: 20, predict_epsilon: false, clip_denoised: false}
+  levels:
+    - level: 0
+      window: {horizon: 8, stride: 4, include_actions: false}
+      conditions: [[0]]" > "$r/high.yaml"
+      locomotion_diffusion "$out/low" "$data" "$hd_low_steps" "network:
+  unet: {base_dim: 32, dim_mults: [1, 2, 4], kernel_size: 5, num_levels: 0}
+  diffusion: {n_steps: 20, predict_epsilon: false, clip_denoised: false}
+  levels:
+    - level: 0
+      window: {horizon: 8, stride: 1, include_actions: false}
+      conditions: [[0, 4]]" > "$r/low.yaml"
+      locomotion_value "$out/value" "$data" "$value_jumpy_steps" 8 4 false > "$r/value.yaml"
+      locomotion_idm "$out/inverse_dynamics" "$data" > "$r/inverse_dynamics.yaml" ;;
+    hmd-x)
+      locomotion_diffusion "$out/diffusion" "$data" "$hmd_steps" "network:
+  unet: {base_dim: 32, dim_mults: [1, 2, 4], kernel_size: 5, num_levels: 2}
+  diffusion: {n_steps: 20, predict_epsilon: false, clip_denoised: false}
+  levels:
+    - level: 1
+      window: {horizon: 8, stride: 1, include_actions: false}
+      conditions: [[0], [0, 4]]
+    - level: 2
+      window: {horizon: 8, stride: 4, include_actions: false}
+      conditions: [[0]]" > "$r/diffusion.yaml"
+      locomotion_value "$out/value" "$data" "$value_jumpy_steps" 8 4 false > "$r/value.yaml"
+      locomotion_idm "$out/inverse_dynamics" "$data" > "$r/inverse_dynamics.yaml" ;;
+    *) echo "row '$row' is unknown: expected diffuser, diffuser-x, hd-x or hmd-x" >&2; return 2 ;;
+  esac
+}
+
+locomotion_idm() {  # locomotion_idm OUT DATA: (s_t, s_t+1) -> a_t, the segments' recipe
+  cat <<YAML
+kind: inverse_dynamics
+out: $1
+datasets: $2
+normalizer: gaussian
+network: {hidden: [256, 256]}
+trainer: {steps: $(steps 20000), batch: 256, learning_rate: 1.0e-3, ema_start: 500, log_every: 500, checkpoint_every: 5000, seed: 0, threads: $threads}
+YAML
+}
+
+row_head_recipes() {  # row_head_recipes ROW OUT: the small heads trained after the networks
+  case "$1" in
+    hd-x|hmd-x) echo "$2/recipes/inverse_dynamics.yaml" ;;
+  esac
+}
+
+# write_row_planner_yaml ROW DIR: the lighter evaluation protocol (16 guided candidates, DDIM 5,
+# Diffuser's guide settings for locomotion), a decision every step.
+write_row_planner_yaml() {
+  local scene="$env_scene"  # planner.yaml names the simulator scene, not the table's tag
+  local guide="guide: {scale: 0.1, n_guide_steps: 2, t_stopgrad: 2, scale_grad_by_std: true}
+sampler: ddim
+steps: 5
+candidates: 16"
+  case "$1" in
+    diffuser|diffuser-x) planner_yaml "$2" diffuser "diffusion: diffusion
+value: value
+$guide" ;;
+    hd-x) planner_yaml "$2" hd "high: high
+low: low
+value: value
+inverse_dynamics: inverse_dynamics
+jump: 4
+top_intervals: 7
+$guide" ;;
+    hmd-x) planner_yaml "$2" hmd "diffusion: diffusion
+value: value
+inverse_dynamics: inverse_dynamics
+strides: [1, 4]
+top_intervals: 7
+window: 8
+$guide" ;;
+  esac
+}
+
+# The scene's PTE models when none are committed: the stitcher over whole 10-step segments
+# (the committed hopper-medium one's recipe) and the heads PTE uses (inverse dynamics, reward).
+write_stitcher_recipe() {
+  mkdir -p "$1/recipes"
+  locomotion_diffusion "$1/stitcher" "$2" "$stitcher_steps" "network:
+  unet: {base_dim: 32, dim_mults: [1, 2], kernel_size: 5, num_levels: 0}
+  diffusion: {n_steps: 20, predict_epsilon: false, clip_denoised: false}
+  levels:
+    - level: 0
+      window: {horizon: 10, stride: 1, include_actions: false}
+      conditions: [[0], [0, 9], [0, 8, 9], [0, 7, 8, 9], [0, 6, 7, 8, 9]]" |
+    sed 's/batch: 32/batch: 64/' > "$1/recipes/stitcher.yaml"
+  echo "$1/recipes/stitcher.yaml"
+}
+write_pte_head_recipes() {
+  mkdir -p "$1/recipes"
+  locomotion_idm "$1/inverse_dynamics" "$2" > "$1/recipes/inverse_dynamics.yaml"
+  locomotion_idm "$1/reward" "$2" | sed 's/^kind: inverse_dynamics/kind: reward/' > "$1/recipes/reward.yaml"
+  echo "$1/recipes/inverse_dynamics.yaml $1/recipes/reward.yaml"
+}
+
+run_data_stage() {  # run_data_stage NAME WHAT TO STARTED
+  local name="$1" what="$2" to="$3" started="$4" recipe head
+  case "$what" in
+    d0)
+      local n_flag=()
+      # medium-expert is medium then expert, N each (D4RL's 2M); the default is the dataset's own.
+      if [[ "$dataset_kind" != medium-expert || -n "${D0_TRANSITIONS:-}" ]]; then n_flag=(--n "$d0_transitions"); fi
+      "$bin/hmd_planner/hmd_collect_policy" --scene "$env_scene" --kind "$dataset_kind-segments" \
+        "${n_flag[@]}" --seed 0 --out "$work/d0.bag"
+      touch "$work/.done-d0" ;;
+    pte)
+      "$bin/hmd_pte/hmd_pte" --scene "$env_scene" --config "$root/src/hmd_pte/config/locomotion-pte.yaml" \
+        --rounds "$rounds" --base "$work/d0.bag" --models "$pte_models" --out "$work/pte-exponential" \
+        --transitions "$pte_transitions" --threads 2
+      touch "$work/.done-pte" ;;
+    stitcher)
+      recipe=$(write_stitcher_recipe "$work/models/pte" "[$work/d0.bag]")
+      train_stage "$recipe" "$work/models/pte/stitcher" "$pte_models/stitcher" "$to"
+      record_stage "$name" "$pte_models/stitcher" "$started" "steps: $to"
+      commit_paths "reproduce $scene: stage $name (stitcher to step $to, fp16)" "$pte_models" "$models/stages/$name.yaml" ;;
+    heads)
+      for recipe in $(write_pte_head_recipes "$work/models/pte" "[$work/d0.bag]"); do
+        head=$(basename "$recipe" .yaml)
+        train "$recipe"
+        "$bin/hmd_planner/hmd_pack_model" --in "$work/models/pte/$head" --out "$pte_models/$head" --dtype fp16
+      done
+      record_stage "$name" "$pte_models" "$started"
+      commit_paths "reproduce $scene: stage $name (PTE inverse dynamics and reward heads, fp16)" "$pte_models" "$models/stages/$name.yaml" ;;
+  esac
+}
+
+eval_tasks() {  # eval_tasks ROW: the evaluations of a row (the Diffuser rows add Diffuser's own protocol)
+  case "$1" in
+    diffuser|diffuser-x) echo "return return-full" ;;
+    *) echo "return" ;;
+  esac
+}
+
+eval_doc_json() {  # eval_doc_json ROW TASK: where a full-scale evaluation's JSON is kept in docs
+  local n=$seeds
+  [[ "$2" == return-full ]] && n=$full_seeds
+  echo "$docs/eval-$scene-extendable-$1-$2-$n.json"
+}
+
+eval_work_json() {  # eval_work_json ROW TASK
+  local n=$seeds
+  [[ "$2" == return-full ]] && n=$full_seeds
+  echo "$work/eval-$1-$2-$n.json"
+}
+
+eval_row() {  # eval_row ROW: the row's evaluations on the committed planner, JSON and log into docs
+  local row="$1" task out protocol
+  for task in $(eval_tasks "$row"); do
+    out=$(eval_work_json "$row" "$task")
+    protocol=(--seeds "$seeds")
+    [[ "$task" == return-full ]] && protocol=(--seeds "$full_seeds" --candidates "$full_candidates" --sampler ddpm --steps 20)
+    "$bin/hmd_planner/hmd_eval" --planner "$models/$row" --task return "${protocol[@]}" \
+      --threads "$threads" --out "$out.tmp" | tee "$work/eval-$row-$task.log"
+    mv "$out.tmp" "$out"
+    if (( full_scale )); then cp "$out" "$(eval_doc_json "$row" "$task")"; fi
+  done
+}
+
+write_table() {
+  "$root/scripts/extendable-table" "$scene" "$models" "$docs" "$budget" "$table_targets" \
+    "value=$value_budget,seeds=$seeds,full_seeds=$full_seeds"
+}
