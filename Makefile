@@ -123,10 +123,11 @@ pte: build
 # The seed's extendable tables for one scene, in stages of at most about an hour or two on one
 # core whose models are committed (scripts/reproduce): make reproduce SCENE=maze2d-large|
 #   maze2d-giant|maze2d-xxlarge (Table 1) or SCENE=hopper|walker2d KIND=medium-replay|medium|
-#   medium-expert (Table 2) [ROW=diffuser|diffuser-x|hd-x|hmd-x] [STAGES=n] [COMMIT=1]; run two
+#   medium-expert or SCENE=kitchen KIND=partial|mixed (Table 2) [ROW=diffuser|diffuser-x|hd-x|
+#   hmd-x] [STAGES=n] [COMMIT=1]; run two
 #   ROWs side by side to use both cores. make reproduce-status SCENE=... lists the stages and the
 #   budget left.
-REPRODUCE_SCENE = $(if $(filter hopper walker2d,$(SCENE)),$(SCENE)-$(KIND),$(SCENE))
+REPRODUCE_SCENE = $(if $(filter hopper walker2d kitchen,$(SCENE)),$(SCENE)-$(KIND),$(SCENE))
 reproduce: build
 	@ROW=$(ROW) STAGES=$(STAGES) COMMIT=$(COMMIT) bash $(ROOT)/scripts/reproduce $(REPRODUCE_SCENE)
 

@@ -3,6 +3,7 @@
 # seeds, step_scale, rounds, d0_transitions, pte_transitions, pte_models, models, docs,
 # full_scale, bin.
 default_rounds=5
+default_transitions=1000000
 
 # Spans cover each scene's longest expert path (Large 520 steps, Giant 848, XXLarge 1,065): the
 # HM-Diffuser top level (top intervals x the last stride), HD's high level (x its jump of 15)

@@ -121,6 +121,13 @@ TEST_F(PteSegmentsTest, FamilySettingsFitTenStepSegments) {
   EXPECT_TRUE(c.stitch.normalize_reach);
   EXPECT_LE(c.stitch.source_context + c.stitch.max_prefix + 2, kSegment);
   EXPECT_LT(c.stitch.min_bridge_index, kSegment);
+  // Kitchen's file: the same segment geometry, rounds the size of its 137k-transition pool.
+  const PteConfig kitchen = loadPteConfig(std::string(HMD_PTE_DIR) + "/config/kitchen-pte.yaml");
+  EXPECT_EQ(kitchen.strategy, Strategy::kExponential);
+  EXPECT_EQ(kitchen.transitions, 137000);
+  EXPECT_TRUE(kitchen.stitch.normalize_reach);
+  EXPECT_LE(kitchen.stitch.source_context + kitchen.stitch.max_prefix + 2, kSegment);
+  EXPECT_LT(kitchen.stitch.min_bridge_index, kSegment);
 }
 
 TEST_F(PteSegmentsTest, ExponentialRoundsJoinSegmentsWithinTheStepBoundAndLabelRewards) {

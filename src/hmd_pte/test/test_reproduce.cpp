@@ -123,21 +123,33 @@ TEST_F(ReproduceScript, RunsEveryStageAndGoesOnFromTheCommittedModelsOnAFreshMac
 // return from a real hopper start.
 TEST_F(ReproduceScript, RunsEveryLocomotionStageAndEveryRowPlansForReturn) {
   std::string log;
-  ASSERT_EQ(reproduce("ROUNDS=2 FULL_PROTOCOL_SEEDS=1 FULL_PROTOCOL_CANDIDATES=4 WORK=" + (root_ / "hopper-work").string() +
+  ASSERT_EQ(reproduce("ROUNDS=2 FULL_PROTOCOL_SEEDS=1 FULL_PROTOCOL_CANDIDATES=4 WORK=" +
+                          (root_ / "hopper-work").string() +
                           " MODELS=" + (root_ / "hopper-models").string(),
                       "hopper-medium", &log),
             0)
       << log;
-  const char* const stages[] = {
-      "diffuser-diffusion-1", "diffuser-value-1", "diffuser-heads",      "diffuser-eval",
-      "diffuser-x-diffusion-1", "diffuser-x-value-1", "diffuser-x-heads", "diffuser-x-eval",
-      "hd-x-high-1",          "hd-x-low-1",       "hd-x-value-1",        "hd-x-heads",
-      "hd-x-eval",            "hmd-x-diffusion-1", "hmd-x-value-1",      "hmd-x-heads",
-      "hmd-x-eval"};
+  const char* const stages[] = {"diffuser-diffusion-1",
+                                "diffuser-value-1",
+                                "diffuser-heads",
+                                "diffuser-eval",
+                                "diffuser-x-diffusion-1",
+                                "diffuser-x-value-1",
+                                "diffuser-x-heads",
+                                "diffuser-x-eval",
+                                "hd-x-high-1",
+                                "hd-x-low-1",
+                                "hd-x-value-1",
+                                "hd-x-heads",
+                                "hd-x-eval",
+                                "hmd-x-diffusion-1",
+                                "hmd-x-value-1",
+                                "hmd-x-heads",
+                                "hmd-x-eval"};
   const fs::path models = root_ / "hopper-models";
   for (const char* stage : stages) {
     EXPECT_TRUE(fs::exists(models / "stages" / (std::string(stage) + ".yaml"))) << stage << "\n"
-                                                                                 << log;
+                                                                                << log;
   }
   // The committed stitcher is used, not retrained.
   EXPECT_FALSE(fs::exists(models / "stages" / "pte-stitcher-1.yaml"));
@@ -161,10 +173,9 @@ TEST_F(ReproduceScript, RunsEveryLocomotionStageAndEveryRowPlansForReturn) {
   }
   EXPECT_TRUE(fs::exists(root_ / "hopper-work" / "eval-diffuser-return-full-1.json"));
   // Diffuser plans the 8 states a segment holds, Diffuser-X Diffuser's 32.
-  EXPECT_EQ(YAML::LoadFile((models / "diffuser-x" / "diffusion" / "config.yaml").string())["levels"]
-                [0]["window"]["horizon"]
-                    .as<int>(),
-            32);
+  const YAML::Node flat_x =
+      YAML::LoadFile((models / "diffuser-x" / "diffusion" / "config.yaml").string());
+  EXPECT_EQ(flat_x["network"]["levels"][0]["window"]["horizon"].as<int>(), 32);
   ASSERT_EQ(reproduce("WORK=" + (root_ / "hopper-work").string() +
                           " MODELS=" + (root_ / "hopper-models").string(),
                       "hopper-medium status", &log),

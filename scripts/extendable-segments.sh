@@ -1,12 +1,14 @@
-# Sourced by scripts/reproduce (after scripts/recipes.sh): the extendable Gym-MuJoCo table (the
-# seed's Table 2 locomotion rows) for one scene and dataset, SCENE-KIND (hopper-medium, ...).
+# Sourced by scripts/reproduce (after scripts/recipes.sh): the seed's Table 2 rows whose D0 is a
+# dataset's 10-step segments, for one scene and dataset SCENE-KIND: locomotion (hopper-medium,
+# walker2d-medium-expert, ...) and Franka Kitchen (kitchen-partial, kitchen-mixed).
 # Callers set: scene (the tag), work, threads, seeds, step_scale, rounds, d0_transitions,
 # pte_transitions, pte_models, models, docs, full_scale, bin.
 #
 # D0 is the dataset's 10-step segments (the parent episodes withheld); the -X rows train on the
-# union of the Exponential PTE rounds grown from them (src/hmd_pte/config/locomotion-pte.yaml:
-# minimum lengths 20 / 40 / 80, each round 1M transitions). Every row plans for return, guided
-# by a value head of its own windows:
+# union of the Exponential PTE rounds grown from them (src/hmd_pte/config/<family>-pte.yaml:
+# minimum lengths 20 / 40 / 80, each round the standard dataset's size: 1M transitions for
+# locomotion, 137k for Kitchen). Every row plans for return, guided by a value head of its own
+# windows:
 #   Diffuser (D0)   flat, 8 states + actions (the longest window a 10-step segment holds)
 #   Diffuser-X      flat, 32 states + actions (Diffuser's locomotion horizon)
 #   HD-X            high 8 states 4 steps apart (29 steps), low 8 states pinned at 0 and 4
@@ -18,18 +20,26 @@
 # Budget: BUDGET_CORE_HOURS (default 1) of diffusion training per planner (HD's two U-Nets share
 # it 50 / 50) and VALUE_CORE_HOURS (default 0.5) for each row's value head, converted to steps
 # with the rates measured here at one thread with the other core training (batch 32, hmd_train
-# on the hopper-medium rounds; docs/pte-table-SCENE.md states them); inverse dynamics and the
-# PTE models are apart.
+# on the hopper-medium rounds; docs/reproduce.md states them; Kitchen's 69 channels against
+# hopper's 14 change only the first and last convolutions); inverse dynamics and the PTE models
+# are apart.
 default_rounds=3
 
 extendable_geometry() {
   case "$1" in
-    hopper-medium|hopper-medium-replay|hopper-medium-expert|walker2d-medium|walker2d-medium-replay|walker2d-medium-expert) ;;
-    *) echo "scene '$1' is not an extendable locomotion scene: expected hopper-<kind> or walker2d-<kind> with kind medium-replay, medium or medium-expert" >&2
+    hopper-medium|hopper-medium-replay|hopper-medium-expert|walker2d-medium|walker2d-medium-replay|walker2d-medium-expert)
+      segment_family=locomotion; default_transitions=1000000; termination_penalty=-100 ;;
+    kitchen-partial|kitchen-mixed)
+      # D4RL's pool size; a demonstration's last step is its end, not a failure: no penalty.
+      segment_family=kitchen; default_transitions=137000; termination_penalty=0 ;;
+    *) echo "scene '$1' is not an extendable segments scene: expected hopper-<kind> or walker2d-<kind> with kind medium-replay, medium or medium-expert, or kitchen-partial or kitchen-mixed" >&2
        return 2 ;;
   esac
   env_scene="${1%%-*}"
   dataset_kind="${1#*-}"
+  # Locomotion episodes are scored on the return task; Kitchen on the dataset's task set.
+  eval_task=return
+  [[ "$segment_family" == kitchen ]] && eval_task="$dataset_kind"
   default_pte_models="$root/src/hmd_pte/models/$1-segments-pte"
   budget="${BUDGET_CORE_HOURS:-1}"
   value_budget="${VALUE_CORE_HOURS:-0.5}"
@@ -118,7 +128,7 @@ YAML
 }
 
 # locomotion_value OUT DATA STEPS HORIZON STRIDE INCLUDE_ACTIONS: Diffuser's value head, returns
-# to the end of the training trajectory (discount 0.997, termination penalty -100).
+# to the end of the training trajectory (discount 0.997, termination penalty -100 for a fall).
 locomotion_value() {
   cat <<YAML
 kind: value
@@ -129,7 +139,7 @@ network:
   value: {horizon: $4, stride: $5, include_actions: $6, base_dim: 32, dim_mults: [1, 2, 4]}
   diffusion: {n_steps: 20}
   discount: 0.997
-  termination_penalty: -100
+  termination_penalty: $termination_penalty
 $(locomotion_trainer "$3")
 YAML
 }
@@ -245,25 +255,33 @@ write_stitcher_recipe() {
     sed 's/batch: 32/batch: 64/' > "$1/recipes/stitcher.yaml"
   echo "$1/recipes/stitcher.yaml"
 }
-write_pte_head_recipes() {
+write_pte_head_recipes() {  # Kitchen's rewards are labelled from the states: no reward head
   mkdir -p "$1/recipes"
   locomotion_idm "$1/inverse_dynamics" "$2" > "$1/recipes/inverse_dynamics.yaml"
-  locomotion_idm "$1/reward" "$2" | sed 's/^kind: inverse_dynamics/kind: reward/' > "$1/recipes/reward.yaml"
-  echo "$1/recipes/inverse_dynamics.yaml $1/recipes/reward.yaml"
+  echo "$1/recipes/inverse_dynamics.yaml"
+  if [[ "$segment_family" == locomotion ]]; then
+    locomotion_idm "$1/reward" "$2" | sed 's/^kind: inverse_dynamics/kind: reward/' > "$1/recipes/reward.yaml"
+    echo "$1/recipes/reward.yaml"
+  fi
 }
 
 run_data_stage() {  # run_data_stage NAME WHAT TO STARTED
   local name="$1" what="$2" to="$3" started="$4" recipe head
   case "$what" in
     d0)
-      local n_flag=()
-      # medium-expert is medium then expert, N each (D4RL's 2M); the default is the dataset's own.
-      if [[ "$dataset_kind" != medium-expert || -n "${D0_TRANSITIONS:-}" ]]; then n_flag=(--n "$d0_transitions"); fi
-      "$bin/hmd_planner/hmd_collect_policy" --scene "$env_scene" --kind "$dataset_kind-segments" \
-        "${n_flag[@]}" --seed 0 --out "$work/d0.bag"
+      if [[ "$segment_family" == kitchen ]]; then
+        "$bin/hmd_sim/hmd_collect_kitchen" --scene kitchen --kind "$dataset_kind-segments" \
+          --n "$d0_transitions" --seed 0 --threads 2 --out "$work/d0.bag"
+      else
+        local n_flag=()
+        # medium-expert is medium then expert, N each (D4RL's 2M); the default is the dataset's own.
+        if [[ "$dataset_kind" != medium-expert || -n "${D0_TRANSITIONS:-}" ]]; then n_flag=(--n "$d0_transitions"); fi
+        "$bin/hmd_planner/hmd_collect_policy" --scene "$env_scene" --kind "$dataset_kind-segments" \
+          "${n_flag[@]}" --seed 0 --out "$work/d0.bag"
+      fi
       touch "$work/.done-d0" ;;
     pte)
-      "$bin/hmd_pte/hmd_pte" --scene "$env_scene" --config "$root/src/hmd_pte/config/locomotion-pte.yaml" \
+      "$bin/hmd_pte/hmd_pte" --scene "$env_scene" --config "$root/src/hmd_pte/config/$segment_family-pte.yaml" \
         --rounds "$rounds" --base "$work/d0.bag" --models "$pte_models" --out "$work/pte-exponential" \
         --transitions "$pte_transitions" --threads 2
       touch "$work/.done-pte" ;;
@@ -283,32 +301,26 @@ run_data_stage() {  # run_data_stage NAME WHAT TO STARTED
   esac
 }
 
-eval_tasks() {  # eval_tasks ROW: the evaluations of a row (the Diffuser rows add Diffuser's own protocol)
+# The evaluations of a row: the lighter protocol, and for the Diffuser rows Diffuser's own
+# ("<task>-full").
+eval_tasks() {  # eval_tasks ROW
   case "$1" in
-    diffuser|diffuser-x) echo "return return-full" ;;
-    *) echo "return" ;;
+    diffuser|diffuser-x) echo "$eval_task $eval_task-full" ;;
+    *) echo "$eval_task" ;;
   esac
 }
 
-eval_doc_json() {  # eval_doc_json ROW TASK: where a full-scale evaluation's JSON is kept in docs
-  local n=$seeds
-  [[ "$2" == return-full ]] && n=$full_seeds
-  echo "$docs/eval-$scene-extendable-$1-$2-$n.json"
-}
-
-eval_work_json() {  # eval_work_json ROW TASK
-  local n=$seeds
-  [[ "$2" == return-full ]] && n=$full_seeds
-  echo "$work/eval-$1-$2-$n.json"
-}
+eval_seeds() { if [[ "$1" == *-full ]]; then echo "$full_seeds"; else echo "$seeds"; fi; }
+eval_doc_json() { echo "$docs/eval-$scene-extendable-$1-$2-$(eval_seeds "$2").json"; }  # ROW TASK
+eval_work_json() { echo "$work/eval-$1-$2-$(eval_seeds "$2").json"; }  # ROW TASK
 
 eval_row() {  # eval_row ROW: the row's evaluations on the committed planner, JSON and log into docs
   local row="$1" task out protocol
   for task in $(eval_tasks "$row"); do
     out=$(eval_work_json "$row" "$task")
     protocol=(--seeds "$seeds")
-    [[ "$task" == return-full ]] && protocol=(--seeds "$full_seeds" --candidates "$full_candidates" --sampler ddpm --steps 20)
-    "$bin/hmd_planner/hmd_eval" --planner "$models/$row" --task return "${protocol[@]}" \
+    [[ "$task" == *-full ]] && protocol=(--seeds "$full_seeds" --candidates "$full_candidates" --sampler ddpm --steps 20)
+    "$bin/hmd_planner/hmd_eval" --planner "$models/$row" --task "$eval_task" "${protocol[@]}" \
       --threads "$threads" --out "$out.tmp" | tee "$work/eval-$row-$task.log"
     mv "$out.tmp" "$out"
     if (( full_scale )); then cp "$out" "$(eval_doc_json "$row" "$task")"; fi
