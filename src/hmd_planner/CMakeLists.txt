@@ -9,7 +9,7 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS
-  hmd_msgs hmd_sim roscpp nav_msgs visualization_msgs geometry_msgs actionlib actionlib_msgs)
+  hmd_msgs hmd_sim roscpp nav_msgs visualization_msgs geometry_msgs actionlib actionlib_msgs tf2_ros)
 find_package(Torch REQUIRED)
 find_package(yaml-cpp REQUIRED)
 # cblas_sgemm for the lean U-Net forward: libblas.so.3 is OpenBLAS (scripts/install-deps).
@@ -78,6 +78,8 @@ add_executable(hmd_eval tools/hmd_eval.cpp)
 target_link_libraries(hmd_eval hmd_diffusion)
 add_executable(hmd_planner_bench bench/planner_bench.cpp)
 target_link_libraries(hmd_planner_bench hmd_diffusion)
+add_executable(hmd_locomotion_bench bench/locomotion_bench.cpp)
+target_link_libraries(hmd_locomotion_bench hmd_diffusion)
 
 add_library(hmd_planner_ros
   src/ros/planner_node.cpp src/ros/plan_messages.cpp src/ros/controller_node.cpp)

@@ -12,6 +12,7 @@
   <depend>nav_msgs</depend>
   <depend>visualization_msgs</depend>
   <depend>geometry_msgs</depend>
+  <depend>tf2_ros</depend>
   <depend>actionlib</depend>
   <depend>actionlib_msgs</depend>
   <depend>yaml-cpp</depend>

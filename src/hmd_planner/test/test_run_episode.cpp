@@ -7,9 +7,13 @@
 #include <hmd_msgs/GoToGoalAction.h>
 #include <hmd_msgs/RunEpisodeAction.h>
 #include <ros/ros.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include <cmath>
 #include <functional>
+#include <mutex>
 
 #include "hmd_planner/evaluation/evaluation.h"
 
@@ -76,6 +80,50 @@ TEST_F(RunEpisodeTest, RunsTheEpisodeHmdEvalRunsForTheSameSeed) {
     EXPECT_EQ(last_feedback_.step, result->steps);
     EXPECT_NEAR(last_feedback_.return_so_far, result->total_reward, 1e-3);
   }
+}
+
+// planner_node draws a hopper plan as the torso's path: planned heights, and x from the torso's
+// tf when the plan was asked for (the observation has no x).
+TEST_F(RunEpisodeTest, DrawsThePlanAsTheTorsoPath) {
+  ros::NodeHandle nh;
+  visualization_msgs::MarkerArray last;
+  int arrays = 0;
+  std::mutex mutex;
+  const ros::Subscriber sub = nh.subscribe<visualization_msgs::MarkerArray>(
+      "plan_levels", 10, [&](const visualization_msgs::MarkerArray::ConstPtr& m) {
+        std::lock_guard<std::mutex> lock(mutex);
+        last = *m;
+        ++arrays;
+      });
+  tf2_ros::Buffer tf;
+  tf2_ros::TransformListener listener(tf);
+  hmd_msgs::RunEpisodeGoal goal;
+  goal.seed = 2;
+  goal.max_steps = 30;
+  ASSERT_EQ(run(goal), actionlib::SimpleClientGoalState::SUCCEEDED);
+  ASSERT_TRUE(waitUntil(
+      [&] {
+        std::lock_guard<std::mutex> lock(mutex);
+        return arrays >= 2;
+      },
+      10.0));
+  // Wall-clock waits: under /use_sim_time the lockstep clock stands still between episodes.
+  ASSERT_TRUE(waitUntil([&] { return tf.canTransform("world", "torso", ros::Time(0)); }, 10.0));
+  const auto torso = tf.lookupTransform("world", "torso", ros::Time(0));
+  std::lock_guard<std::mutex> lock(mutex);
+  const visualization_msgs::Marker* dense = nullptr;
+  for (const auto& m : last.markers) {
+    if (m.ns == "level_1" && m.type == visualization_msgs::Marker::LINE_STRIP) dense = &m;
+  }
+  ASSERT_NE(dense, nullptr);
+  ASSERT_GT(dense->points.size(), 1U);
+  for (const auto& p : dense->points) {
+    EXPECT_GT(p.z, 0.3);  // torso heights (a Maze2D plan is drawn at 0.05)
+    EXPECT_LT(p.z, 2.5);
+    EXPECT_TRUE(std::isfinite(p.x));
+  }
+  // The last plan started one step before the episode ended (at most a few centimetres).
+  EXPECT_NEAR(dense->points.front().x, torso.transform.translation.x, 0.1);
 }
 
 TEST_F(RunEpisodeTest, StopsAtMaxSteps) {

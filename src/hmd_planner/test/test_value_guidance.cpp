@@ -509,6 +509,13 @@ TEST_F(ValueGuidanceTest, HdReturnObjectiveGuidesTheHighLevelOverItsWholeWindow)
   for (int k = 0; k < 8; ++k) {
     EXPECT_LT((plan.dense.row(4 * k) - plan.levels[0].states.row(k)).norm(), 1e-3) << k;
   }
+  // A replanning decision fills only the kept candidate's first segment.
+  request.first_segment_only = true;
+  const PlanResult decision = hd.plan(request);
+  EXPECT_EQ(decision.candidate_value.size(), 4U);
+  EXPECT_EQ(decision.levels[0].states.rows(), 8);
+  ASSERT_EQ(decision.dense.rows(), 5);
+  EXPECT_LT((decision.dense.row(4) - decision.levels[0].states.row(1)).norm(), 1e-3);
   // A value head of the low model's dense windows is refused.
   try {
     HierarchicalPlanner mismatched(scene, loadDiffusionModel((dir_ / "high").string()),

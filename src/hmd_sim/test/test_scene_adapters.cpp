@@ -133,6 +133,13 @@ TEST(Maze2dAdapter, GivesTheDataHooksMaze2dsTerms) {
   ASSERT_EQ(trace.size(), 3U);
   EXPECT_DOUBLE_EQ(trace[1].x(), 1.6F);
   EXPECT_DOUBLE_EQ(trace[1].y(), 1.0);
+  EXPECT_EQ(maze->planAnchorBody(), "");
+  const auto plan_points = maze->planPoints(rows({{3.0, 1.0, 0.0, 0.0}, {1.6, 1.0, 0.0, 0.0}}), 5,
+                                            Eigen::Vector3d::Ones());
+  ASSERT_EQ(plan_points.size(), 2U);
+  EXPECT_EQ(plan_points[1], Eigen::Vector3d(1.6, 1.0, 0.05));
+  EXPECT_THROW(maze->planPoints(Eigen::MatrixXd::Zero(2, 1), 1, Eigen::Vector3d::Zero()),
+               std::invalid_argument);
 
   // Pictures are written through the adapter.
   const std::string dataset_png = temporaryPng("maze_dataset");
@@ -203,6 +210,26 @@ TEST(LocomotionAdapter, LeavesRewardsToAHeadAndDrawsFromFullStates) {
   observations_only.state_dim = 0;
   observations_only.states.clear();
   EXPECT_THROW(hopper->tracePath(observations_only), std::invalid_argument);
+
+  // A plan's observations leave x out: the torso's x is dead-reckoned from the anchor's by the
+  // planned x velocity, within a few millimetres of where the simulator put it over 20 steps,
+  // and every second state of the same plan at stride 2 lands near the same places.
+  EXPECT_EQ(hopper->planAnchorBody(), "torso");
+  const Eigen::Vector3d origin(episode.states[0], 0.0, 0.0);
+  const auto planned = hopper->planPoints(executed, 1, origin);
+  ASSERT_EQ(planned.size(), 20U);
+  double far = 0.0;
+  for (size_t t = 0; t < planned.size(); ++t) {
+    far = std::max(far, std::abs(planned[t].x() - trace[t].x()));
+    EXPECT_DOUBLE_EQ(planned[t].z(), executed(static_cast<Eigen::Index>(t), 0));
+  }
+  EXPECT_GT(std::abs(trace.back().x() - trace.front().x()), 0.002);  // it moved
+  EXPECT_LT(far, 0.01);
+  Eigen::MatrixXd every_second(10, executed.cols());
+  for (int k = 0; k < 10; ++k) every_second.row(k) = executed.row(2 * k);
+  const auto coarse = hopper->planPoints(every_second, 2, origin);
+  EXPECT_LT(std::abs(coarse.back().x() - trace[18].x()), 0.02);
+  EXPECT_THROW(hopper->planPoints(executed.leftCols(5), 1, origin), std::invalid_argument);
 
   const std::string dataset_png = temporaryPng("hopper_dataset");
   hopper->plotDataset({episode}, hmd_sim::DatasetPicture{}, dataset_png);

@@ -240,13 +240,16 @@ PlanResult RecursivePlanner::sampleForReturn(const ValidatedRequest& validated,
                                     generator, makeValueGuide(*value_, guide_, condition));
   PlanResult result;
   const int best = keepMostValuable(*value_, states, result);
+  // The value ranks the top level, so only the kept candidate is refined: the others' dense
+  // plans would be thrown away.
+  states = states.slice(0, best, best + 1);
   std::vector<torch::Tensor> per_level{states};
   for (int level = top - 1; level >= 1; --level) {
     states =
         refine(states, level, validated.request.first_segment_only, validated.settings, generator);
     per_level.push_back(states);
   }
-  return assemble(per_level, top, best, std::move(result));
+  return assemble(per_level, top, 0, std::move(result));
 }
 
 HierarchicalPlanner::HierarchicalPlanner(std::shared_ptr<const hmd_sim::SceneAdapter> scene,
@@ -330,17 +333,24 @@ PlanResult HierarchicalPlanner::sample(const ValidatedRequest& validated,
       sampleWith(*high_.diffusion, high_condition, {}, settings, generator,
                  for_return ? makeValueGuide(*value_, guide_, high_condition) : SampleGuide{});
   PlanResult result;
-  int best = for_return ? keepMostValuable(*value_, subgoals, result) : 0;
+  if (for_return) {
+    // The value ranks the high level, so only the kept candidate's segments are filled, and only
+    // the first when the request refines just the first window (a replanning decision).
+    const int best = keepMostValuable(*value_, subgoals, result);
+    const torch::Tensor raw =
+        unnormalizeObs(high_, subgoals.slice(0, best, best + 1).slice(1, 0, segments + 1));
+    const int64_t filled = request.first_segment_only ? 1 : segments;
+    const torch::Tensor dense_n = fillSegments(raw, filled, settings, generator);
+    return assemble(raw, segments, dense_n, 0, std::move(result));
+  }
   const torch::Tensor raw = unnormalizeObs(high_, subgoals.slice(1, 0, segments + 1));
   const torch::Tensor dense_n = fillSegments(raw, segments, settings, generator);
-  if (!for_return) {
-    std::vector<Eigen::MatrixXd> dense;
-    dense.reserve(static_cast<size_t>(candidates));
-    for (int64_t c = 0; c < candidates; ++c) {
-      dense.push_back(toEigen(unnormalizeObs(low_, dense_n[c])));
-    }
-    best = pickCandidate(dense, result);
+  std::vector<Eigen::MatrixXd> dense;
+  dense.reserve(static_cast<size_t>(candidates));
+  for (int64_t c = 0; c < candidates; ++c) {
+    dense.push_back(toEigen(unnormalizeObs(low_, dense_n[c])));
   }
+  const int best = pickCandidate(dense, result);
   return assemble(raw, segments, dense_n, best, std::move(result));
 }
 

@@ -27,6 +27,23 @@ std_msgs::ColorRGBA levelColour(uint32_t level) {
   return colour;
 }
 
+// A row-major N x D float array from a message as observations for the scene adapter.
+Eigen::MatrixXd statesOf(const std::vector<float>& flat, uint32_t rows, uint32_t cols) {
+  Eigen::MatrixXd states(rows, cols);
+  for (uint32_t r = 0; r < rows; ++r) {
+    for (uint32_t c = 0; c < cols; ++c) states(r, c) = flat[static_cast<size_t>(r) * cols + c];
+  }
+  return states;
+}
+
+geometry_msgs::Point toPoint(const Eigen::Vector3d& p) {
+  geometry_msgs::Point point;
+  point.x = p.x();
+  point.y = p.y();
+  point.z = p.z();
+  return point;
+}
+
 }  // namespace
 
 hmd_msgs::Plan toPlanMessage(const PlanResult& plan, const Planner& planner,
@@ -54,22 +71,25 @@ hmd_msgs::Plan toPlanMessage(const PlanResult& plan, const Planner& planner,
   return msg;
 }
 
-nav_msgs::Path toPath(const hmd_msgs::Plan& plan) {
+nav_msgs::Path toPath(const hmd_msgs::Plan& plan, const hmd_sim::SceneAdapter& scene,
+                      const Eigen::Vector3d& origin) {
   nav_msgs::Path path;
   path.header = plan.header;
-  for (uint32_t t = 0; t < plan.dense_length; ++t) {
+  const auto points =
+      scene.planPoints(statesOf(plan.dense_states, plan.dense_length, plan.state_dim), 1, origin);
+  for (const auto& p : points) {
     geometry_msgs::PoseStamped pose;
     pose.header = plan.header;
-    const size_t row = static_cast<size_t>(t) * plan.state_dim;
-    pose.pose.position.x = plan.dense_states[row];
-    pose.pose.position.y = plan.dense_states[row + 1];
+    pose.pose.position = toPoint(p);
     pose.pose.orientation.w = 1.0;
     path.poses.push_back(pose);
   }
   return path;
 }
 
-visualization_msgs::MarkerArray toLevelMarkers(const hmd_msgs::Plan& plan) {
+visualization_msgs::MarkerArray toLevelMarkers(const hmd_msgs::Plan& plan,
+                                               const hmd_sim::SceneAdapter& scene,
+                                               const Eigen::Vector3d& origin) {
   visualization_msgs::MarkerArray array;
   visualization_msgs::Marker clear;
   clear.header.frame_id = plan.header.frame_id;
@@ -79,9 +99,13 @@ visualization_msgs::MarkerArray toLevelMarkers(const hmd_msgs::Plan& plan) {
   for (const auto& level : plan.levels) top = std::max(top, level.level);
   for (const auto& level : plan.levels) {
     const double size = 0.04 + 0.04 * (level.level - 1);  // coarser levels larger
-    const double z = 0.05 * level.level;                  // and drawn above finer ones
+    const double lift = 0.05 * (level.level - 1);         // and drawn above finer ones
+    const auto points = scene.planPoints(statesOf(level.states, level.length, level.state_dim),
+                                         static_cast<int>(level.stride), origin);
     for (int kind :
          {visualization_msgs::Marker::LINE_STRIP, visualization_msgs::Marker::SPHERE_LIST}) {
+      // The dense level has hundreds of states: its line says enough.
+      if (kind == visualization_msgs::Marker::SPHERE_LIST && level.level == 1 && top > 1) continue;
       visualization_msgs::Marker m;
       m.header.frame_id = plan.header.frame_id;  // stamp 0: draw with the latest transform
       m.ns = "level_" + std::to_string(level.level);
@@ -92,16 +116,7 @@ visualization_msgs::MarkerArray toLevelMarkers(const hmd_msgs::Plan& plan) {
       m.scale.x = kind == visualization_msgs::Marker::LINE_STRIP ? size * 0.5 : size * 2.0;
       m.scale.y = m.scale.z = size * 2.0;
       m.color = levelColour(level.level);
-      for (uint32_t i = 0; i < level.length; ++i) {
-        geometry_msgs::Point p;
-        const size_t row = static_cast<size_t>(i) * level.state_dim;
-        p.x = level.states[row];
-        p.y = level.states[row + 1];
-        p.z = z;
-        m.points.push_back(p);
-      }
-      // The dense level has hundreds of states: its line says enough.
-      if (kind == visualization_msgs::Marker::SPHERE_LIST && level.level == 1 && top > 1) continue;
+      for (const auto& p : points) m.points.push_back(toPoint(p + Eigen::Vector3d(0, 0, lift)));
       array.markers.push_back(m);
     }
   }

@@ -47,6 +47,9 @@ bool PlannerNode::init() {
   plan_pub_ = nh_.advertise<hmd_msgs::Plan>("plan", 1, true);
   path_pub_ = nh_.advertise<nav_msgs::Path>("plan_path", 1, true);
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("plan_levels", 1, true);
+  if (!planner_->scene().planAnchorBody().empty()) {
+    tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_);
+  }
   service_ = nh_.advertiseService("get_plan", &PlannerNode::onGetPlan, this);
   ROS_INFO_STREAM("planner_node: " << planner_->kind() << " planner for "
                                    << planner_->scene().scene() << " (" << planner_->levels()
@@ -73,6 +76,7 @@ bool PlannerNode::onGetPlan(hmd_msgs::GetPlan::Request& req, hmd_msgs::GetPlan::
   request.budget_steps =
       static_cast<int>(std::min<uint32_t>(req.budget_steps, std::numeric_limits<int>::max()));
   request.first_segment_only = req.first_segment_only;
+  const Eigen::Vector3d origin = anchorPosition();
   std::lock_guard<std::mutex> lock(mutex_);
   try {
     const PlanResult plan = planner_->plan(request);
@@ -85,14 +89,34 @@ bool PlannerNode::onGetPlan(hmd_msgs::GetPlan::Request& req, hmd_msgs::GetPlan::
                   static_cast<long>(plan.dense.rows()), plan.feasibility, plan.seconds);
     res.message = summary;
     plan_pub_.publish(res.plan);
-    path_pub_.publish(toPath(res.plan));
-    markers_pub_.publish(toLevelMarkers(res.plan));
   } catch (const std::exception& e) {
     res.success = false;
     res.message = e.what();
     ROS_WARN_STREAM("get_plan refused: " << e.what());
+    return true;
+  }
+  // Pictures of a plan that was served: a failure to draw it is not the request's.
+  try {
+    path_pub_.publish(toPath(res.plan, planner_->scene(), origin));
+    markers_pub_.publish(toLevelMarkers(res.plan, planner_->scene(), origin));
+  } catch (const std::exception& e) {
+    ROS_WARN_STREAM_THROTTLE(10.0, "planner_node: cannot draw the plan: " << e.what());
   }
   return true;
+}
+
+Eigen::Vector3d PlannerNode::anchorPosition() {
+  const std::string body = planner_->scene().planAnchorBody();
+  if (body.empty()) return Eigen::Vector3d::Zero();
+  try {
+    const auto t = tf_buffer_.lookupTransform(frame_id_, body, ros::Time(0)).transform.translation;
+    return Eigen::Vector3d(t.x, t.y, t.z);
+  } catch (const tf2::TransformException& e) {
+    ROS_WARN_STREAM_THROTTLE(10.0, "planner_node: no tf of '" << body << "' in '" << frame_id_
+                                                              << "' (" << e.what()
+                                                              << "): plans drawn from the origin");
+    return Eigen::Vector3d::Zero();
+  }
 }
 
 }  // namespace hmd_planner

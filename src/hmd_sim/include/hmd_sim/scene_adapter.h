@@ -116,6 +116,18 @@ class SceneAdapter {
   //! above the floor; locomotion: the torso's x and height from the recorded full states).
   //! Throws std::invalid_argument naming the trajectory when it cannot be traced.
   virtual std::vector<Eigen::Vector3d> tracePath(const TrajectoryRecord& record) const = 0;
+  //! Where a plan's observations [N, obs_dim] put the robot, one point per state, for rviz; the
+  //! states are `stride` control periods apart. `origin` is the world position of the body
+  //! planAnchorBody() names at the plan's first state, for what the observation leaves out
+  //! (Maze2D: x, y just above the floor, origin unused; locomotion: the torso's x dead-reckoned
+  //! from origin by the planned x velocity, and its planned height; Kitchen: the end effector
+  //! from the planned joint positions, origin unused). Throws std::invalid_argument naming the
+  //! expected width when the states are not the scene's observations.
+  virtual std::vector<Eigen::Vector3d> planPoints(const Eigen::MatrixXd& states, int stride,
+                                                  const Eigen::Vector3d& origin) const = 0;
+  //! The simulator body (its tf frame) whose position is planPoints' origin; "" when the
+  //! observation holds the whole position.
+  virtual std::string planAnchorBody() const = 0;
   //! The family's scripted demonstrations of `transitions` steps or more, deterministic for a
   //! seed whatever the thread count (Maze2D: the waypoint expert's continuous streams, as D4RL
   //! collected them). Throws std::invalid_argument where the family's data come from a learned

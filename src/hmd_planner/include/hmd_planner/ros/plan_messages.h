@@ -11,10 +11,15 @@ namespace hmd_planner {
 //! Plan result -> hmd_msgs/Plan (levels coarse -> fine, dense states, actions).
 hmd_msgs::Plan toPlanMessage(const PlanResult& plan, const Planner& planner,
                              const std::string& frame_id, const ros::Time& stamp);
-//! The dense plan as a nav_msgs/Path in the plane z = 0.
-nav_msgs::Path toPath(const hmd_msgs::Plan& plan);
-//! One namespace per level ("level_<k>"): a LINE_STRIP and a SPHERE_LIST of its states, coarser
-//! levels drawn larger and in distinct colours, preceded by a DELETEALL of the previous plan.
-visualization_msgs::MarkerArray toLevelMarkers(const hmd_msgs::Plan& plan);
+//! The dense plan as a nav_msgs/Path, each state where the scene puts it (SceneAdapter::
+//! planPoints; `origin`: the scene's anchor body at the plan's first state, see planAnchorBody).
+nav_msgs::Path toPath(const hmd_msgs::Plan& plan, const hmd_sim::SceneAdapter& scene,
+                      const Eigen::Vector3d& origin);
+//! One namespace per level ("level_<k>"): a LINE_STRIP and a SPHERE_LIST of its states where the
+//! scene puts them (Maze2D: positions; locomotion: the torso), coarser levels drawn larger, a
+//! little higher and in distinct colours, preceded by a DELETEALL of the previous plan.
+visualization_msgs::MarkerArray toLevelMarkers(const hmd_msgs::Plan& plan,
+                                               const hmd_sim::SceneAdapter& scene,
+                                               const Eigen::Vector3d& origin);
 
 }  // namespace hmd_planner

@@ -152,6 +152,29 @@ std::vector<Eigen::Vector3d> KitchenAdapter::tracePath(const TrajectoryRecord& r
   return points;
 }
 
+std::vector<Eigen::Vector3d> KitchenAdapter::planPoints(const Eigen::MatrixXd& states,
+                                                        int /*stride*/,
+                                                        const Eigen::Vector3d& /*origin*/) const {
+  KitchenEnv env(spec_);
+  if (states.cols() != env.obsDim()) {
+    throw std::invalid_argument("plan states: " + std::to_string(states.cols()) +
+                                " columns, expected the kitchen's " + std::to_string(env.obsDim()) +
+                                " observations");
+  }
+  const int nq = env.model()->nq;
+  const int site = mj_name2id(env.model(), mjOBJ_SITE, "end_effector");
+  std::vector<Eigen::Vector3d> points;
+  points.reserve(static_cast<size_t>(states.rows()));
+  Eigen::VectorXd state = Eigen::VectorXd::Zero(env.stateDim());  // at rest: positions only
+  for (Eigen::Index i = 0; i < states.rows(); ++i) {
+    state.head(nq) = states.row(i).head(nq).transpose();
+    env.setState(state);
+    const mjtNum* p = env.data()->site_xpos + 3 * static_cast<ptrdiff_t>(site);
+    points.emplace_back(p[0], p[1], p[2]);
+  }
+  return points;
+}
+
 std::vector<TrajectoryRecord> KitchenAdapter::collectDemonstrations(int64_t transitions,
                                                                     uint64_t seed,
                                                                     int threads) const {

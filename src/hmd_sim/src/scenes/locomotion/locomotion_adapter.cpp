@@ -132,6 +132,24 @@ std::vector<Eigen::Vector3d> LocomotionAdapter::tracePath(const TrajectoryRecord
   return points;
 }
 
+std::vector<Eigen::Vector3d> LocomotionAdapter::planPoints(const Eigen::MatrixXd& states,
+                                                           int stride,
+                                                           const Eigen::Vector3d& origin) const {
+  if (states.cols() != obs_dim_) {
+    throw std::invalid_argument("plan states: " + std::to_string(states.cols()) +
+                                " columns, expected scene '" + spec_.name + "''s " +
+                                std::to_string(obs_dim_) + " observations");
+  }
+  std::vector<Eigen::Vector3d> points;
+  points.reserve(static_cast<size_t>(states.rows()));
+  double x = origin.x();
+  for (Eigen::Index i = 0; i < states.rows(); ++i) {
+    if (i > 0) x += states(i - 1, velocity_begin_) * stride * control_period_;
+    points.emplace_back(x, origin.y(), states(i, 0));
+  }
+  return points;
+}
+
 std::vector<TrajectoryRecord> LocomotionAdapter::collectDemonstrations(int64_t /*transitions*/,
                                                                        uint64_t /*seed*/,
                                                                        int /*threads*/) const {

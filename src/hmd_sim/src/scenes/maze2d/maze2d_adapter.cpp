@@ -193,6 +193,21 @@ void Maze2dAdapter::plotEpisode(const EpisodePicture& picture, const std::string
   plot.save(path);
 }
 
+std::vector<Eigen::Vector3d> Maze2dAdapter::planPoints(const Eigen::MatrixXd& states,
+                                                       int /*stride*/,
+                                                       const Eigen::Vector3d& /*origin*/) const {
+  if (states.cols() < 2) {
+    throw std::invalid_argument("plan states: " + std::to_string(states.cols()) +
+                                " columns, expected >= 2 (x, y first)");
+  }
+  std::vector<Eigen::Vector3d> points;
+  points.reserve(static_cast<size_t>(states.rows()));
+  for (Eigen::Index i = 0; i < states.rows(); ++i) {
+    points.emplace_back(states(i, 0), states(i, 1), 0.05);
+  }
+  return points;
+}
+
 std::vector<Eigen::Vector3d> Maze2dAdapter::tracePath(const TrajectoryRecord& record) const {
   if (record.obs_dim < 2) {
     throw std::invalid_argument("trajectory " + std::to_string(record.id) + ": obs_dim " +

@@ -196,6 +196,20 @@ TEST(KitchenAdapter, TracesTheHandFromRecordedStates) {
     nearest = std::min(nearest, (p - Eigen::Vector3d(-0.374, 0.626, 2.28)).norm());
   }
   EXPECT_LT(nearest, 0.1);
+  // A plan's observations put the hand where the same positions do (observations built from
+  // the recorded positions, the goal part left at zero).
+  const int nq = env.model()->nq;
+  Eigen::MatrixXd planned = Eigen::MatrixXd::Zero(record.length(), env.obsDim());
+  for (int t = 0; t < record.length(); ++t) {
+    for (int i = 0; i < nq; ++i) planned(t, i) = record.stateAt(t)[i];
+  }
+  const auto kitchen = hmd_sim::makeSceneAdapter("kitchen");
+  EXPECT_EQ(kitchen->planAnchorBody(), "");
+  const auto hand = kitchen->planPoints(planned, 1, Eigen::Vector3d::Zero());
+  ASSERT_EQ(hand.size(), path.size());
+  for (size_t t = 0; t < path.size(); t += 25) EXPECT_LT((hand[t] - path[t]).norm(), 1e-9) << t;
+  EXPECT_THROW(kitchen->planPoints(planned.leftCols(30), 1, Eigen::Vector3d::Zero()),
+               std::invalid_argument);
   hmd_sim::TrajectoryRecord stateless = record;
   stateless.states.clear();
   stateless.state_dim = 0;

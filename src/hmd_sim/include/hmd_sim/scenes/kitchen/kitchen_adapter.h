@@ -59,6 +59,11 @@ class KitchenAdapter : public SceneAdapter {
   void plotEpisode(const EpisodePicture& picture, const std::string& path) const override;
   //! The end effector's path, from the recorded full states.
   std::vector<Eigen::Vector3d> tracePath(const TrajectoryRecord& record) const override;
+  //! The end effector where the planned robot and object positions (the observation's first 30
+  //! values, the scene's qpos) put it.
+  std::vector<Eigen::Vector3d> planPoints(const Eigen::MatrixXd& states, int stride,
+                                          const Eigen::Vector3d& origin) const override;
+  std::string planAnchorBody() const override { return ""; }
   //! The scripted demonstrator's pool (collectKitchenPool) labelled as the partial dataset.
   std::vector<TrajectoryRecord> collectDemonstrations(int64_t transitions, uint64_t seed,
                                                       int threads) const override;

@@ -58,6 +58,11 @@ class LocomotionAdapter : public SceneAdapter {
   void plotEpisode(const EpisodePicture& picture, const std::string& path) const override;
   //! Needs the full states (qpos[0] = x, qpos[1] = height) that make collect records.
   std::vector<Eigen::Vector3d> tracePath(const TrajectoryRecord& record) const override;
+  //! The observation leaves out x: each state's x is the previous one's plus its planned x
+  //! velocity times stride control periods, from origin's x.
+  std::vector<Eigen::Vector3d> planPoints(const Eigen::MatrixXd& states, int stride,
+                                          const Eigen::Vector3d& origin) const override;
+  std::string planAnchorBody() const override { return "torso"; }
   //! Always throws: locomotion datasets come from SAC policies (make collect,
   //! hmd_collect_policy).
   std::vector<TrajectoryRecord> collectDemonstrations(int64_t transitions, uint64_t seed,

@@ -48,6 +48,9 @@ class Maze2dAdapter : public SceneAdapter {
                    const std::string& path) const override;
   void plotEpisode(const EpisodePicture& picture, const std::string& path) const override;
   std::vector<Eigen::Vector3d> tracePath(const TrajectoryRecord& record) const override;
+  std::vector<Eigen::Vector3d> planPoints(const Eigen::MatrixXd& states, int stride,
+                                          const Eigen::Vector3d& origin) const override;
+  std::string planAnchorBody() const override { return ""; }
   //! The waypoint expert's continuous streams (CollectKind::kStandard).
   std::vector<TrajectoryRecord> collectDemonstrations(int64_t transitions, uint64_t seed,
                                                       int threads) const override;
