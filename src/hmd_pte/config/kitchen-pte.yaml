@@ -9,10 +9,14 @@ rounds: 3
 transitions: 137000
 stitch:
   # Reachability and steps over the robot and object positions (the goal part is fixed by the
-  # task set) in units of D0's spread per dimension: joint angles, door angles and the kettle's
-  # position differ in scale.
-  normalize_reach: true
-  delta: 0.5
+  # task set) in their own units (radians, metres), not in units of D0's spread as locomotion
+  # does: the objects a demonstration leaves alone (the hinge cabinet always, the others in
+  # about a third of them) vary in D0 only by the observation noise, so dividing by their spread
+  # would make the noise dominate the distance (about sqrt(2 x 30) spread units between two
+  # states that agree on everything else). 0.3 in joint radians and metres is a reasoned value,
+  # not yet a measured one: no Kitchen stitcher has been trained.
+  normalize_reach: false
+  delta: 0.3
   # The observation has positions only; one source state at dt 0.08 still says where the arm is.
   source_context: 1
   # A 10-state bridge: the source's last state, then at least 5 free states, then the target's

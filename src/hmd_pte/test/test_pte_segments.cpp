@@ -125,7 +125,7 @@ TEST_F(PteSegmentsTest, FamilySettingsFitTenStepSegments) {
   const PteConfig kitchen = loadPteConfig(std::string(HMD_PTE_DIR) + "/config/kitchen-pte.yaml");
   EXPECT_EQ(kitchen.strategy, Strategy::kExponential);
   EXPECT_EQ(kitchen.transitions, 137000);
-  EXPECT_TRUE(kitchen.stitch.normalize_reach);
+  EXPECT_FALSE(kitchen.stitch.normalize_reach);  // noise-only spreads of untouched objects
   EXPECT_LE(kitchen.stitch.source_context + kitchen.stitch.max_prefix + 2, kSegment);
   EXPECT_LT(kitchen.stitch.min_bridge_index, kSegment);
 }
