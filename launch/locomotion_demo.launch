@@ -35,5 +35,5 @@
   </node>
   <node if="$(arg record)" pkg="rosbag" type="record" name="record"
         args="--lz4 -O $(arg bag) /observation /action /plan /scene_markers /tf"/>
-  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/../rviz/hmd.rviz"/>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/../rviz/locomotion_demo.rviz"/>
 </launch>
