@@ -19,7 +19,8 @@ LocomotionAdapter::LocomotionAdapter(LocomotionSpec spec) : spec_(std::move(spec
     if (!m->jnt_limited[j]) continue;
     // The observation leaves out qpos[0] (x): qpos index q is observation index q - 1.
     const int obs_index = m->jnt_qposadr[j] - 1;
-    limits_.push_back({obs_index, {m->jnt_range[2 * j], m->jnt_range[2 * j + 1]}});
+    const mjtNum* range = m->jnt_range + 2 * static_cast<ptrdiff_t>(j);
+    limits_.push_back({obs_index, {range[0], range[1]}});
   }
   velocity_begin_ = m->nq - 1;
   obs_dim_ = env.obsDim();
