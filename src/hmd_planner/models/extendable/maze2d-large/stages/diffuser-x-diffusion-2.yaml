@@ -1,0 +1,9 @@
+stage: diffuser-x-diffusion-2
+scene: maze2d-large
+artifact: src/hmd_planner/models/extendable/maze2d-large/diffuser-x/diffusion
+seconds: 7645
+threads: 1
+host_cpus: 2
+git_commit: d65eb87
+finished: 2026-12-17T19:44:48Z
+steps: 5200
