@@ -48,12 +48,7 @@ extendable_geometry() {
 # The stage list: a network's stages share one recipe and split its steps, so that no stage takes
 # much over an hour on one core.
 define_stages() {
-  add_stage d0 data d0 0 0
-  if [[ ! -f "$pte_models/stitcher/weights.pt" || -f "$models/stages/pte-stitcher-1.yaml" ]]; then
-    add_network_stages pte stitcher "$stitcher_steps" "$stitcher_hours" 2
-    add_stage pte-heads pte heads 0 0.05
-  fi
-  add_stage pte data pte 0 0.1
+  add_data_stages 2 0.1
   add_network_stages diffuser diffusion "$diffuser_steps" "$budget" 3
   add_stage diffuser-heads diffuser heads 0 0
   add_stage diffuser-eval diffuser eval 0 "$eval_hours"

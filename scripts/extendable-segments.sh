@@ -75,12 +75,7 @@ extendable_geometry() {
 }
 
 define_stages() {
-  add_stage d0 data d0 0 0
-  if [[ ! -f "$pte_models/stitcher/weights.pt" || -f "$models/stages/pte-stitcher-1.yaml" ]]; then
-    add_network_stages pte stitcher "$stitcher_steps" "$stitcher_hours" 1
-    add_stage pte-heads pte heads 0 0.05
-  fi
-  add_stage pte data pte 0 0.25
+  add_data_stages 1 0.25
   add_network_stages diffuser diffusion "$diffuser_steps" "$budget" 1
   add_network_stages diffuser value "$value_steps" "$value_budget" 1
   add_stage diffuser-heads diffuser heads 0 0
@@ -109,22 +104,30 @@ row_datasets() {  # row_datasets ROW: what a row trains on
   if [[ "$1" == diffuser ]]; then echo "[$work/d0.bag]"; else pte_union; fi
 }
 
-locomotion_trainer() {  # locomotion_trainer STEPS
-  printf 'trainer: {steps: %s, batch: 32, learning_rate: 5.0e-4, ema_decay: 0.995, ema_start: 1000, ema_every: 10, grad_clip: 1.0, log_every: 100, checkpoint_every: 2000, seed: 0, threads: %s}\n' \
-    "$(steps "$1")" "$threads"
+locomotion_trainer() {  # locomotion_trainer STEPS: recipes.sh's trainer at batch 32 (or trainer_batch)
+  trainer_yaml "$(steps "$1")" "${trainer_batch:-32}" 5.0e-4
 }
 
-# locomotion_diffusion OUT DATA STEPS LEVELS_BLOCK: a diffusion recipe on the 20-step schedule
-# Diffuser uses for locomotion (x0 prediction, no clipping: the data is Gaussian-normalised).
+# locomotion_diffusion OUT DATA STEPS NUM_LEVELS LEVELS_YAML [DIFFUSION_FIELDS]: a diffusion
+# recipe on the 20-step schedule Diffuser uses for locomotion (x0 prediction, no clipping: the
+# data is Gaussian-normalised), U-Net base 32 x (unet_mults, default 1, 2, 4).
 locomotion_diffusion() {
   cat <<YAML
 kind: diffusion
 out: $1
 datasets: $2
 normalizer: gaussian
-$4
+network:
+  unet: {base_dim: 32, dim_mults: [${unet_mults:-1, 2, 4}], kernel_size: 5, num_levels: $4}
+  diffusion: {n_steps: 20, predict_epsilon: false, clip_denoised: false${6:-}}
+$5
 $(locomotion_trainer "$3")
 YAML
+}
+
+level_yaml() {  # level_yaml LEVEL HORIZON STRIDE INCLUDE_ACTIONS [CONDITIONS]: one entry of levels
+  printf '    - level: %s\n      window: {horizon: %s, stride: %s, include_actions: %s}\n' "$1" "$2" "$3" "$4"
+  if [[ -n "${5:-}" ]]; then printf '      conditions: %s\n' "$5"; fi
 }
 
 # locomotion_value OUT DATA STEPS HORIZON STRIDE INCLUDE_ACTIONS: Diffuser's value head, returns
@@ -153,42 +156,21 @@ write_row_recipes() {
     diffuser|diffuser-x)
       local horizon=8 total=$diffuser_steps value_total=$value_steps
       if [[ "$row" == diffuser-x ]]; then horizon=32; total=$diffuser_x_steps; value_total=$value_x_steps; fi
-      locomotion_diffusion "$out/diffusion" "$data" "$total" "network:
-  unet: {base_dim: 32, dim_mults: [1, 2, 4], kernel_size: 5, num_levels: 0}
-  diffusion: {n_steps: 20, predict_epsilon: false, clip_denoised: false, action_weight: 10}
-  condition: start
+      locomotion_diffusion "$out/diffusion" "$data" "$total" 0 "  condition: start
   levels:
-    - level: 0
-      window: {horizon: $horizon, stride: 1, include_actions: true}" > "$r/diffusion.yaml"
+$(level_yaml 0 "$horizon" 1 true)" ", action_weight: 10" > "$r/diffusion.yaml"
       locomotion_value "$out/value" "$data" "$value_total" "$horizon" 1 true > "$r/value.yaml" ;;
     hd-x)
-      locomotion_diffusion "$out/high" "$data" "$hd_high_steps" "network:
-  unet: {base_dim: 32, dim_mults: [1, 2, 4], kernel_size: 5, num_levels: 0}
-  diffusion: {n_steps: 20, predict_epsilon: false, clip_denoised: false}
-  levels:
-    - level: 0
-      window: {horizon: 8, stride: 4, include_actions: false}
-      conditions: [[0]]" > "$r/high.yaml"
-      locomotion_diffusion "$out/low" "$data" "$hd_low_steps" "network:
-  unet: {base_dim: 32, dim_mults: [1, 2, 4], kernel_size: 5, num_levels: 0}
-  diffusion: {n_steps: 20, predict_epsilon: false, clip_denoised: false}
-  levels:
-    - level: 0
-      window: {horizon: 8, stride: 1, include_actions: false}
-      conditions: [[0, 4]]" > "$r/low.yaml"
+      locomotion_diffusion "$out/high" "$data" "$hd_high_steps" 0 "  levels:
+$(level_yaml 0 8 4 false "[[0]]")" > "$r/high.yaml"
+      locomotion_diffusion "$out/low" "$data" "$hd_low_steps" 0 "  levels:
+$(level_yaml 0 8 1 false "[[0, 4]]")" > "$r/low.yaml"
       locomotion_value "$out/value" "$data" "$value_jumpy_steps" 8 4 false > "$r/value.yaml"
       locomotion_idm "$out/inverse_dynamics" "$data" > "$r/inverse_dynamics.yaml" ;;
     hmd-x)
-      locomotion_diffusion "$out/diffusion" "$data" "$hmd_steps" "network:
-  unet: {base_dim: 32, dim_mults: [1, 2, 4], kernel_size: 5, num_levels: 2}
-  diffusion: {n_steps: 20, predict_epsilon: false, clip_denoised: false}
-  levels:
-    - level: 1
-      window: {horizon: 8, stride: 1, include_actions: false}
-      conditions: [[0], [0, 4]]
-    - level: 2
-      window: {horizon: 8, stride: 4, include_actions: false}
-      conditions: [[0]]" > "$r/diffusion.yaml"
+      locomotion_diffusion "$out/diffusion" "$data" "$hmd_steps" 2 "  levels:
+$(level_yaml 1 8 1 false "[[0], [0, 4]]")
+$(level_yaml 2 8 4 false "[[0]]")" > "$r/diffusion.yaml"
       locomotion_value "$out/value" "$data" "$value_jumpy_steps" 8 4 false > "$r/value.yaml"
       locomotion_idm "$out/inverse_dynamics" "$data" > "$r/inverse_dynamics.yaml" ;;
     *) echo "row '$row' is unknown: expected diffuser, diffuser-x, hd-x or hmd-x" >&2; return 2 ;;
@@ -245,14 +227,10 @@ $guide" ;;
 # (the committed hopper-medium one's recipe) and the heads PTE uses (inverse dynamics, reward).
 write_stitcher_recipe() {
   mkdir -p "$1/recipes"
-  locomotion_diffusion "$1/stitcher" "$2" "$stitcher_steps" "network:
-  unet: {base_dim: 32, dim_mults: [1, 2], kernel_size: 5, num_levels: 0}
-  diffusion: {n_steps: 20, predict_epsilon: false, clip_denoised: false}
-  levels:
-    - level: 0
-      window: {horizon: 10, stride: 1, include_actions: false}
-      conditions: [[0], [0, 9], [0, 8, 9], [0, 7, 8, 9], [0, 6, 7, 8, 9]]" |
-    sed 's/batch: 32/batch: 64/' > "$1/recipes/stitcher.yaml"
+  local unet_mults="1, 2" trainer_batch=64
+  locomotion_diffusion "$1/stitcher" "$2" "$stitcher_steps" 0 "  levels:
+$(level_yaml 0 10 1 false "[[0], [0, 9], [0, 8, 9], [0, 7, 8, 9], [0, 6, 7, 8, 9]]")" \
+    > "$1/recipes/stitcher.yaml"
   echo "$1/recipes/stitcher.yaml"
 }
 write_pte_head_recipes() {  # Kitchen's rewards are labelled from the states: no reward head

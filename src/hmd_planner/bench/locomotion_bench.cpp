@@ -8,12 +8,13 @@
 // speed does not depend on the weights. Prints `locomotion_decision_hz: <x>` (HM-Diffuser-X) and
 // `locomotion_speedup_vs_diffuser: <y>`.
 // `hmd_locomotion_bench [--repeats N] [--threads 1]`
-#include <chrono>
+#include <algorithm>
 #include <cstdio>
 
 #include "hmd_planner/planning/recursive_planner.h"
 #include "hmd_sim/cli_args.h"
 #include "hmd_sim/scene_registry.h"
+#include "plan_timing.h"
 
 namespace {
 
@@ -63,7 +64,7 @@ HeadModel untrainedInverseDynamics() {
   return head;
 }
 
-// Mean seconds per decision over `repeats`, after one warm-up (first-touch allocations).
+// Mean seconds per replanning decision (see the top of the file) over `repeats` seeds.
 double secondsPerDecision(Planner& planner, int candidates, const char* sampler, int steps,
                           int repeats) {
   PlanRequest request;
@@ -74,13 +75,7 @@ double secondsPerDecision(Planner& planner, int candidates, const char* sampler,
   request.candidates = candidates;
   request.sampler = sampler;
   request.steps = steps;
-  planner.plan(request);
-  const auto t0 = std::chrono::steady_clock::now();
-  for (int i = 0; i < repeats; ++i) {
-    request.seed = static_cast<uint64_t>(i);
-    planner.plan(request);
-  }
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / repeats;
+  return secondsPerPlan(planner, request, repeats);
 }
 
 }  // namespace

@@ -8,12 +8,12 @@
 // (auto: the lean U-Net forward for small batches). `hmd_planner_bench [--repeats N] [--steps 10]
 // [--eta 1] [--replan-steps 2] [--threads 1]`; prints `speedup_vs_diffuser: <x>` and `replan_hz:
 // <y>`.
-#include <chrono>
 #include <cstdio>
 
 #include "hmd_planner/planning/recursive_planner.h"
 #include "hmd_sim/cli_args.h"
 #include "hmd_sim/scene_registry.h"
+#include "plan_timing.h"
 
 namespace {
 
@@ -37,16 +37,6 @@ DiffusionModel untrained(const UNetConfig& unet, const DiffusionConfig& diffusio
   model.diffusion = std::make_unique<GaussianDiffusion>(net, diffusion);
   model.diffusion->setInferencePath(path);
   return model;
-}
-
-double secondsPerPlan(Planner& planner, PlanRequest request, int repeats) {
-  planner.plan(request);  // warm-up: first-touch allocations
-  const auto t0 = std::chrono::steady_clock::now();
-  for (int i = 0; i < repeats; ++i) {
-    request.seed = static_cast<uint64_t>(i);
-    planner.plan(request);
-  }
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / repeats;
 }
 
 }  // namespace

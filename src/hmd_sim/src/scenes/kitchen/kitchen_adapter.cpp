@@ -24,7 +24,12 @@ KitchenAdapter::KitchenAdapter(KitchenSpec spec) : spec_(std::move(spec)) {
                         m->jnt_range[2 * static_cast<ptrdiff_t>(j) + 1]}});
   }
   control_period_ = env.dt();
+  nq_ = m->nq;
+  obs_dim_ = env.obsDim();
+  state_dim_ = env.stateDim();
 }
+
+KitchenAdapter::~KitchenAdapter() = default;
 
 std::unique_ptr<MujocoEnv> KitchenAdapter::makeEnv() const {
   return std::make_unique<KitchenEnv>(spec_);
@@ -130,49 +135,48 @@ void KitchenAdapter::plotEpisode(const EpisodePicture& picture, const std::strin
   savePng(image, path);
 }
 
-std::vector<Eigen::Vector3d> KitchenAdapter::tracePath(const TrajectoryRecord& record) const {
-  KitchenEnv env(spec_);
-  if (record.state_dim != env.stateDim() || record.states.empty()) {
-    throw std::invalid_argument("trajectory " + std::to_string(record.id) +
-                                ": no full states recorded (state_dim " +
-                                std::to_string(record.state_dim) + "), expected " +
-                                std::to_string(env.stateDim()) + " as make collect writes");
-  }
-  const int site = mj_name2id(env.model(), mjOBJ_SITE, "end_effector");
+std::vector<Eigen::Vector3d> KitchenAdapter::handPositions(
+    Eigen::Index rows, const std::function<void(Eigen::Index, Eigen::VectorXd&)>& fill) const {
+  const std::lock_guard<std::mutex> lock(hand_mutex_);
+  if (!hand_env_) hand_env_ = std::make_unique<KitchenEnv>(spec_);
+  const int site = mj_name2id(hand_env_->model(), mjOBJ_SITE, "end_effector");
   std::vector<Eigen::Vector3d> points;
-  points.reserve(static_cast<size_t>(record.length()));
-  Eigen::VectorXd state(env.stateDim());
-  for (int t = 0; t < record.length(); ++t) {
-    const float* s = record.stateAt(t);
-    for (int i = 0; i < env.stateDim(); ++i) state[i] = s[i];
-    env.setState(state);
-    const mjtNum* p = env.data()->site_xpos + 3 * static_cast<ptrdiff_t>(site);
+  points.reserve(static_cast<size_t>(rows));
+  Eigen::VectorXd state = Eigen::VectorXd::Zero(state_dim_);
+  for (Eigen::Index t = 0; t < rows; ++t) {
+    fill(t, state);
+    hand_env_->setState(state);
+    const mjtNum* p = hand_env_->data()->site_xpos + 3 * static_cast<ptrdiff_t>(site);
     points.emplace_back(p[0], p[1], p[2]);
   }
   return points;
 }
 
+std::vector<Eigen::Vector3d> KitchenAdapter::tracePath(const TrajectoryRecord& record) const {
+  if (record.state_dim != state_dim_ || record.states.empty()) {
+    throw std::invalid_argument("trajectory " + std::to_string(record.id) +
+                                ": no full states recorded (state_dim " +
+                                std::to_string(record.state_dim) + "), expected " +
+                                std::to_string(state_dim_) + " as make collect writes");
+  }
+  return handPositions(record.length(), [&](Eigen::Index t, Eigen::VectorXd& state) {
+    const float* s = record.stateAt(static_cast<int>(t));
+    for (int i = 0; i < state_dim_; ++i) state[i] = s[i];
+  });
+}
+
 std::vector<Eigen::Vector3d> KitchenAdapter::planPoints(const Eigen::MatrixXd& states,
                                                         int /*stride*/,
                                                         const Eigen::Vector3d& /*origin*/) const {
-  KitchenEnv env(spec_);
-  if (states.cols() != env.obsDim()) {
+  if (states.cols() != obs_dim_) {
     throw std::invalid_argument("plan states: " + std::to_string(states.cols()) +
-                                " columns, expected the kitchen's " + std::to_string(env.obsDim()) +
+                                " columns, expected the kitchen's " + std::to_string(obs_dim_) +
                                 " observations");
   }
-  const int nq = env.model()->nq;
-  const int site = mj_name2id(env.model(), mjOBJ_SITE, "end_effector");
-  std::vector<Eigen::Vector3d> points;
-  points.reserve(static_cast<size_t>(states.rows()));
-  Eigen::VectorXd state = Eigen::VectorXd::Zero(env.stateDim());  // at rest: positions only
-  for (Eigen::Index i = 0; i < states.rows(); ++i) {
-    state.head(nq) = states.row(i).head(nq).transpose();
-    env.setState(state);
-    const mjtNum* p = env.data()->site_xpos + 3 * static_cast<ptrdiff_t>(site);
-    points.emplace_back(p[0], p[1], p[2]);
-  }
-  return points;
+  // At rest: only the positions decide where the hand is.
+  return handPositions(states.rows(), [&](Eigen::Index t, Eigen::VectorXd& state) {
+    state.head(nq_) = states.row(t).head(nq_).transpose();
+  });
 }
 
 std::vector<TrajectoryRecord> KitchenAdapter::collectDemonstrations(int64_t transitions,

@@ -1,5 +1,8 @@
 #pragma once
 
+#include <functional>
+#include <memory>
+#include <mutex>
 #include <utility>
 #include <vector>
 
@@ -12,9 +15,12 @@ namespace hmd_sim {
 //! inpaint: the task set, an evaluation task, fixes the goal part of the observation); plan
 //! feasibility from the joint ranges of the robot and the articulated objects; rewards a
 //! function of the observation, so PTE labels stitched data exactly.
+class KitchenEnv;
+
 class KitchenAdapter : public SceneAdapter {
  public:
   explicit KitchenAdapter(KitchenSpec spec);
+  ~KitchenAdapter() override;
 
   const std::string& scene() const override { return spec_.name; }
   std::string family() const override { return "kitchen"; }
@@ -71,7 +77,18 @@ class KitchenAdapter : public SceneAdapter {
   static constexpr double kJointTolerance = 0.05;
 
  private:
+  //! The end effector at `rows` simulator states, `fill(t, state)` writing the t-th. One env,
+  //! made on first use, serves every call (compiling the MJCF for each plan drawn would cost
+  //! more than drawing it); concurrent callers take turns.
+  std::vector<Eigen::Vector3d> handPositions(
+      Eigen::Index rows, const std::function<void(Eigen::Index, Eigen::VectorXd&)>& fill) const;
+
   KitchenSpec spec_;
+  int nq_ = 0;  //!< qpos width: the observation's and the state's first nq_ values
+  int obs_dim_ = 0;
+  int state_dim_ = 0;
+  mutable std::mutex hand_mutex_;
+  mutable std::unique_ptr<KitchenEnv> hand_env_;
   //! (observation index, low, high) of every limited hinge or slide coordinate.
   std::vector<std::pair<int, std::pair<double, double>>> limits_;
   double control_period_ = 0.0;
