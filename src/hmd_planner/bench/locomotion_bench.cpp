@@ -5,8 +5,9 @@
 // H 32 with actions, its hopper U-Net (base 32, mults 1, 2, 4, 8), 64 candidates, 20 DDPM steps,
 // 2 guide steps. The table rows' lighter protocol (16 candidates, DDIM 5) runs for every planner
 // at the shapes scripts/extendable-segments.sh trains. Networks are untrained with those shapes:
-// speed does not depend on the weights. Prints `locomotion_decision_hz: <x>` (HM-Diffuser-X) and
-// `locomotion_speedup_vs_diffuser: <y>`.
+// speed does not depend on the weights. Prints `locomotion_decision_hz: <x>` (HM-Diffuser-X),
+// `locomotion_speedup_vs_diffuser: <y>` and `locomotion_decision_hz_warm: <z>` (HM-Diffuser-X
+// warm-started from its previous decision one step on, 0.4 of the schedule: DDIM 2 of 5).
 // `hmd_locomotion_bench [--repeats N] [--threads 1]`
 #include <algorithm>
 #include <cstdio>
@@ -66,7 +67,7 @@ HeadModel untrainedInverseDynamics() {
 
 // Mean seconds per replanning decision (see the top of the file) over `repeats` seeds.
 double secondsPerDecision(Planner& planner, int candidates, const char* sampler, int steps,
-                          int repeats) {
+                          int repeats, double warm_start_noise = 0.0) {
   PlanRequest request;
   request.objective = "return";
   request.start = Eigen::VectorXd::Zero(kObsDim);
@@ -75,6 +76,10 @@ double secondsPerDecision(Planner& planner, int candidates, const char* sampler,
   request.candidates = candidates;
   request.sampler = sampler;
   request.steps = steps;
+  if (warm_start_noise > 0.0) {
+    const PlanResult previous = planner.plan(request);
+    request.warm_start = {previous.levels, previous.actions, 1, warm_start_noise};
+  }
   return secondsPerPlan(planner, request, repeats);
 }
 
@@ -130,6 +135,7 @@ int main(int argc, char** argv) {
     const double dx = secondsPerDecision(diffuser_x, 16, "ddim", 5, repeats);
     const double hd_s = secondsPerDecision(hd, 16, "ddim", 5, repeats);
     const double hmd_s = secondsPerDecision(hmd, 16, "ddim", 5, repeats);
+    const double hmd_warm = secondsPerDecision(hmd, 16, "ddim", 5, repeats, 0.4);
     std::printf("hopper return decision (guided, first window of each level), %d thread(s):\n",
                 torch::get_num_threads());
     auto row = [](const char* name, double seconds) {
@@ -140,8 +146,10 @@ int main(int argc, char** argv) {
     row("Diffuser-X row (H 32, 16 candidates, DDIM 5)", dx);
     row("HD-X row (8 x 4 high, 8 low, 16 candidates, DDIM 5)", hd_s);
     row("HM-Diffuser-X row (levels 1/4, 8-state windows, 16 candidates, DDIM 5)", hmd_s);
+    row("HM-Diffuser-X row, warm start 0.4 (DDIM 2 of 5)", hmd_warm);
     std::printf("locomotion_decision_hz: %.1f\n", 1.0 / hmd_s);
     std::printf("locomotion_speedup_vs_diffuser: %.1f\n", reference / hmd_s);
+    std::printf("locomotion_decision_hz_warm: %.1f\n", 1.0 / hmd_warm);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "hmd_locomotion_bench: %s\n", e.what());

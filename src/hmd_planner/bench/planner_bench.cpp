@@ -6,8 +6,9 @@
 // Measurements). Networks are untrained with the shipped shapes: speed does not depend on the
 // weights. Every planner runs twice, on LibTorch's eager forward and on the shipped default
 // (auto: the lean U-Net forward for small batches). `hmd_planner_bench [--repeats N] [--steps 10]
-// [--eta 1] [--replan-steps 2] [--threads 1]`; prints `speedup_vs_diffuser: <x>` and `replan_hz:
-// <y>`.
+// [--eta 1] [--replan-steps 2] [--warm-start-noise 0.5] [--threads 1]`; prints
+// `speedup_vs_diffuser: <x>`, `replan_hz: <y>` and `replan_hz_warm: <z>` (the same decision
+// warm-started from the previous one 26 steps on, that share of the schedule run again).
 #include <cstdio>
 
 #include "hmd_planner/planning/recursive_planner.h"
@@ -43,10 +44,12 @@ DiffusionModel untrained(const UNetConfig& unet, const DiffusionConfig& diffusio
 
 int main(int argc, char** argv) {
   try {
-    const hmd_sim::CliArgs args(argc, argv, {"repeats", "steps", "eta", "replan-steps", "threads"});
+    const hmd_sim::CliArgs args(
+        argc, argv, {"repeats", "steps", "eta", "replan-steps", "threads", "warm-start-noise"});
     const int repeats = static_cast<int>(args.integer("repeats", 5, 1, 1000));
     const int steps = static_cast<int>(args.integer("steps", 10, 1, 256));
     const int replan_steps = static_cast<int>(args.integer("replan-steps", 2, 1, 256));
+    const double warm_start_noise = args.real("warm-start-noise", 0.5, 0.01, 1.0);
     // One thread: at these batch sizes a second OpenMP thread costs more than it gives here.
     torch::set_num_threads(static_cast<int>(args.integer("threads", 1, 1, 64)));
     const auto scene = hmd_sim::makeSceneAdapter("maze2d-large");
@@ -57,7 +60,7 @@ int main(int argc, char** argv) {
     request.goal = Eigen::Vector2d(7.0, 9.0);
 
     struct Times {
-      double diffuser, hd, hmd, replan_full, replan;
+      double diffuser, hd, hmd, replan_full, replan, replan_warm;
     };
     // Every planner on one U-Net forward: LibTorch eager, or the shipped default (auto: the
     // lean path for small batches, gaussian_diffusion.h).
@@ -87,6 +90,10 @@ int main(int argc, char** argv) {
       times.replan_full = secondsPerPlan(hmd, replan, repeats);
       replan.steps = replan_steps;
       times.replan = secondsPerPlan(hmd, replan, repeats * 10);
+      // The closed loop's next decision, one replanning interval (26 steps) along this one.
+      const PlanResult previous = hmd.plan(replan);
+      replan.warm_start = {previous.levels, previous.actions, 26, warm_start_noise};
+      times.replan_warm = secondsPerPlan(hmd, replan, repeats * 10);
       return times;
     };
     const Times eager = measure(InferencePath::kEager);
@@ -104,6 +111,11 @@ int main(int argc, char** argv) {
     std::printf("  %-48s %8.4f  %8.4f\n",
                 ("the same with DDIM " + std::to_string(replan_steps) + " steps per level").c_str(),
                 eager.replan, lean.replan);
+    std::printf("  %-48s %8.4f  %8.4f\n",
+                ("the same warm-started, " + std::to_string(warm_start_noise).substr(0, 4) +
+                 " of the schedule")
+                    .c_str(),
+                eager.replan_warm, lean.replan_warm);
     // The headline ratios: the shipped HM-Diffuser (auto) against Diffuser's protocol as its
     // reference implementation runs it (LibTorch eager), then both on the lean path.
     std::printf("speedup_vs_diffuser: %.1f\n", eager.diffuser / lean.hmd);
@@ -113,6 +125,7 @@ int main(int argc, char** argv) {
     std::printf("replan_hz_full_steps: %.1f\n", 1.0 / lean.replan_full);
     std::printf("replan_hz: %.1f\n", 1.0 / lean.replan);
     std::printf("replan_hz_eager: %.1f\n", 1.0 / eager.replan);
+    std::printf("replan_hz_warm: %.1f\n", 1.0 / lean.replan_warm);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "hmd_planner_bench: %s\n", e.what());

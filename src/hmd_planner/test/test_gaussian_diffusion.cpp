@@ -44,6 +44,22 @@ double lineError(GaussianDiffusion& d, uint64_t seed) {
   return (sample - truth).abs().mean().item<double>();
 }
 
+// Adam steps on straight lines pinned at the start, and at the end unless `start_only`.
+void trainOnLines(GaussianDiffusion& d, int steps = 600, bool start_only = false) {
+  torch::optim::Adam adam(d.model()->parameters(), torch::optim::AdamOptions(2e-3));
+  auto gen = hmd_planner::makeGenerator(0);
+  for (int step = 0; step < steps; ++step) {
+    const auto x0 = lines(64, 16, gen);
+    Inpainting c(64, 16, 2);
+    c.set(0, 0, x0.select(1, 0));
+    if (!start_only) c.set(15, 0, x0.select(1, 15));
+    adam.zero_grad();
+    const auto loss = d.loss(x0, c, {}, gen);
+    loss.backward();
+    adam.step();
+  }
+}
+
 }  // namespace
 
 TEST(DiffusionSchedule, MatchesTheCosineFormula) {
@@ -136,18 +152,7 @@ TEST(GaussianDiffusion, TinyModelLearnsStraightLines) {
   GaussianDiffusion d(TemporalUNet(UNetConfig{2, 32, {1, 2}, 5, 0}),
                       DiffusionConfig{20, false, true, 0, 1.0});
   const double untrained = lineError(d, 100);
-  torch::optim::Adam adam(d.model()->parameters(), torch::optim::AdamOptions(2e-3));
-  auto gen = hmd_planner::makeGenerator(0);
-  for (int step = 0; step < 600; ++step) {
-    const auto x0 = lines(64, 16, gen);
-    Inpainting c(64, 16, 2);
-    c.set(0, 0, x0.select(1, 0));
-    c.set(15, 0, x0.select(1, 15));
-    adam.zero_grad();
-    const auto loss = d.loss(x0, c, {}, gen);
-    loss.backward();
-    adam.step();
-  }
+  trainOnLines(d);
   const double trained = lineError(d, 100);
   std::printf("straight lines, mean |error|: untrained %.3f, trained %.3f\n", untrained, trained);
   EXPECT_LT(trained, 0.05);
@@ -186,4 +191,41 @@ TEST(GaussianDiffusion, AGuideMovesEveryStepWithItsOwnGradientsAndConditionsStil
   const auto ddpm = d.sampleDdpm(condition, level, ddpm_gen, guide);
   EXPECT_EQ(calls, 10);
   EXPECT_TRUE(torch::equal(condition.apply(ddpm), ddpm));
+}
+
+// A warm start re-noises a prior to a step of the schedule and denoises only from there. Lines
+// pinned at their start alone leave the end to the sample: from a late step it keeps the
+// prior's line, from the first step it draws a line of its own as a cold start does. A prior of
+// another shape or a step off the schedule is refused.
+TEST(GaussianDiffusion, AWarmStartKeepsItsPriorByTheShareOfTheScheduleItSkips) {
+  torch::set_num_threads(2);
+  torch::manual_seed(0);
+  GaussianDiffusion d(TemporalUNet(UNetConfig{2, 32, {1, 2}, 5, 0}),
+                      DiffusionConfig{20, false, true, 0, 1.0});
+  trainOnLines(d, 300, true);
+  auto gen = hmd_planner::makeGenerator(100);
+  const auto prior = lines(64, 16, gen);
+  Inpainting c(64, 16, 2);
+  c.set(0, 0, prior.select(1, 0));
+  auto distance = [&](const torch::Tensor& x) { return (x - prior).abs().mean().item<double>(); };
+  auto sample = [&](int64_t step, int steps, uint64_t seed) {
+    auto g = hmd_planner::makeGenerator(seed);
+    return d.sampleDdim(c, {}, steps, 0.0, g, {}, hmd_planner::SampleStart{prior, step});
+  };
+  auto g = hmd_planner::makeGenerator(7);
+  const double cold = distance(d.sampleDdim(c, {}, 10, 0.0, g));
+  const auto late = sample(2, 3, 7);
+  const double early = distance(sample(19, 10, 7));
+  std::printf("mean |sample - prior|: cold %.3f, warm from step 19 %.3f, from step 2 %.3f\n", cold,
+              early, distance(late));
+  EXPECT_LT(distance(late), 0.5 * cold);
+  EXPECT_GT(early, 0.5 * cold);
+  EXPECT_TRUE(torch::equal(late, sample(2, 3, 7)));  // a fixed seed reproduces the plan
+  EXPECT_TRUE(torch::equal(late.masked_select(c.mask()), c.values().masked_select(c.mask())));
+  EXPECT_THROW(d.sampleDdim(c, {}, 3, 0.0, g, {}, {prior.slice(1, 0, 8), 5}),
+               std::invalid_argument);
+  EXPECT_THROW(d.sampleDdpm(c, {}, g, {}, {prior, 20}), std::invalid_argument);
+  EXPECT_THROW(d.sampleDdim(c, {}, 7, 0.0, g, {}, {prior, 5}), std::invalid_argument);
+  EXPECT_EQ(d.ddimTimesteps(3, 6), (std::vector<int64_t>{4, 2, 0}));
+  EXPECT_EQ(d.sampleDdpm(c, {}, g, {}, {prior, 3}).sizes(), prior.sizes());
 }

@@ -93,6 +93,38 @@ TEST_F(PlannerNodeTest, BudgetSizesThePlanAndReplanningModeRefinesTheFirstWindow
   EXPECT_NEAR(replan.response.plan.dense_states[0], 3.0, 1e-4);
 }
 
+// A replan warm-started from the plan being followed: the same request gives the same plan, a
+// warm start without a plan or with a plan whose arrays disagree with their dims is refused by
+// name, and the node keeps serving.
+TEST_F(PlannerNodeTest, AWarmStartReplansFromThePlanItIsGiven) {
+  auto first = request({3.0F, 1.0F, 0.0F, 0.0F}, {1.0F, 1.0F}, 3);
+  ASSERT_TRUE(client_.call(first));
+  ASSERT_TRUE(first.response.success) << first.response.message;
+  auto warm = request({3.0F, 1.0F, 0.0F, 0.0F}, {1.0F, 1.0F}, 3);
+  warm.request.first_segment_only = true;
+  warm.request.warm_start_noise = 0.5F;
+  warm.request.warm_start_plan = first.response.plan;
+  warm.request.warm_start_steps_executed = 2;
+  auto again = warm;
+  ASSERT_TRUE(client_.call(warm));
+  ASSERT_TRUE(warm.response.success) << warm.response.message;
+  ASSERT_TRUE(client_.call(again));
+  EXPECT_EQ(warm.response.plan.dense_states, again.response.plan.dense_states);
+  EXPECT_NEAR(warm.response.plan.dense_states[0], 3.0, 1e-4);
+
+  auto no_plan = warm;
+  no_plan.request.warm_start_plan = hmd_msgs::Plan();
+  EXPECT_NE(refusal(no_plan).find("warm_start.levels"), std::string::npos);
+  auto short_level = warm;
+  short_level.request.warm_start_plan.levels[0].states.pop_back();
+  EXPECT_NE(refusal(short_level).find("warm_start_plan.levels[0].states"), std::string::npos);
+  auto too_noisy = warm;
+  too_noisy.request.warm_start_noise = 2.0F;
+  EXPECT_NE(refusal(too_noisy).find("warm_start.noise"), std::string::npos);
+  ASSERT_TRUE(client_.call(first));
+  EXPECT_TRUE(first.response.success) << first.response.message;
+}
+
 TEST_F(PlannerNodeTest, EveryBadRequestIsRefusedWithItsReason) {
   EXPECT_NE(refusal(request({3.0F, 1.0F}, {1.0F, 1.0F})).find("start: expected 4 values"),
             std::string::npos);

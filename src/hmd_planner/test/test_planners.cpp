@@ -103,6 +103,19 @@ class PlannerTest : public ::testing::Test {
     return r;
   }
 
+  // Begins `loop` on the episode's start and goal (seed 7) and runs its first `steps` steps.
+  static void runEpisodeStart(ClosedLoop& loop, const Planner& planner,
+                              const hmd_sim::EpisodeSetup& setup, int steps) {
+    PlanRequest first;
+    first.start = setup.start;
+    first.goal = setup.goal;
+    first.seed = 7;
+    loop.begin(first);
+    const auto env = planner.scene().makeEnv();
+    env->reset(hmd_sim::ResetRequest{1, setup.start, setup.goal});
+    for (int t = 0; t < steps; ++t) env->step(loop.act(env->observation()));
+  }
+
   static fs::path root_;
   static std::unique_ptr<DepthObjective> depth_;
 };
@@ -477,15 +490,8 @@ TEST_F(PlannerTest, TheClosedLoopReplansOnItsScheduleWithDerivedSeedsAlongTheFir
       },
       planner->sceneAdapter(), ReplanSchedule{4, 2, 6},
       std::make_unique<PdController>(setup.goal.head<2>(), 0.5));
-  PlanRequest first;
-  first.start = setup.start;
-  first.goal = setup.goal;
-  first.seed = 7;
-  loop.begin(first);
+  runEpisodeStart(loop, *planner, setup, 13);
   EXPECT_TRUE(loop.firstPlan().sized);
-  const auto env = planner->scene().makeEnv();
-  env->reset(hmd_sim::ResetRequest{1, setup.start, setup.goal});
-  for (int t = 0; t < 13; ++t) env->step(loop.act(env->observation()));
   ASSERT_EQ(asked.size(), 4U);  // the first plan, then replans at steps 4, 8 and 12
   EXPECT_EQ(loop.replans(), 3);
   EXPECT_FALSE(asked[0].first_segment_only);
@@ -538,4 +544,114 @@ TEST_F(PlannerTest, LeanAndEagerInferenceGiveTheSamePlanAndTheFieldIsChecked) {
   }
   write(dir / "planner.yaml", text + "inference: lean\n");
   EXPECT_LT((loadPlanner(dir.string())->plan(r).dense - eager.dense).cwiseAbs().maxCoeff(), 1e-3);
+}
+
+TEST(WarmStart, ShiftsTheLevelOfTheSameStrideAndHoldsItsLastState) {
+  WarmStart warm;
+  Eigen::MatrixXd coarse(3, 2);
+  coarse << 0, 0, 4, 8, 8, 16;  // stride 4: steps 0, 4, 8
+  Eigen::MatrixXd dense(3, 2);
+  dense << 0, 0, 1, 2, 2, 4;  // stride 1: steps 0, 1, 2
+  warm.levels = {{2, 4, coarse}, {1, 1, dense}};
+  warm.steps_executed = 2;
+  // Stride 4, two steps in: half-way between rows 0 and 1, then 1 and 2, then held at the end.
+  const Eigen::MatrixXd shifted = *warm.window(4, 0, 3);
+  EXPECT_TRUE(shifted.row(0).isApprox(Eigen::RowVector2d(2, 4)));
+  EXPECT_TRUE(shifted.row(1).isApprox(Eigen::RowVector2d(6, 12)));
+  EXPECT_TRUE(shifted.row(2).isApprox(Eigen::RowVector2d(8, 16)));
+  // A window starting 4 steps further on, at the dense level: past its end, so held.
+  const Eigen::MatrixXd later = *warm.window(1, 4, 2);
+  EXPECT_TRUE(later.row(0).isApprox(Eigen::RowVector2d(2, 4)));
+  EXPECT_TRUE(later.row(1).isApprox(Eigen::RowVector2d(2, 4)));
+  EXPECT_FALSE(warm.window(2, 0, 3).has_value());  // no level of stride 2
+  EXPECT_FALSE(warm.actionWindow(0, 2).has_value());
+  warm.actions = Eigen::MatrixXd::Identity(2, 2);
+  EXPECT_TRUE(warm.actionWindow(-2, 1)->row(0).isApprox(Eigen::RowVector2d(1, 0)));
+  EXPECT_FALSE(warm.active());
+}
+
+// A warm start plans from the previous plan shifted by the steps executed: the same seed and
+// prior give the same plan, another prior another plan, and every field of it is checked by name.
+TEST_F(PlannerTest, AWarmStartIsReproducibleFollowsItsPriorAndIsChecked) {
+  for (const std::string kind : {"hmd", "hd", "diffuser"}) {
+    SCOPED_TRACE(kind);
+    auto planner = loadPlanner((root_ / kind).string());
+    PlanRequest r = request({3.0, 1.0, 0.0, 0.0}, {1.0, 1.0});
+    const PlanResult cold = planner->plan(r);
+    PlanRequest other = r;
+    other.seed = 11;
+    const PlanResult elsewhere = planner->plan(other);
+    r.warm_start = {cold.levels, cold.actions, 2, 0.5};
+    const PlanResult warm = planner->plan(r);
+    EXPECT_TRUE(warm.dense.isApprox(planner->plan(r).dense));
+    EXPECT_FALSE(warm.dense.isApprox(cold.dense, 1e-6));
+    PlanRequest from_elsewhere = r;
+    from_elsewhere.warm_start = {elsewhere.levels, elsewhere.actions, 2, 0.5};
+    EXPECT_FALSE(warm.dense.isApprox(planner->plan(from_elsewhere).dense, 1e-6));
+    EXPECT_NEAR(warm.dense(0, 0), 3.0, 1e-4);  // the start is still inpainted
+
+    auto refused = [&](PlanRequest bad, const std::string& field) {
+      try {
+        planner->plan(bad);
+        ADD_FAILURE() << "accepted a bad " << field;
+      } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+      }
+    };
+    PlanRequest bad = r;
+    bad.warm_start.noise = 1.5;
+    refused(bad, "warm_start.noise");
+    bad = r;
+    bad.warm_start.steps_executed = -1;
+    refused(bad, "warm_start.steps_executed");
+    bad = r;
+    bad.warm_start.levels.front().states = Eigen::MatrixXd::Zero(3, 2);
+    refused(bad, "warm_start.levels[0].states");
+    bad = r;
+    bad.warm_start.levels.front().stride = 0;
+    refused(bad, "warm_start.levels[0].stride");
+    bad = r;
+    bad.warm_start.levels.clear();
+    refused(bad, "warm_start.levels");
+    bad = r;
+    bad.warm_start.actions = Eigen::MatrixXd::Constant(3, 5, 0.0);
+    refused(bad, "warm_start.actions");
+  }
+}
+
+// With warm_start_noise set, every replan carries the plan being followed and the steps taken
+// on it; a warm start without replanning, or out of range, is refused.
+TEST_F(PlannerTest, TheClosedLoopWarmStartsEachReplanFromThePlanItFollows) {
+  auto planner = loadPlanner((root_ / "hmd").string());
+  const hmd_sim::EpisodeSetup setup = planner->scene().evaluationEpisode("single", 1);
+  std::vector<PlanRequest> asked;
+  std::vector<PlanResult> answered;
+  ClosedLoop loop(
+      [&](const PlanRequest& r) {
+        asked.push_back(r);
+        answered.push_back(planner->plan(r));
+        return answered.back();
+      },
+      planner->sceneAdapter(), ReplanSchedule{3, 2, 6, 0.4},
+      std::make_unique<PdController>(setup.goal.head<2>(), 0.5));
+  runEpisodeStart(loop, *planner, setup, 7);
+  ASSERT_EQ(asked.size(), 3U);  // the first plan, then replans at steps 3 and 6
+  EXPECT_FALSE(asked[0].warm_start.active());
+  for (size_t k = 1; k < asked.size(); ++k) {
+    const WarmStart& warm = asked[k].warm_start;
+    EXPECT_DOUBLE_EQ(warm.noise, 0.4);
+    EXPECT_EQ(warm.steps_executed, 3);
+    ASSERT_EQ(warm.levels.size(), answered[k - 1].levels.size());
+    for (size_t l = 0; l < warm.levels.size(); ++l) {
+      EXPECT_TRUE(warm.levels[l].states.isApprox(answered[k - 1].levels[l].states));
+    }
+  }
+  EXPECT_THROW(ClosedLoop([&](const PlanRequest& r) { return planner->plan(r); },
+                          planner->sceneAdapter(), ReplanSchedule{3, 2, 6, 1.5},
+                          std::make_unique<PdController>(setup.goal.head<2>(), 0.5)),
+               std::invalid_argument);
+  EvalConfig open_loop;
+  open_loop.seeds = 1;
+  open_loop.warm_start_noise = 0.5;  // a goal task follows its first plan: nothing to warm-start
+  EXPECT_THROW(evaluate(*planner, open_loop), std::invalid_argument);
 }

@@ -1,10 +1,12 @@
 // Scores a planner without ROS: `hmd_eval --planner DIR [--seeds 200] [--task single|multi|return]
 // [--out FILE.json] [--png FILE.png] [--threads 2] [--candidates 1] [--sampler ddim] [--steps 20]
 // [--eta E] [--controller pd|actions|idm] [--replan-every N --replan-steps K
-// [--replan-lookahead S]]`. The task defaults to the scene's first (Maze2D single, locomotion
-// return). Goal tasks follow the first plan open loop unless --replan-every is given (HM-Diffuser
-// keeps its first route and replans to its state S steps ahead); return tasks replan every step
-// by default and act through the plan's actions (or --controller idm).
+// [--replan-lookahead S] [--warm-start-noise F]]`. The task defaults to the scene's first (Maze2D
+// single, locomotion return). Goal tasks follow the first plan open loop unless --replan-every is
+// given (HM-Diffuser keeps its first route and replans to its state S steps ahead); return tasks
+// replan every step by default and act through the plan's actions (or --controller idm).
+// --warm-start-noise F in (0, 1] warm-starts every replan from the plan being followed, F of the
+// schedule run again.
 // `--inference auto|eager|lean` overrides the planner.yaml's U-Net forward.
 #include <cstdio>
 #include <iostream>
@@ -22,7 +24,7 @@ int main(int argc, char** argv) {
         argc, argv,
         {"planner", "seeds", "task", "out", "threads", "first-seed", "candidates", "sampler",
          "steps", "eta", "free-radius", "png", "replan-every", "replan-steps", "replan-lookahead",
-         "inference", "controller"});
+         "inference", "controller", "warm-start-noise"});
     std::optional<InferencePath> inference;
     if (args.has("inference")) {
       inference = parseInferencePath(args.text("inference", ""), "--inference");
@@ -43,6 +45,7 @@ int main(int argc, char** argv) {
     config.replan_steps = static_cast<int>(args.integer("replan-steps", 0, 0, 10000));
     config.replan_lookahead =
         static_cast<int>(args.integer("replan-lookahead", config.replan_lookahead, 1, 100000));
+    config.warm_start_noise = args.real("warm-start-noise", 0.0, 0.0, 1.0);
     hmd_sim::ProgressLine line(std::cout, "episodes", config.seeds, "episodes");
     const EvalSummary summary = evaluate(*planner, config, [&](int done) { line.update(done); });
     line.finish(config.seeds);

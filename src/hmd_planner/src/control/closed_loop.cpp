@@ -1,6 +1,7 @@
 #include "hmd_planner/control/closed_loop.h"
 
 #include <stdexcept>
+#include <string>
 
 namespace hmd_planner {
 
@@ -13,6 +14,10 @@ ClosedLoop::ClosedLoop(PlanFunction plan, std::shared_ptr<const hmd_sim::SceneAd
   if (schedule_.replan_every < 0 || schedule_.replan_steps < 0 || schedule_.replan_lookahead < 1) {
     throw std::invalid_argument(
         "replan_every and replan_steps must be >= 0 and replan_lookahead >= 1");
+  }
+  if (!(schedule_.warm_start_noise >= 0.0 && schedule_.warm_start_noise <= 1.0)) {
+    throw std::invalid_argument("warm_start_noise: expected 0 (off) to 1, got " +
+                                std::to_string(schedule_.warm_start_noise));
   }
 }
 
@@ -41,6 +46,10 @@ Eigen::VectorXd ClosedLoop::act(const Eigen::VectorXd& observation) {
     replan.steps = schedule_.replan_steps > 0 ? schedule_.replan_steps : first_request_.steps;
     replan.sampler = schedule_.replan_steps > 0 ? "ddim" : first_request_.sampler;
     replan.first_segment_only = true;
+    if (schedule_.warm_start_noise > 0.0) {
+      replan.warm_start = {current_plan_.levels, current_plan_.actions, since_plan_,
+                           schedule_.warm_start_noise};
+    }
     if (route_) {
       const RouteKeeper::Target target = route_->targetAt(step_, *scene_);
       replan.goal = target.goal;

@@ -84,12 +84,37 @@ torch::Tensor GaussianDiffusion::predictStart(const torch::Tensor& x_t, const to
   return config_.clip_denoised ? out.clamp(-1, 1) : out;
 }
 
+int64_t GaussianDiffusion::firstStep(const SampleStart& start) const {
+  if (!start.prior.defined()) return config_.n_steps - 1;
+  if (start.step < 0 || start.step >= config_.n_steps) {
+    throw std::invalid_argument("warm start: step must be in [0, " +
+                                std::to_string(config_.n_steps) + "), got " +
+                                std::to_string(start.step));
+  }
+  return start.step;
+}
+
+torch::Tensor GaussianDiffusion::initialSample(const Inpainting& condition,
+                                               const SampleStart& start, int64_t step,
+                                               at::Generator& generator) const {
+  const auto sizes = condition.mask().sizes();
+  const torch::Tensor noise = torch::randn(sizes, generator, torch::kFloat32);
+  if (!start.prior.defined()) return condition.apply(noise);
+  if (start.prior.sizes() != sizes) {
+    throw std::invalid_argument("warm start: the prior must have the condition's shape");
+  }
+  const double ac = schedule_.alphas_cumprod[step].item<double>();
+  return condition.apply(std::sqrt(ac) * start.prior + std::sqrt(1 - ac) * noise);
+}
+
 torch::Tensor GaussianDiffusion::sampleDdpm(const Inpainting& condition, const torch::Tensor& level,
-                                            at::Generator& generator, const SampleGuide& guide) {
+                                            at::Generator& generator, const SampleGuide& guide,
+                                            const SampleStart& start) {
   torch::NoGradGuard no_grad;
   const auto sizes = condition.mask().sizes();
-  torch::Tensor x = condition.apply(torch::randn(sizes, generator, torch::kFloat32));
-  for (int64_t i = config_.n_steps - 1; i >= 0; --i) {
+  const int64_t first = firstStep(start);
+  torch::Tensor x = initialSample(condition, start, first, generator);
+  for (int64_t i = first; i >= 0; --i) {
     const torch::Tensor t = stepTensor(i, sizes[0]);
     if (guide) x = condition.apply(guide(x, t, extract(schedule_.posterior_variance, t)));
     const torch::Tensor x0 = predictStart(x, t, level);
@@ -103,25 +128,29 @@ torch::Tensor GaussianDiffusion::sampleDdpm(const Inpainting& condition, const t
   return x;
 }
 
-std::vector<int64_t> GaussianDiffusion::ddimTimesteps(int steps) const {
-  if (steps < 1 || steps > config_.n_steps) {
-    throw std::invalid_argument("ddim: steps must be in [1, " + std::to_string(config_.n_steps) +
-                                "], got " + std::to_string(steps));
+std::vector<int64_t> GaussianDiffusion::ddimTimesteps(int steps, int span) const {
+  if (span == 0) span = config_.n_steps;
+  if (span < 1 || span > config_.n_steps) {
+    throw std::invalid_argument("ddim: span must be in [1, " + std::to_string(config_.n_steps) +
+                                "], got " + std::to_string(span));
+  }
+  if (steps < 1 || steps > span) {
+    throw std::invalid_argument("ddim: steps must be in [1, " + std::to_string(span) + "], got " +
+                                std::to_string(steps));
   }
   std::vector<int64_t> out;
-  for (int i = steps - 1; i >= 0; --i) {
-    out.push_back(static_cast<int64_t>(i) * config_.n_steps / steps);
-  }
+  for (int i = steps - 1; i >= 0; --i) out.push_back(static_cast<int64_t>(i) * span / steps);
   return out;
 }
 
 torch::Tensor GaussianDiffusion::sampleDdim(const Inpainting& condition, const torch::Tensor& level,
                                             int steps, double eta, at::Generator& generator,
-                                            const SampleGuide& guide) {
+                                            const SampleGuide& guide, const SampleStart& start) {
   torch::NoGradGuard no_grad;
-  const std::vector<int64_t> times = ddimTimesteps(steps);
+  const std::vector<int64_t> times = ddimTimesteps(steps, static_cast<int>(firstStep(start)) + 1);
   const auto sizes = condition.mask().sizes();
-  torch::Tensor x = condition.apply(torch::randn(sizes, generator, torch::kFloat32));
+  // A prior is noised to the first step DDIM visits, where its denoising begins.
+  torch::Tensor x = initialSample(condition, start, times.front(), generator);
   const auto ac_all = schedule_.alphas_cumprod.accessor<float, 1>();
   for (size_t k = 0; k < times.size(); ++k) {
     const int64_t step = times[k];

@@ -65,6 +65,10 @@ EvalConfig resolveProtocol(const Planner& planner, const EvalConfig& config) {
   if (resolved.replan_every > 0 && resolved.replan_steps == 0) {
     resolved.replan_steps = resolved.steps;
   }
+  if (resolved.warm_start_noise > 0.0 && resolved.replan_every == 0) {
+    throw std::invalid_argument(
+        "warm_start_noise: warm starts apply to replans, set replan_every >= 1");
+  }
   return resolved;
 }
 
@@ -82,7 +86,8 @@ PlanRequest firstRequest(const EvalConfig& config, const EpisodeSetup& setup, ui
 
 ClosedLoop makeLoop(Planner& planner, const EvalConfig& config,
                     std::unique_ptr<Controller> controller) {
-  const ReplanSchedule schedule{config.replan_every, config.replan_steps, config.replan_lookahead};
+  const ReplanSchedule schedule{config.replan_every, config.replan_steps, config.replan_lookahead,
+                                config.warm_start_noise};
   return ClosedLoop([&planner](const PlanRequest& r) { return planner.plan(r); },
                     planner.sceneAdapter(), schedule, std::move(controller));
 }
@@ -192,6 +197,9 @@ EvalSummary evaluate(Planner& planner, const EvalConfig& config,
   }
   if (config.replan_steps < 0) throw std::invalid_argument("replan_steps: expected >= 0");
   if (config.replan_lookahead < 1) throw std::invalid_argument("replan_lookahead: expected >= 1");
+  if (!(config.warm_start_noise >= 0.0 && config.warm_start_noise <= 1.0)) {
+    throw std::invalid_argument("warm_start_noise: expected 0 (off) to 1");
+  }
   EvalSummary summary;
   summary.scene = planner.scene().scene();
   summary.planner = planner.kind();
@@ -269,7 +277,8 @@ std::string toJson(const EvalSummary& s) {
       << ", \"eta\": " << p.eta << ", \"candidates\": " << p.candidates
       << ", \"free_radius\": " << p.free_radius << ", \"replan_every\": " << p.replan_every
       << ", \"replan_steps\": " << p.replan_steps
-      << ", \"replan_lookahead\": " << p.replan_lookahead << "},\n  \"scores\": [";
+      << ", \"replan_lookahead\": " << p.replan_lookahead
+      << ", \"warm_start_noise\": " << p.warm_start_noise << "},\n  \"scores\": [";
   for (size_t i = 0; i < s.episodes.size(); ++i) out << (i ? ", " : "") << s.episodes[i].score;
   out << "],\n  \"episodes\": [\n";
   for (size_t i = 0; i < s.episodes.size(); ++i) {

@@ -2,17 +2,101 @@
 
 #include <c10/core/InferenceMode.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
 
 namespace hmd_planner {
+namespace {
+
+// `rows` rows of `m` from fractional row `first` on, one row apart: linear between rows, the last
+// row held past the end (a plan that ran out has arrived).
+Eigen::MatrixXd shiftedRows(const Eigen::MatrixXd& m, double first, int rows) {
+  Eigen::MatrixXd out(rows, m.cols());
+  const double last = static_cast<double>(m.rows() - 1);
+  for (int i = 0; i < rows; ++i) {
+    const double at = std::min(first + i, last);
+    const auto below = static_cast<Eigen::Index>(std::floor(at));
+    const Eigen::Index above = std::min<Eigen::Index>(below + 1, m.rows() - 1);
+    const double w = at - static_cast<double>(below);
+    out.row(i) = (1.0 - w) * m.row(below) + w * m.row(above);
+  }
+  return out;
+}
+
+torch::Tensor matrixTensor(const Eigen::MatrixXd& m) {
+  torch::Tensor out = torch::empty({m.rows(), m.cols()}, torch::kFloat32);
+  auto a = out.accessor<float, 2>();
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    for (Eigen::Index j = 0; j < m.cols(); ++j) a[i][j] = static_cast<float>(m(i, j));
+  }
+  return out;
+}
+
+void requireWarmStart(const WarmStart& warm, int obs_dim, int action_dim) {
+  if (std::isnan(warm.noise) || warm.noise < 0.0 || warm.noise > 1.0) {
+    throw std::invalid_argument("warm_start.noise: expected 0 (off) to 1, got " +
+                                std::to_string(warm.noise));
+  }
+  if (!warm.active()) return;
+  if (warm.steps_executed < 0) {
+    throw std::invalid_argument("warm_start.steps_executed: expected >= 0, got " +
+                                std::to_string(warm.steps_executed));
+  }
+  if (warm.levels.empty()) {
+    throw std::invalid_argument("warm_start.levels: expected the previous plan's levels, got none");
+  }
+  for (size_t i = 0; i < warm.levels.size(); ++i) {
+    const PlanLevelResult& level = warm.levels[i];
+    const std::string where = "warm_start.levels[" + std::to_string(i) + "]";
+    if (level.stride < 1) throw std::invalid_argument(where + ".stride: expected >= 1");
+    if (level.states.rows() < 1 || level.states.cols() != obs_dim || !level.states.allFinite()) {
+      throw std::invalid_argument(
+          where + ".states: expected finite rows of " + std::to_string(obs_dim) + " values, got " +
+          std::to_string(level.states.rows()) + " x " + std::to_string(level.states.cols()));
+    }
+  }
+  if (warm.actions.size() > 0 && (warm.actions.cols() != action_dim || !warm.actions.allFinite())) {
+    throw std::invalid_argument("warm_start.actions: expected finite rows of " +
+                                std::to_string(action_dim) + " values or none, got " +
+                                std::to_string(warm.actions.cols()) + " columns");
+  }
+}
+
+}  // namespace
 
 torch::Tensor sampleWith(GaussianDiffusion& diffusion, const Inpainting& condition,
                          const torch::Tensor& level, const SamplerSettings& settings,
-                         at::Generator& generator, const SampleGuide& guide) {
+                         at::Generator& generator, const SampleGuide& guide,
+                         const torch::Tensor& prior) {
+  if (prior.defined() && settings.warm_noise > 0.0) {
+    const int n = diffusion.config().n_steps;
+    const int span = std::clamp(static_cast<int>(std::lround(settings.warm_noise * n)), 1, n);
+    const SampleStart start{prior, span - 1};
+    if (settings.sampler == "ddpm") {
+      return diffusion.sampleDdpm(condition, level, generator, guide, start);
+    }
+    const int steps =
+        std::clamp(static_cast<int>(std::lround(settings.warm_noise * settings.steps)), 1, span);
+    return diffusion.sampleDdim(condition, level, steps, settings.eta, generator, guide, start);
+  }
   if (settings.sampler == "ddpm") return diffusion.sampleDdpm(condition, level, generator, guide);
   return diffusion.sampleDdim(condition, level, settings.steps, settings.eta, generator, guide);
+}
+
+std::optional<Eigen::MatrixXd> WarmStart::window(int stride, int offset_steps, int rows) const {
+  for (const PlanLevelResult& level : levels) {
+    if (level.stride != stride) continue;
+    const double first = static_cast<double>(steps_executed + offset_steps) / stride;
+    return shiftedRows(level.states, first, rows);
+  }
+  return std::nullopt;
+}
+
+std::optional<Eigen::MatrixXd> WarmStart::actionWindow(int offset_steps, int rows) const {
+  if (actions.rows() == 0) return std::nullopt;
+  return shiftedRows(actions, steps_executed + offset_steps, rows);
 }
 
 Eigen::MatrixXd toEigen(const torch::Tensor& states) {
@@ -54,7 +138,32 @@ PlanResult Planner::plan(const PlanRequest& request) {
   return result;
 }
 
+torch::Tensor Planner::warmPrior(const ValidatedRequest& request, const DiffusionModel& model,
+                                 int stride, const std::vector<int>& offsets, int rows,
+                                 int64_t candidates, bool with_actions) const {
+  const WarmStart& warm = request.request.warm_start;
+  if (!warm.active()) return {};
+  std::vector<torch::Tensor> windows;
+  for (const int offset : offsets) {
+    std::optional<Eigen::MatrixXd> states = warm.window(stride, offset, rows);
+    if (!states) return {};
+    if (!with_actions) {
+      windows.push_back(
+          model.header.normalizer.normalizeColumns(matrixTensor(*states), model.header.action_dim));
+      continue;
+    }
+    std::optional<Eigen::MatrixXd> actions = warm.actionWindow(offset, rows);
+    if (!actions) return {};
+    Eigen::MatrixXd joined(rows, actions->cols() + states->cols());
+    joined << *actions, *states;
+    windows.push_back(model.header.normalizer.normalize(matrixTensor(joined)));
+  }
+  // Every candidate starts from the same prior; their noise sets them apart.
+  return torch::stack(windows).repeat({candidates, 1, 1});
+}
+
 ValidatedRequest Planner::validate(const PlanRequest& request) const {
+  requireWarmStart(request.warm_start, obs_dim_, action_dim_);
   const bool maximise = request.objective == "return";
   if (maximise && !maximisesReturn()) {
     throw std::invalid_argument(
@@ -115,6 +224,7 @@ SamplerSettings Planner::resolveSettings(const PlanRequest& request) const {
     throw std::invalid_argument("eta: expected a negative value (the planner's default) or 0..1");
   }
   if (request.eta >= 0.0) settings.eta = request.eta;
+  settings.warm_noise = request.warm_start.noise;
   return settings;
 }
 

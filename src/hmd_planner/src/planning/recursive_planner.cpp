@@ -152,8 +152,9 @@ int RecursivePlanner::ponder(const Eigen::Vector2d& start, const Eigen::Vector2d
   return static_cast<int>(logits.argmax(1).item<int64_t>()) + 1;
 }
 
-torch::Tensor RecursivePlanner::refine(const torch::Tensor& parent, int level, bool first_only,
-                                       const SamplerSettings& settings, at::Generator& generator) {
+torch::Tensor RecursivePlanner::refine(const torch::Tensor& parent, int level,
+                                       const ValidatedRequest& request, at::Generator& generator) {
+  const bool first_only = request.request.first_segment_only;
   const int64_t candidates = parent.size(0);
   const int64_t segments = parent.size(1) - 1;
   const int m = layout_.ratio(level);
@@ -170,8 +171,16 @@ torch::Tensor RecursivePlanner::refine(const torch::Tensor& parent, int level, b
     }
   }
   const torch::Tensor levels = torch::full({candidates * windows}, level, torch::kLong);
+  // Window w starts on parent subgoal w * g, that many parent strides into the plan.
+  std::vector<int> offsets;
+  for (int64_t w = 0; w < windows; ++w) {
+    offsets.push_back(static_cast<int>(w) * g * layout_.strides[static_cast<size_t>(level)]);
+  }
+  const torch::Tensor prior =
+      warmPrior(request, model_, layout_.strides[static_cast<size_t>(level - 1)], offsets,
+                layout_.window, candidates);
   const torch::Tensor sampled =
-      sampleWith(*model_.diffusion, condition, levels, settings, generator)
+      sampleWith(*model_.diffusion, condition, levels, request.settings, generator, {}, prior)
           .view({candidates, windows, layout_.window, dim});
   std::vector<torch::Tensor> pieces;
   for (int64_t w = 0; w < windows; ++w) {
@@ -199,11 +208,15 @@ PlanResult RecursivePlanner::sample(const ValidatedRequest& validated, at::Gener
   condition.set(0, 0, normalizeObs(model_, request.start));
   condition.set(intervals, 0, normalizeObs(model_, goal));
   const torch::Tensor top_levels = torch::full({candidates}, top, torch::kLong);
-  torch::Tensor states = sampleWith(*model_.diffusion, condition, top_levels, settings, generator)
-                             .slice(1, 0, intervals + 1);
+  const torch::Tensor prior =
+      warmPrior(validated, model_, layout_.strides[static_cast<size_t>(top - 1)], {0},
+                layout_.window, candidates);
+  torch::Tensor states =
+      sampleWith(*model_.diffusion, condition, top_levels, settings, generator, {}, prior)
+          .slice(1, 0, intervals + 1);
   std::vector<torch::Tensor> per_level{states};
   for (int level = top - 1; level >= 1; --level) {
-    states = refine(states, level, request.first_segment_only, settings, generator);
+    states = refine(states, level, validated, generator);
     per_level.push_back(states);
   }
   std::vector<Eigen::MatrixXd> dense;
@@ -236,8 +249,10 @@ PlanResult RecursivePlanner::sampleForReturn(const ValidatedRequest& validated,
   Inpainting condition(candidates, layout_.window, obs_dim_);
   condition.set(0, 0, normalizeObs(model_, validated.request.start));
   const torch::Tensor top_levels = torch::full({candidates}, top, torch::kLong);
+  const torch::Tensor prior =
+      warmPrior(validated, model_, layout_.strides.back(), {0}, layout_.window, candidates);
   torch::Tensor states = sampleWith(*model_.diffusion, condition, top_levels, validated.settings,
-                                    generator, makeValueGuide(*value_, guide_, condition));
+                                    generator, makeValueGuide(*value_, guide_, condition), prior);
   PlanResult result;
   const int best = keepMostValuable(*value_, states, result);
   // The value ranks the top level, so only the kept candidate is refined: the others' dense
@@ -245,8 +260,7 @@ PlanResult RecursivePlanner::sampleForReturn(const ValidatedRequest& validated,
   states = states.slice(0, best, best + 1);
   std::vector<torch::Tensor> per_level{states};
   for (int level = top - 1; level >= 1; --level) {
-    states =
-        refine(states, level, validated.request.first_segment_only, validated.settings, generator);
+    states = refine(states, level, validated, generator);
     per_level.push_back(states);
   }
   return assemble(per_level, top, 0, std::move(result));
@@ -283,7 +297,7 @@ HierarchicalPlanner::HierarchicalPlanner(std::shared_ptr<const hmd_sim::SceneAda
 }
 
 torch::Tensor HierarchicalPlanner::fillSegments(const torch::Tensor& raw, int64_t segments,
-                                                const SamplerSettings& settings,
+                                                const ValidatedRequest& request,
                                                 at::Generator& generator) {
   const int64_t candidates = raw.size(0);
   const int low_window = low_.levels.front().window.horizon;
@@ -297,8 +311,12 @@ torch::Tensor HierarchicalPlanner::fillSegments(const torch::Tensor& raw, int64_
       low_condition.setSample(c * segments + k, jump_, 0, low_subgoals[c][k + 1]);
     }
   }
-  const torch::Tensor low = sampleWith(*low_.diffusion, low_condition, {}, settings, generator)
-                                .view({candidates, segments, low_window, obs_dim_});
+  std::vector<int> offsets;
+  for (int64_t k = 0; k < segments; ++k) offsets.push_back(static_cast<int>(k) * jump_);
+  const torch::Tensor prior = warmPrior(request, low_, 1, offsets, low_window, candidates);
+  const torch::Tensor low =
+      sampleWith(*low_.diffusion, low_condition, {}, request.settings, generator, {}, prior)
+          .view({candidates, segments, low_window, obs_dim_});
   std::vector<torch::Tensor> pieces{low.index({Slice(), 0, Slice(0, 1)})};
   for (int64_t k = 0; k < segments; ++k) {
     pieces.push_back(low.index({Slice(), k, Slice(1, jump_ + 1)}));
@@ -331,7 +349,8 @@ PlanResult HierarchicalPlanner::sample(const ValidatedRequest& validated,
   if (!for_return) high_condition.set(top_intervals_, 0, normalizeObs(high_, validated.goal));
   const torch::Tensor subgoals =
       sampleWith(*high_.diffusion, high_condition, {}, settings, generator,
-                 for_return ? makeValueGuide(*value_, guide_, high_condition) : SampleGuide{});
+                 for_return ? makeValueGuide(*value_, guide_, high_condition) : SampleGuide{},
+                 warmPrior(validated, high_, jump_, {0}, high_window, candidates));
   PlanResult result;
   if (for_return) {
     // The value ranks the high level, so only the kept candidate's segments are filled, and only
@@ -340,11 +359,11 @@ PlanResult HierarchicalPlanner::sample(const ValidatedRequest& validated,
     const torch::Tensor raw =
         unnormalizeObs(high_, subgoals.slice(0, best, best + 1).slice(1, 0, segments + 1));
     const int64_t filled = request.first_segment_only ? 1 : segments;
-    const torch::Tensor dense_n = fillSegments(raw, filled, settings, generator);
+    const torch::Tensor dense_n = fillSegments(raw, filled, validated, generator);
     return assemble(raw, segments, dense_n, 0, std::move(result));
   }
   const torch::Tensor raw = unnormalizeObs(high_, subgoals.slice(1, 0, segments + 1));
-  const torch::Tensor dense_n = fillSegments(raw, segments, settings, generator);
+  const torch::Tensor dense_n = fillSegments(raw, segments, validated, generator);
   std::vector<Eigen::MatrixXd> dense;
   dense.reserve(static_cast<size_t>(candidates));
   for (int64_t c = 0; c < candidates; ++c) {
@@ -380,8 +399,10 @@ PlanResult FlatPlanner::sampleForReturn(const ValidatedRequest& validated,
   const int da = action_dim_;
   Inpainting condition(candidates, horizon, da + obs_dim_);
   condition.set(0, da, normalizeObs(model_, validated.request.start));
-  const torch::Tensor x = sampleWith(*model_.diffusion, condition, {}, validated.settings,
-                                     generator, makeValueGuide(*value_, guide_, condition));
+  const torch::Tensor x =
+      sampleWith(*model_.diffusion, condition, {}, validated.settings, generator,
+                 makeValueGuide(*value_, guide_, condition),
+                 warmPrior(validated, model_, 1, {0}, horizon, candidates, true));
   PlanResult result;
   const int best = keepMostValuable(*value_, x, result);
   const torch::Tensor plan = model_.header.normalizer.unnormalize(x);
@@ -403,7 +424,9 @@ PlanResult FlatPlanner::sample(const ValidatedRequest& validated, at::Generator&
   Inpainting condition(candidates, horizon, da + obs_dim_);
   condition.set(0, da, normalizeObs(model_, request.start));
   condition.set(horizon - 1, da, normalizeObs(model_, goal));
-  const torch::Tensor x = sampleWith(*model_.diffusion, condition, {}, settings, generator);
+  const torch::Tensor x =
+      sampleWith(*model_.diffusion, condition, {}, settings, generator, {},
+                 warmPrior(validated, model_, 1, {0}, horizon, candidates, true));
   const torch::Tensor plan = model_.header.normalizer.unnormalize(x);
   std::vector<Eigen::MatrixXd> dense;
   for (int64_t c = 0; c < candidates; ++c) dense.push_back(toEigen(plan[c].slice(1, da)));

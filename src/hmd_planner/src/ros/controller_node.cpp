@@ -8,6 +8,7 @@
 
 #include "hmd_planner/control/action_controllers.h"
 #include "hmd_planner/control/closed_loop.h"
+#include "hmd_planner/ros/plan_messages.h"
 #include "hmd_sim/scene_registry.h"
 
 namespace hmd_planner {
@@ -47,15 +48,16 @@ bool ControllerNode::init() {
   pnh_.param("replan_every", replan_every_, 0);
   pnh_.param("replan_lookahead", replan_lookahead_, 26);
   pnh_.param("replan_steps", replan_steps_, 0);
+  pnh_.param("warm_start_noise", warm_start_noise_, 0.0);
   pnh_.param("use_plan_actions", use_plan_actions_, false);
   pnh_.param("observation_timeout", observation_timeout_, 2.0);
   std::string inverse_dynamics;
   pnh_.param<std::string>("inverse_dynamics", inverse_dynamics, "");
   if (free_radius_ < 0 || replan_every_ < 0 || replan_steps_ < 0 || replan_lookahead_ < 1 ||
-      observation_timeout_ <= 0) {
+      observation_timeout_ <= 0 || !(warm_start_noise_ >= 0.0 && warm_start_noise_ <= 1.0)) {
     ROS_FATAL(
         "controller_node: ~free_radius, ~replan_every and ~replan_steps must be >= 0, "
-        "~replan_lookahead >= 1, ~observation_timeout > 0");
+        "~replan_lookahead >= 1, ~observation_timeout > 0, ~warm_start_noise in [0, 1]");
     return false;
   }
   if (!inverse_dynamics.empty()) {
@@ -132,28 +134,15 @@ PlanResult ControllerNode::planOverRos(const PlanRequest& request) {
   srv.request.budget_steps = static_cast<uint32_t>(request.budget_steps);
   srv.request.first_segment_only = request.first_segment_only;
   srv.request.objective = request.objective;
+  if (request.warm_start.active()) {
+    srv.request.warm_start_noise = static_cast<float>(request.warm_start.noise);
+    srv.request.warm_start_plan = warmStartMessage(request.warm_start);
+    srv.request.warm_start_steps_executed =
+        static_cast<uint32_t>(request.warm_start.steps_executed);
+  }
   if (!plan_client_.call(srv)) throw std::runtime_error("get_plan is not available");
   if (!srv.response.success) throw std::runtime_error("planner refused: " + srv.response.message);
-  const auto& p = srv.response.plan;
-  PlanResult result;
-  result.dense.resize(p.dense_length, p.state_dim);
-  for (uint32_t t = 0; t < p.dense_length; ++t) {
-    for (uint32_t d = 0; d < p.state_dim; ++d) {
-      result.dense(t, d) = p.dense_states[static_cast<size_t>(t) * p.state_dim + d];
-    }
-  }
-  const uint32_t rows =
-      p.action_dim > 0 ? static_cast<uint32_t>(p.actions.size()) / p.action_dim : 0;
-  result.actions.resize(rows, p.action_dim);
-  for (uint32_t t = 0; t < rows; ++t) {
-    for (uint32_t d = 0; d < p.action_dim; ++d) {
-      result.actions(t, d) = p.actions[static_cast<size_t>(t) * p.action_dim + d];
-    }
-  }
-  result.start_level = p.levels.empty() ? 1 : static_cast<int>(p.levels.front().level);
-  // Route keeping applies to planners that size their plans: HM-Diffuser's.
-  result.sized = p.planner == "hmd";
-  return result;
+  return fromPlanMessage(srv.response.plan, "get_plan's plan");
 }
 
 void ControllerNode::execute(const hmd_msgs::GoToGoalGoalConstPtr& goal) {
@@ -192,9 +181,10 @@ void ControllerNode::execute(const hmd_msgs::GoToGoalGoalConstPtr& goal) {
   } else {
     controller = std::make_unique<PdController>(target, free_radius_);
   }
-  ClosedLoop loop([this](const PlanRequest& r) { return planOverRos(r); }, scene,
-                  ReplanSchedule{replan_every_, replan_steps_, replan_lookahead_},
-                  std::move(controller));
+  ClosedLoop loop(
+      [this](const PlanRequest& r) { return planOverRos(r); }, scene,
+      ReplanSchedule{replan_every_, replan_steps_, replan_lookahead_, warm_start_noise_},
+      std::move(controller));
   PlanRequest first;
   first.start = stateOf(*observation);
   first.goal = target;
@@ -296,10 +286,10 @@ void ControllerNode::runEpisode(const hmd_msgs::RunEpisodeGoalConstPtr& goal) {
   if (!reset_client_.call(reset)) return abort("reset is not available");
   if (!reset.response.success) return abort("reset refused: " + reset.response.message);
   std::optional<hmd_msgs::Observation> observation = reset.response.observation;
-  ClosedLoop loop(
-      [this](const PlanRequest& r) { return planOverRos(r); }, scene,
-      ReplanSchedule{replan_every_ > 0 ? replan_every_ : 1, replan_steps_, replan_lookahead_},
-      std::move(controller));
+  ClosedLoop loop([this](const PlanRequest& r) { return planOverRos(r); }, scene,
+                  ReplanSchedule{replan_every_ > 0 ? replan_every_ : 1, replan_steps_,
+                                 replan_lookahead_, warm_start_noise_},
+                  std::move(controller));
   PlanRequest first;
   first.start = stateOf(*observation);
   first.objective = "return";

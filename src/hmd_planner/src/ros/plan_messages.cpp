@@ -1,6 +1,8 @@
 #include "hmd_planner/ros/plan_messages.h"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 namespace hmd_planner {
 namespace {
@@ -10,6 +12,20 @@ std::vector<float> flatten(const Eigen::MatrixXd& m) {
   out.reserve(static_cast<size_t>(m.size()));
   for (Eigen::Index r = 0; r < m.rows(); ++r) {
     for (Eigen::Index c = 0; c < m.cols(); ++c) out.push_back(static_cast<float>(m(r, c)));
+  }
+  return out;
+}
+
+std::vector<hmd_msgs::PlanLevel> levelMessages(const std::vector<PlanLevelResult>& levels) {
+  std::vector<hmd_msgs::PlanLevel> out;
+  for (const PlanLevelResult& level : levels) {
+    hmd_msgs::PlanLevel l;
+    l.level = static_cast<uint32_t>(level.level);
+    l.stride = static_cast<uint32_t>(level.stride);
+    l.length = static_cast<uint32_t>(level.states.rows());
+    l.state_dim = static_cast<uint32_t>(level.states.cols());
+    l.states = flatten(level.states);
+    out.push_back(l);
   }
   return out;
 }
@@ -36,6 +52,17 @@ Eigen::MatrixXd statesOf(const std::vector<float>& flat, uint32_t rows, uint32_t
   return states;
 }
 
+// A row-major array the message says holds rows x cols values, checked first.
+Eigen::MatrixXd checkedStates(const std::vector<float>& flat, uint32_t rows, uint32_t cols,
+                              const std::string& where) {
+  if (flat.size() != static_cast<size_t>(rows) * cols) {
+    throw std::invalid_argument(where + ": expected " + std::to_string(rows) + " x " +
+                                std::to_string(cols) + " values, got " +
+                                std::to_string(flat.size()));
+  }
+  return statesOf(flat, rows, cols);
+}
+
 geometry_msgs::Point toPoint(const Eigen::Vector3d& p) {
   geometry_msgs::Point point;
   point.x = p.x();
@@ -46,6 +73,40 @@ geometry_msgs::Point toPoint(const Eigen::Vector3d& p) {
 
 }  // namespace
 
+PlanResult fromPlanMessage(const hmd_msgs::Plan& plan, const std::string& where) {
+  PlanResult result;
+  for (size_t i = 0; i < plan.levels.size(); ++i) {
+    const hmd_msgs::PlanLevel& level = plan.levels[i];
+    const std::string field = where + ".levels[" + std::to_string(i) + "].states";
+    result.levels.push_back({static_cast<int>(level.level), static_cast<int>(level.stride),
+                             checkedStates(level.states, level.length, level.state_dim, field)});
+  }
+  result.dense =
+      checkedStates(plan.dense_states, plan.dense_length, plan.state_dim, where + ".dense_states");
+  if (plan.action_dim > 0) {
+    if (plan.actions.size() % plan.action_dim != 0) {
+      throw std::invalid_argument(where + ".actions: expected rows of " +
+                                  std::to_string(plan.action_dim) + " values, got " +
+                                  std::to_string(plan.actions.size()));
+    }
+    const auto rows = static_cast<uint32_t>(plan.actions.size() / plan.action_dim);
+    result.actions = statesOf(plan.actions, rows, plan.action_dim);
+  }
+  result.start_level = plan.levels.empty() ? 1 : static_cast<int>(plan.levels.front().level);
+  // Route keeping applies to planners that size their plans: HM-Diffuser's.
+  result.sized = plan.planner == "hmd";
+  result.seconds = plan.planning_time;
+  return result;
+}
+
+hmd_msgs::Plan warmStartMessage(const WarmStart& warm) {
+  hmd_msgs::Plan msg;
+  msg.levels = levelMessages(warm.levels);
+  msg.action_dim = static_cast<uint32_t>(warm.actions.cols());
+  msg.actions = flatten(warm.actions);
+  return msg;
+}
+
 hmd_msgs::Plan toPlanMessage(const PlanResult& plan, const Planner& planner,
                              const std::string& frame_id, const ros::Time& stamp) {
   hmd_msgs::Plan msg;
@@ -55,15 +116,7 @@ hmd_msgs::Plan toPlanMessage(const PlanResult& plan, const Planner& planner,
   msg.planner = planner.kind();
   msg.state_dim = static_cast<uint32_t>(planner.obsDim());
   msg.action_dim = static_cast<uint32_t>(planner.actionDim());
-  for (const auto& level : plan.levels) {
-    hmd_msgs::PlanLevel l;
-    l.level = static_cast<uint32_t>(level.level);
-    l.stride = static_cast<uint32_t>(level.stride);
-    l.length = static_cast<uint32_t>(level.states.rows());
-    l.state_dim = static_cast<uint32_t>(level.states.cols());
-    l.states = flatten(level.states);
-    msg.levels.push_back(l);
-  }
+  msg.levels = levelMessages(plan.levels);
   msg.dense_length = static_cast<uint32_t>(plan.dense.rows());
   msg.dense_states = flatten(plan.dense);
   msg.actions = flatten(plan.actions);

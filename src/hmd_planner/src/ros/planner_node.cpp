@@ -79,6 +79,13 @@ bool PlannerNode::onGetPlan(hmd_msgs::GetPlan::Request& req, hmd_msgs::GetPlan::
   const Eigen::Vector3d origin = anchorPosition();
   std::lock_guard<std::mutex> lock(mutex_);
   try {
+    if (req.warm_start_noise != 0.0F) {
+      const PlanResult previous = fromPlanMessage(req.warm_start_plan, "warm_start_plan");
+      request.warm_start = {previous.levels, previous.actions,
+                            static_cast<int>(std::min<uint32_t>(req.warm_start_steps_executed,
+                                                                std::numeric_limits<int>::max())),
+                            req.warm_start_noise};
+    }
     const PlanResult plan = planner_->plan(request);
     res.plan = toPlanMessage(plan, *planner_, frame_id_, ros::Time::now());
     res.success = true;

@@ -17,6 +17,9 @@ struct ReplanSchedule {
   int replan_every = 0;       //!< steps between decisions; 0: follow the first plan throughout
   int replan_steps = 0;       //!< DDIM steps of a replan; 0: the first request's sampler and steps
   int replan_lookahead = 26;  //!< route keeping: how far ahead on the first route to aim
+  //! > 0: warm-start every replan from the plan being followed (PlanRequest::warm_start), this
+  //! share of the schedule run again; 0: every replan from noise.
+  double warm_start_noise = 0.0;
 };
 
 //! The one closed loop of the suite, shared by hmd_eval (in process) and controller_node (over

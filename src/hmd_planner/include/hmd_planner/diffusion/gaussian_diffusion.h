@@ -34,6 +34,15 @@ at::Generator makeGenerator(uint64_t seed);
 using SampleGuide = std::function<torch::Tensor(const torch::Tensor& x_t, const torch::Tensor& t,
                                                 const torch::Tensor& posterior_variance)>;
 
+//! Where a sampler starts. By default from pure noise at the last step; with a `prior` x0
+//! ([B, H, C], normalised, the condition's shape) from that prior noised to `step` by the
+//! forward process, q(x_step | x0), and denoised from there: a warm start, which spends its
+//! denoising steps on [0, step] only.
+struct SampleStart {
+  torch::Tensor prior;
+  int64_t step = -1;  //!< in [0, n_steps); ignored without a prior
+};
+
 //! Which U-Net forward the samplers call. kAuto: the lean path (lean_unet.h) for the inputs
 //! where it measured faster than LibTorch (LeanUNet::fasterThanEager), LibTorch for the rest;
 //! kEager and kLean force one. Training, gradients and bf16 networks always take LibTorch's.
@@ -65,21 +74,33 @@ class GaussianDiffusion {
   torch::Tensor predictStart(const torch::Tensor& x_t, const torch::Tensor& t,
                              const torch::Tensor& level);
 
-  //! Ancestral sampling over all n_steps, as Diffuser. The shape comes from the condition.
+  //! Ancestral sampling over every step from the start's (all n_steps from noise), as Diffuser.
+  //! The shape comes from the condition. Throws std::invalid_argument for a prior of another
+  //! shape or a start step out of range.
   torch::Tensor sampleDdpm(const Inpainting& condition, const torch::Tensor& level,
-                           at::Generator& generator, const SampleGuide& guide = {});
-  //! DDIM over `steps` evenly spaced steps (1..n_steps); eta = 0 deterministic, eta = 1 draws
+                           at::Generator& generator, const SampleGuide& guide = {},
+                           const SampleStart& start = {});
+  //! DDIM over `steps` evenly spaced steps of [0, start step] (1..start step + 1; from noise the
+  //! whole schedule), a prior noised to the first of them; eta = 0 deterministic, eta = 1 draws
   //! DDPM's posterior variance.
   torch::Tensor sampleDdim(const Inpainting& condition, const torch::Tensor& level, int steps,
-                           double eta, at::Generator& generator, const SampleGuide& guide = {});
+                           double eta, at::Generator& generator, const SampleGuide& guide = {},
+                           const SampleStart& start = {});
 
-  //! The step indices DDIM visits, from the last to 0.
-  std::vector<int64_t> ddimTimesteps(int steps) const;
+  //! The step indices DDIM visits, from the last to 0: `steps` of the first `span` steps
+  //! (0: all n_steps). Throws std::invalid_argument unless 1 <= steps <= span <= n_steps.
+  std::vector<int64_t> ddimTimesteps(int steps, int span = 0) const;
 
  private:
   torch::Tensor lossWeights(int64_t horizon, int64_t channels) const;
   torch::Tensor denoise(const torch::Tensor& x_t, const torch::Tensor& t,
                         const torch::Tensor& level);
+  //! x at the sampler's first step: the condition applied to noise, or to the prior noised to
+  //! `step`.
+  torch::Tensor initialSample(const Inpainting& condition, const SampleStart& start, int64_t step,
+                              at::Generator& generator) const;
+  //! The step a sampler starts at: the start's with a prior, else n_steps - 1.
+  int64_t firstStep(const SampleStart& start) const;
 
   TemporalUNet model_;
   InferencePath path_ = InferencePath::kEager;

@@ -45,6 +45,9 @@ struct EvalConfig {
   int replan_every = -1;
   int replan_steps = 0;
   int replan_lookahead = 26;
+  //! > 0: warm-start every replan from the plan being followed, this share of the schedule run
+  //! again (ReplanSchedule::warm_start_noise); needs replanning.
+  double warm_start_noise = 0.0;
 };
 
 struct EpisodeResult {

@@ -18,12 +18,45 @@ struct SamplerSettings {
   std::string sampler = "ddim";  //!< "ddim" or "ddpm"
   int steps = 20;                //!< DDIM steps (DDPM always runs every step)
   double eta = 0.0;              //!< DDIM noise (0: deterministic given the initial noise)
+  double warm_noise = 0.0;       //!< WarmStart::noise of the request; 0: from pure noise
 };
 
 //! Draws one batch of trajectories with the configured sampler (guided when `guide` is set).
+//! With a `prior` (normalised, the condition's shape) and settings.warm_noise > 0 it warm-starts
+//! on the first round(warm_noise * n_steps) steps of the schedule only: DDIM with
+//! round(warm_noise * steps) steps (at least 1; where warm_noise * steps is whole these are the
+//! last of a cold plan's steps, the cold schedule entered part way), the prior noised to the first
+//! step visited; DDPM from the stretch's last step.
 torch::Tensor sampleWith(GaussianDiffusion& diffusion, const Inpainting& condition,
                          const torch::Tensor& level, const SamplerSettings& settings,
-                         at::Generator& generator, const SampleGuide& guide = {});
+                         at::Generator& generator, const SampleGuide& guide = {},
+                         const torch::Tensor& prior = {});
+
+//! One level of a plan (unnormalised states, one per row).
+struct PlanLevelResult {
+  int level = 1;
+  int stride = 1;
+  Eigen::MatrixXd states;
+};
+
+//! A replanning decision's warm start: the previous plan, how far the agent followed it and how
+//! much of the diffusion schedule is run again. Each window a planner samples whose stride one
+//! of the previous plan's levels has starts from that level shifted by the steps executed (rows
+//! interpolated at fractional offsets, the last row held past the end), re-noised; windows of
+//! other strides start from noise.
+struct WarmStart {
+  std::vector<PlanLevelResult> levels;  //!< the previous plan's PlanResult::levels
+  Eigen::MatrixXd actions;              //!< its PlanResult::actions (Diffuser's windows hold them)
+  int steps_executed = 0;               //!< steps since the previous plan began
+  double noise = 0.0;  //!< share of the schedule run again, in (0, 1]; 0: no warm start
+
+  bool active() const { return noise > 0.0; }
+  //! `rows` states of the previous plan's level of `stride`, the first `offset_steps` steps after
+  //! the executed ones; nullopt when no level has that stride.
+  std::optional<Eigen::MatrixXd> window(int stride, int offset_steps, int rows) const;
+  //! The same rows of its actions (dense, stride 1); nullopt without actions.
+  std::optional<Eigen::MatrixXd> actionWindow(int offset_steps, int rows) const;
+};
 
 struct PlanRequest {
   Eigen::VectorXd start;  //!< full observation (Maze2D: x, y, vx, vy)
@@ -42,13 +75,7 @@ struct PlanRequest {
   //! > 0: reach the goal in about this many steps (planners that size their plan, see
   //! Planner::sizesPlan); 0: the start level's full span.
   int budget_steps = 0;
-};
-
-//! One level of a plan (unnormalised states, one per row).
-struct PlanLevelResult {
-  int level = 1;
-  int stride = 1;
-  Eigen::MatrixXd states;
+  WarmStart warm_start;  //!< replanning from the previous plan; inactive by default
 };
 
 struct PlanResult {
@@ -120,6 +147,13 @@ class Planner {
   //! Index of the best candidate: most feasible, then the scene's lowest plan cost (Maze2D: the
   //! shortest); records every candidate's feasibility and cost in `result`.
   int pickCandidate(const std::vector<Eigen::MatrixXd>& dense, PlanResult& result) const;
+  //! The warm-start prior of `candidates` x `offsets` windows of `rows` states `stride` steps
+  //! apart (row c * offsets + w starts `offsets[w]` steps after the executed ones), normalised
+  //! for `model` ([B, rows, channels], with actions first when `with_actions`); undefined when
+  //! the request has no active warm start or its previous plan no level of that stride.
+  torch::Tensor warmPrior(const ValidatedRequest& request, const DiffusionModel& model, int stride,
+                          const std::vector<int>& offsets, int rows, int64_t candidates,
+                          bool with_actions = false) const;
 
   std::shared_ptr<const hmd_sim::SceneAdapter> scene_;
   int obs_dim_;

@@ -63,9 +63,10 @@ class RecursivePlanner : public Planner {
  private:
   PlanResult sample(const ValidatedRequest& request, at::Generator& generator) override;
   PlanResult sampleForReturn(const ValidatedRequest& request, at::Generator& generator);
-  //! Refines parent states [C, Np, D] (normalised) at `level`; first_only keeps one window.
-  torch::Tensor refine(const torch::Tensor& parent, int level, bool first_only,
-                       const SamplerSettings& settings, at::Generator& generator);
+  //! Refines parent states [C, Np, D] (normalised) at `level` with the request's settings and
+  //! warm start; first_segment_only keeps one window.
+  torch::Tensor refine(const torch::Tensor& parent, int level, const ValidatedRequest& request,
+                       at::Generator& generator);
   //! The plan of candidate `best` from its per-level states (normalised, top level first).
   PlanResult assemble(const std::vector<torch::Tensor>& per_level, int top, int best,
                       PlanResult result) const;
@@ -103,7 +104,7 @@ class HierarchicalPlanner : public Planner {
   //! The low model's dense states [C, segments * jump + 1, D] (its normalisation) between
   //! consecutive subgoals of `raw` [C, >= segments + 1, D] (unnormalised).
   torch::Tensor fillSegments(const torch::Tensor& raw, int64_t segments,
-                             const SamplerSettings& settings, at::Generator& generator);
+                             const ValidatedRequest& request, at::Generator& generator);
   //! The plan of candidate `best`: subgoals `raw` (unnormalised) and dense states `dense_n`.
   PlanResult assemble(const torch::Tensor& raw, int64_t segments, const torch::Tensor& dense_n,
                       int best, PlanResult result) const;

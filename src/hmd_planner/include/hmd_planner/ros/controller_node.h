@@ -64,6 +64,7 @@ class ControllerNode {
   int replan_every_ = 0;
   int replan_lookahead_ = 26;
   int replan_steps_ = 0;
+  double warm_start_noise_ = 0.0;  //!< ~warm_start_noise: ReplanSchedule::warm_start_noise
   bool use_plan_actions_ = false;
   double observation_timeout_ = 2.0;
   std::optional<HeadModel> inverse_dynamics_;

@@ -11,6 +11,12 @@ namespace hmd_planner {
 //! Plan result -> hmd_msgs/Plan (levels coarse -> fine, dense states, actions).
 hmd_msgs::Plan toPlanMessage(const PlanResult& plan, const Planner& planner,
                              const std::string& frame_id, const ros::Time& stamp);
+//! hmd_msgs/Plan -> plan result: levels, dense states, actions, start level, and `sized` for
+//! HM-Diffuser's plans. Throws std::invalid_argument naming `where` and the field whose array
+//! length disagrees with its dims.
+PlanResult fromPlanMessage(const hmd_msgs::Plan& plan, const std::string& where);
+//! The levels and actions a warm start needs, as an hmd_msgs/Plan (GetPlan's warm_start_plan).
+hmd_msgs::Plan warmStartMessage(const WarmStart& warm);
 //! The dense plan as a nav_msgs/Path, each state where the scene puts it (SceneAdapter::
 //! planPoints; `origin`: the scene's anchor body at the plan's first state, see planAnchorBody).
 nav_msgs::Path toPath(const hmd_msgs::Plan& plan, const hmd_sim::SceneAdapter& scene,
