@@ -226,6 +226,6 @@ TEST(GaussianDiffusion, AWarmStartKeepsItsPriorByTheShareOfTheScheduleItSkips) {
                std::invalid_argument);
   EXPECT_THROW(d.sampleDdpm(c, {}, g, {}, {prior, 20}), std::invalid_argument);
   EXPECT_THROW(d.sampleDdim(c, {}, 7, 0.0, g, {}, {prior, 5}), std::invalid_argument);
-  EXPECT_EQ(d.ddimTimesteps(3, 6), (std::vector<int64_t>{4, 2, 0}));
+  EXPECT_EQ(d.ddimTimesteps(3, {prior, 5}), (std::vector<int64_t>{5, 3, 1}));
   EXPECT_EQ(d.sampleDdpm(c, {}, g, {}, {prior, 3}).sizes(), prior.sizes());
 }

@@ -128,18 +128,19 @@ torch::Tensor GaussianDiffusion::sampleDdpm(const Inpainting& condition, const t
   return x;
 }
 
-std::vector<int64_t> GaussianDiffusion::ddimTimesteps(int steps, int span) const {
-  if (span == 0) span = config_.n_steps;
-  if (span < 1 || span > config_.n_steps) {
-    throw std::invalid_argument("ddim: span must be in [1, " + std::to_string(config_.n_steps) +
-                                "], got " + std::to_string(span));
-  }
+std::vector<int64_t> GaussianDiffusion::ddimTimesteps(int steps, const SampleStart& start) const {
+  // From noise: Diffuser's spacing, i * n_steps / steps. From a prior: from its own step down, so
+  // the first update denoises exactly the noise the prior was given.
+  const int64_t span = start.prior.defined() ? firstStep(start) + 1 : config_.n_steps;
   if (steps < 1 || steps > span) {
     throw std::invalid_argument("ddim: steps must be in [1, " + std::to_string(span) + "], got " +
                                 std::to_string(steps));
   }
   std::vector<int64_t> out;
-  for (int i = steps - 1; i >= 0; --i) out.push_back(static_cast<int64_t>(i) * span / steps);
+  for (int i = 0; i < steps; ++i) {
+    out.push_back(start.prior.defined() ? span - 1 - i * span / steps
+                                        : static_cast<int64_t>(steps - 1 - i) * span / steps);
+  }
   return out;
 }
 
@@ -147,9 +148,8 @@ torch::Tensor GaussianDiffusion::sampleDdim(const Inpainting& condition, const t
                                             int steps, double eta, at::Generator& generator,
                                             const SampleGuide& guide, const SampleStart& start) {
   torch::NoGradGuard no_grad;
-  const std::vector<int64_t> times = ddimTimesteps(steps, static_cast<int>(firstStep(start)) + 1);
+  const std::vector<int64_t> times = ddimTimesteps(steps, start);
   const auto sizes = condition.mask().sizes();
-  // A prior is noised to the first step DDIM visits, where its denoising begins.
   torch::Tensor x = initialSample(condition, start, times.front(), generator);
   const auto ac_all = schedule_.alphas_cumprod.accessor<float, 1>();
   for (size_t k = 0; k < times.size(); ++k) {

@@ -36,7 +36,7 @@ using SampleGuide = std::function<torch::Tensor(const torch::Tensor& x_t, const 
 
 //! Where a sampler starts. By default from pure noise at the last step; with a `prior` x0
 //! ([B, H, C], normalised, the condition's shape) from that prior noised to `step` by the
-//! forward process, q(x_step | x0), and denoised from there: a warm start, which spends its
+//! forward process, q(x_step | x0), and denoised from there down: a warm start, which spends its
 //! denoising steps on [0, step] only.
 struct SampleStart {
   torch::Tensor prior;
@@ -80,23 +80,23 @@ class GaussianDiffusion {
   torch::Tensor sampleDdpm(const Inpainting& condition, const torch::Tensor& level,
                            at::Generator& generator, const SampleGuide& guide = {},
                            const SampleStart& start = {});
-  //! DDIM over `steps` evenly spaced steps of [0, start step] (1..start step + 1; from noise the
-  //! whole schedule), a prior noised to the first of them; eta = 0 deterministic, eta = 1 draws
-  //! DDPM's posterior variance.
+  //! DDIM over the `steps` steps ddimTimesteps(steps, start) visits; eta = 0 deterministic,
+  //! eta = 1 draws DDPM's posterior variance.
   torch::Tensor sampleDdim(const Inpainting& condition, const torch::Tensor& level, int steps,
                            double eta, at::Generator& generator, const SampleGuide& guide = {},
                            const SampleStart& start = {});
 
-  //! The step indices DDIM visits, from the last to 0: `steps` of the first `span` steps
-  //! (0: all n_steps). Throws std::invalid_argument unless 1 <= steps <= span <= n_steps.
-  std::vector<int64_t> ddimTimesteps(int steps, int span = 0) const;
+  //! The step indices DDIM visits, highest first: from noise, i * n_steps / steps for
+  //! i = steps - 1 .. 0; from a prior noised to step s, s - i * (s + 1) / steps for
+  //! i = 0 .. steps - 1. Throws std::invalid_argument unless 1 <= steps <= n_steps (s + 1).
+  std::vector<int64_t> ddimTimesteps(int steps, const SampleStart& start = {}) const;
 
  private:
   torch::Tensor lossWeights(int64_t horizon, int64_t channels) const;
   torch::Tensor denoise(const torch::Tensor& x_t, const torch::Tensor& t,
                         const torch::Tensor& level);
   //! x at the sampler's first step: the condition applied to noise, or to the prior noised to
-  //! `step`.
+  //! `step` (the first step visited).
   torch::Tensor initialSample(const Inpainting& condition, const SampleStart& start, int64_t step,
                               at::Generator& generator) const;
   //! The step a sampler starts at: the start's with a prior, else n_steps - 1.

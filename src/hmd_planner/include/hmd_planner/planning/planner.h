@@ -22,11 +22,10 @@ struct SamplerSettings {
 };
 
 //! Draws one batch of trajectories with the configured sampler (guided when `guide` is set).
-//! With a `prior` (normalised, the condition's shape) and settings.warm_noise > 0 it warm-starts
-//! on the first round(warm_noise * n_steps) steps of the schedule only: DDIM with
-//! round(warm_noise * steps) steps (at least 1; where warm_noise * steps is whole these are the
-//! last of a cold plan's steps, the cold schedule entered part way), the prior noised to the first
-//! step visited; DDPM from the stretch's last step.
+//! With a `prior` (normalised, the condition's shape) and settings.warm_noise > 0 it warm-starts:
+//! the prior is noised to step s = round(warm_noise * n_steps) - 1 (at least 0) and denoised from
+//! there down, by DDIM in round(warm_noise * steps) steps (at least 1: the same step density as a
+//! cold plan) or by DDPM over every step from s.
 torch::Tensor sampleWith(GaussianDiffusion& diffusion, const Inpainting& condition,
                          const torch::Tensor& level, const SamplerSettings& settings,
                          at::Generator& generator, const SampleGuide& guide = {},
