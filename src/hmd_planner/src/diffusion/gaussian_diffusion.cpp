@@ -137,6 +137,7 @@ std::vector<int64_t> GaussianDiffusion::ddimTimesteps(int steps, const SampleSta
                                 std::to_string(steps));
   }
   std::vector<int64_t> out;
+  out.reserve(static_cast<size_t>(steps));
   for (int i = 0; i < steps; ++i) {
     out.push_back(start.prior.defined() ? span - 1 - i * span / steps
                                         : static_cast<int64_t>(steps - 1 - i) * span / steps);

@@ -107,7 +107,7 @@ std::optional<hmd_msgs::Observation> ControllerNode::actAndObserve(
   action.header.stamp = ros::Time::now();
   action.data.assign(command.data(), command.data() + command.size());
   action_pub_.publish(action);
-  const std::optional<hmd_msgs::Observation> next =
+  std::optional<hmd_msgs::Observation> next =
       waitForObservation([&](const hmd_msgs::Observation& o) {
         return o.episode != current.episode || o.step > current.step;
       });
