@@ -111,11 +111,10 @@ int main(int argc, char** argv) {
     std::printf("  %-48s %8.4f  %8.4f\n",
                 ("the same with DDIM " + std::to_string(replan_steps) + " steps per level").c_str(),
                 eager.replan, lean.replan);
-    std::printf("  %-48s %8.4f  %8.4f\n",
-                ("the same warm-started, " + std::to_string(warm_start_noise).substr(0, 4) +
-                 " of the schedule")
-                    .c_str(),
-                eager.replan_warm, lean.replan_warm);
+    char warm_label[64];
+    std::snprintf(warm_label, sizeof(warm_label), "the same warm-started, %.2f of the schedule",
+                  warm_start_noise);
+    std::printf("  %-48s %8.4f  %8.4f\n", warm_label, eager.replan_warm, lean.replan_warm);
     // The headline ratios: the shipped HM-Diffuser (auto) against Diffuser's protocol as its
     // reference implementation runs it (LibTorch eager), then both on the lean path.
     std::printf("speedup_vs_diffuser: %.1f\n", eager.diffuser / lean.hmd);

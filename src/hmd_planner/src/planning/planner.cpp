@@ -25,15 +25,6 @@ Eigen::MatrixXd shiftedRows(const Eigen::MatrixXd& m, double first, int rows) {
   return out;
 }
 
-torch::Tensor matrixTensor(const Eigen::MatrixXd& m) {
-  torch::Tensor out = torch::empty({m.rows(), m.cols()}, torch::kFloat32);
-  auto a = out.accessor<float, 2>();
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    for (Eigen::Index j = 0; j < m.cols(); ++j) a[i][j] = static_cast<float>(m(i, j));
-  }
-  return out;
-}
-
 void requireWarmStart(const WarmStart& warm, int obs_dim, int action_dim) {
   if (std::isnan(warm.noise) || warm.noise < 0.0 || warm.noise > 1.0) {
     throw std::invalid_argument("warm_start.noise: expected 0 (off) to 1, got " +
@@ -70,19 +61,18 @@ torch::Tensor sampleWith(GaussianDiffusion& diffusion, const Inpainting& conditi
                          const torch::Tensor& level, const SamplerSettings& settings,
                          at::Generator& generator, const SampleGuide& guide,
                          const torch::Tensor& prior) {
+  SampleStart start;
+  int steps = settings.steps;
   if (prior.defined() && settings.warm_noise > 0.0) {
     const int n = diffusion.config().n_steps;
     const int span = std::clamp(static_cast<int>(std::lround(settings.warm_noise * n)), 1, n);
-    const SampleStart start{prior, span - 1};
-    if (settings.sampler == "ddpm") {
-      return diffusion.sampleDdpm(condition, level, generator, guide, start);
-    }
-    const int steps =
-        std::clamp(static_cast<int>(std::lround(settings.warm_noise * settings.steps)), 1, span);
-    return diffusion.sampleDdim(condition, level, steps, settings.eta, generator, guide, start);
+    start = {prior, span - 1};
+    steps = std::clamp(static_cast<int>(std::lround(settings.warm_noise * steps)), 1, span);
   }
-  if (settings.sampler == "ddpm") return diffusion.sampleDdpm(condition, level, generator, guide);
-  return diffusion.sampleDdim(condition, level, settings.steps, settings.eta, generator, guide);
+  if (settings.sampler == "ddpm") {
+    return diffusion.sampleDdpm(condition, level, generator, guide, start);
+  }
+  return diffusion.sampleDdim(condition, level, steps, settings.eta, generator, guide, start);
 }
 
 std::optional<Eigen::MatrixXd> WarmStart::window(int stride, int offset_steps, int rows) const {
@@ -149,14 +139,14 @@ torch::Tensor Planner::warmPrior(const ValidatedRequest& request, const Diffusio
     if (!states) return {};
     if (!with_actions) {
       windows.push_back(
-          model.header.normalizer.normalizeColumns(matrixTensor(*states), model.header.action_dim));
+          model.header.normalizer.normalizeColumns(rowsAsTensor(*states), model.header.action_dim));
       continue;
     }
     std::optional<Eigen::MatrixXd> actions = warm.actionWindow(offset, rows);
     if (!actions) return {};
     Eigen::MatrixXd joined(rows, actions->cols() + states->cols());
     joined << *actions, *states;
-    windows.push_back(model.header.normalizer.normalize(matrixTensor(joined)));
+    windows.push_back(model.header.normalizer.normalize(rowsAsTensor(joined)));
   }
   // Every candidate starts from the same prior; their noise sets them apart.
   return torch::stack(windows).repeat({candidates, 1, 1});

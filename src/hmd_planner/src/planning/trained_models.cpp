@@ -149,17 +149,14 @@ ValueModel loadValueModel(const std::string& dir) {
 }  // namespace hmd_planner
 
 namespace hmd_planner {
-namespace {
 
-// Rows of an Eigen matrix as a float tensor [rows, cols] (Eigen stores column-major).
 torch::Tensor rowsAsTensor(const Eigen::MatrixXd& rows) {
+  // Eigen stores column-major: the transpose's buffer holds the rows in order.
   const Eigen::MatrixXd row_major = rows.transpose();
   return torch::from_blob(const_cast<double*>(row_major.data()), {rows.rows(), rows.cols()},
                           torch::kFloat64)
       .to(torch::kFloat32);
 }
-
-}  // namespace
 
 Eigen::MatrixXd inferActions(const HeadModel& head, const Eigen::MatrixXd& from,
                              const Eigen::MatrixXd& to) {

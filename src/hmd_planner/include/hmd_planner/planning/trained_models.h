@@ -60,6 +60,9 @@ DiffusionModel loadDiffusionModel(const std::string& dir,
 HeadModel loadHeadModel(const std::string& dir, const std::string& expected_kind);
 ValueModel loadValueModel(const std::string& dir);
 
+//! Rows of an Eigen matrix as a float tensor [rows, cols].
+torch::Tensor rowsAsTensor(const Eigen::MatrixXd& rows);
+
 //! The inverse-dynamics head's action from each row of `from` to the same row of `to`
 //! (unnormalised states, [N, obs_dim] each; unnormalised actions [N, action_dim]); runs without
 //! gradients.
