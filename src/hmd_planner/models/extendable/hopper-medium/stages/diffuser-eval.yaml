@@ -1,6 +1,6 @@
 stage: diffuser-eval
 scene: hopper-medium
-artifact: docs/eval-hopper-medium-extendable-diffuser-return-15.json /work/main/docs/eval-hopper-medium-extendable-diffuser-return-full-3.json
+artifact: docs/eval-hopper-medium-extendable-diffuser-return-15.json docs/eval-hopper-medium-extendable-diffuser-return-full-3.json
 seconds: 990
 threads: 1
 host_cpus: 2

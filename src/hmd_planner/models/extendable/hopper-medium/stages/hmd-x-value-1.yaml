@@ -1,9 +1,0 @@
-stage: hmd-x-value-1
-scene: hopper-medium
-artifact: src/hmd_planner/models/extendable/hopper-medium/hmd-x/value
-seconds: 1478
-threads: 1
-host_cpus: 2
-git_commit: 2371fe9
-finished: 2026-12-17T21:17:49Z
-steps: 67500
