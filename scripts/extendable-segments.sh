@@ -72,6 +72,7 @@ extendable_geometry() {
   # The committed hopper-medium stitcher's recipe (17 min on one core).
   stitcher_steps=20000; stitcher_hours=0.3
   eval_hours=0.6
+  jumpy_span=29  # the steps an 8-state window 4 apart covers: the -X rows' value horizon
 }
 
 define_stages() {
@@ -130,8 +131,11 @@ level_yaml() {  # level_yaml LEVEL HORIZON STRIDE INCLUDE_ACTIONS [CONDITIONS]: 
   if [[ -n "${5:-}" ]]; then printf '      conditions: %s\n' "$5"; fi
 }
 
-# locomotion_value OUT DATA STEPS HORIZON STRIDE INCLUDE_ACTIONS: Diffuser's value head, returns
-# to the end of the training trajectory (discount 0.997, termination penalty -100 for a fall).
+# locomotion_value OUT DATA STEPS HORIZON STRIDE INCLUDE_ACTIONS [RETURN_HORIZON]: Diffuser's
+# value head (discount 0.997, termination penalty -100 for a fall), its target the return to the
+# end of the training trajectory, or with RETURN_HORIZON K the return of the K steps from the
+# window's first (the -X rows: a stitched trajectory ends where its last target happened to end,
+# so a return to its end mostly measures how much of it is left; docs/locomotion-planning.md).
 locomotion_value() {
   cat <<YAML
 kind: value
@@ -143,6 +147,7 @@ network:
   diffusion: {n_steps: 20}
   discount: 0.997
   termination_penalty: $termination_penalty
+  return_horizon: ${7:-0}
 $(locomotion_trainer "$3")
 YAML
 }
@@ -159,19 +164,22 @@ write_row_recipes() {
       locomotion_diffusion "$out/diffusion" "$data" "$total" 0 "  condition: start
   levels:
 $(level_yaml 0 "$horizon" 1 true)" ", action_weight: 10" > "$r/diffusion.yaml"
-      locomotion_value "$out/value" "$data" "$value_total" "$horizon" 1 true > "$r/value.yaml" ;;
+      # D0's segments are the trajectories (10 steps): their end is the episode's horizon here.
+      local return_horizon=0
+      [[ "$row" == diffuser-x ]] && return_horizon=$horizon
+      locomotion_value "$out/value" "$data" "$value_total" "$horizon" 1 true "$return_horizon" > "$r/value.yaml" ;;
     hd-x)
       locomotion_diffusion "$out/high" "$data" "$hd_high_steps" 0 "  levels:
 $(level_yaml 0 8 4 false "[[0]]")" > "$r/high.yaml"
       locomotion_diffusion "$out/low" "$data" "$hd_low_steps" 0 "  levels:
 $(level_yaml 0 8 1 false "[[0, 4]]")" > "$r/low.yaml"
-      locomotion_value "$out/value" "$data" "$value_jumpy_steps" 8 4 false > "$r/value.yaml"
+      locomotion_value "$out/value" "$data" "$value_jumpy_steps" 8 4 false "$jumpy_span" > "$r/value.yaml"
       locomotion_idm "$out/inverse_dynamics" "$data" > "$r/inverse_dynamics.yaml" ;;
     hmd-x)
       locomotion_diffusion "$out/diffusion" "$data" "$hmd_steps" 2 "  levels:
 $(level_yaml 1 8 1 false "[[0], [0, 4]]")
 $(level_yaml 2 8 4 false "[[0]]")" > "$r/diffusion.yaml"
-      locomotion_value "$out/value" "$data" "$value_jumpy_steps" 8 4 false > "$r/value.yaml"
+      locomotion_value "$out/value" "$data" "$value_jumpy_steps" 8 4 false "$jumpy_span" > "$r/value.yaml"
       locomotion_idm "$out/inverse_dynamics" "$data" > "$r/inverse_dynamics.yaml" ;;
     *) echo "row '$row' is unknown: expected diffuser, diffuser-x, hd-x or hmd-x" >&2; return 2 ;;
   esac

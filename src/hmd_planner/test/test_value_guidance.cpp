@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <numeric>
 
@@ -173,6 +174,38 @@ TEST(DiscountedReturns, SumToTheTrajectorysEndWithThePenaltyOnATerminalLastStep)
   EXPECT_FLOAT_EQ(returns[0][0], 1.0F + 0.5F * 4.0F);
   EXPECT_FLOAT_EQ(returns[1][2], 4.0F - 100.0F);
   EXPECT_FLOAT_EQ(returns[1][0], 1.0F + 0.5F * (2.0F + 0.5F * (4.0F - 100.0F)));
+}
+
+TEST(DiscountedReturns, AFixedHorizonSumsItsStepsAndLeavesShortStartsWithoutATarget) {
+  auto records = toyRecords(2, 0);
+  for (auto& r : records) {
+    r.observations.resize(8);
+    r.actions.resize(4);
+    r.rewards = {1.0F, 2.0F, 4.0F, 8.0F};
+  }
+  records[1].terminated = true;
+  const TrajectoryDataset dataset(records, Normalizer::Kind::kLimits);
+  ValueTargetConfig targets{0.5, -100.0};
+  targets.return_horizon = 2;
+  const auto returns = discountedReturns(dataset, targets);
+  EXPECT_FLOAT_EQ(returns[0][0], 1.0F + 0.5F * 2.0F);
+  EXPECT_FLOAT_EQ(returns[0][2], 4.0F + 0.5F * 8.0F);
+  EXPECT_TRUE(std::isnan(returns[0][3]));  // one step left of two, and no fall to count
+  // A trajectory that falls has its target to the fall, penalty included.
+  EXPECT_FLOAT_EQ(returns[1][3], 8.0F - 100.0F);
+  EXPECT_FLOAT_EQ(returns[1][2], 4.0F + 0.5F * (8.0F - 100.0F));
+}
+
+TEST(ValueObjective, RefusesAReturnHorizonNoWindowHas) {
+  const TrajectoryDataset dataset(toyRecords(4, 0), Normalizer::Kind::kLimits);
+  ValueTargetConfig targets;
+  targets.return_horizon = 10000;
+  try {
+    ValueObjective(dataset, toyValueConfig(dataset.actionDim() + dataset.obsDim()), 20, targets, 3);
+    FAIL() << "a return horizon longer than every trajectory was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("return_horizon"), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(ValueGuidanceTest, ValueHeadRanksWindowsByTheirReturn) {

@@ -137,6 +137,8 @@ ValueModel loadValueModel(const std::string& dir) {
   model.n_steps = requireField<int>(requireMap(network, "diffusion", file), "n_steps", file);
   model.targets.discount = requireField<double>(network, "discount", file);
   model.targets.termination_penalty = requireField<double>(network, "termination_penalty", file);
+  // Written since fixed-horizon targets exist; older heads were trained to the trajectory's end.
+  model.targets.return_horizon = optionalField<int>(network, "return_horizon", 0, file);
   model.target_mean = requireField<double>(network, "target_mean", file);
   model.target_std = requireField<double>(network, "target_std", file);
   if (!(model.target_std > 0.0)) throw ModelError(file + ": field 'target_std' must be > 0");

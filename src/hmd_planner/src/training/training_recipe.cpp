@@ -84,6 +84,8 @@ std::unique_ptr<TrainingObjective> makeObjective(const TrainingRecipe& recipe,
     targets.discount = optionalField<double>(network, "discount", targets.discount, where);
     targets.termination_penalty =
         optionalField<double>(network, "termination_penalty", targets.termination_penalty, where);
+    targets.return_horizon =
+        optionalField<int>(network, "return_horizon", targets.return_horizon, where);
     const YAML::Node diffusion = network["diffusion"];
     const int n_steps =
         diffusion ? optionalField<int>(diffusion, "n_steps", 20, where + ": network.diffusion")

@@ -12,12 +12,20 @@ namespace hmd_planner {
 //! the end of the trajectory it was cut from in the training data (a 10-step segment or a PTE
 //! trajectory: the extendable setting withholds the parent episode), with the termination
 //! penalty added to a terminated trajectory's last reward.
+//!
+//! `return_horizon` K > 0 makes it a fixed-horizon return: the discounted rewards of the K steps
+//! from the window's first, the penalty counted when the trajectory terminates within them. A
+//! stitched PTE trajectory ends where its last target happened to end, so a return to its end
+//! mostly measures how much of it is left; K steps ahead do not depend on that. Starts with
+//! fewer than K steps left in a trajectory that did not terminate have no target.
 struct ValueTargetConfig {
   double discount = 0.997;
   double termination_penalty = -100.0;
+  int return_horizon = 0;  // 0: to the trajectory's end
 };
 
-//! Return-to-go at every step of every trajectory: returns[trajectory][t].
+//! The target at every step of every trajectory, returns[trajectory][t]; NaN where a
+//! fixed-horizon return has fewer than `return_horizon` steps to sum.
 std::vector<std::vector<float>> discountedReturns(const TrajectoryDataset& dataset,
                                                   const ValueTargetConfig& targets);
 
@@ -28,7 +36,8 @@ std::vector<std::vector<float>> discountedReturns(const TrajectoryDataset& datas
 //! model's config.yaml, so the loaded head answers in returns).
 class ValueObjective : public TrainingObjective {
  public:
-  //! Throws std::invalid_argument when no trajectory holds a window of `network.horizon`.
+  //! Throws std::invalid_argument when no trajectory holds a window of `network.horizon` with a
+  //! target.
   ValueObjective(const TrajectoryDataset& dataset, ValueConfig network, int n_steps,
                  ValueTargetConfig targets, uint64_t seed);
 
