@@ -1,0 +1,9 @@
+stage: pte-stitcher-1
+scene: kitchen-partial
+artifact: src/hmd_pte/models/kitchen-partial-segments-pte/stitcher
+seconds: 928
+threads: 1
+host_cpus: 2
+git_commit: 12bfd9f
+finished: 2026-12-18T01:02:46Z
+steps: 20000
