@@ -1,0 +1,9 @@
+stage: hmd-x-value-1
+scene: hopper-medium
+artifact: src/hmd_planner/models/extendable/hopper-medium/hmd-x/value
+seconds: 2180
+threads: 1
+host_cpus: 2
+git_commit: ce1fc7b
+finished: 2026-12-18T01:14:45Z
+steps: 67500
