@@ -47,7 +47,7 @@ target_link_libraries(pte_node hmd_pte_ros)
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_hmd_pte test/test_pte.cpp test/test_target_index.cpp
-                   test/test_pte_segments.cpp)
+                   test/test_pte_segments.cpp test/test_pte_kitchen.cpp)
   target_link_libraries(test_hmd_pte hmd_pte GTest::gtest_main)
   target_compile_definitions(test_hmd_pte PRIVATE HMD_PTE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     HMD_PLANNER_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../hmd_planner")

@@ -132,8 +132,12 @@ std::vector<TrajectoryRecord> kitchenDataset(const std::vector<KitchenDemo>& poo
 }
 
 bool labelKitchenRewards(TrajectoryRecord& record, const KitchenSpec& spec) {
-  if (record.obs_dim != 2 * KitchenEnv::kCoordinates || record.length() == 0) return false;
-  const float* goal_part = record.observationAt(0) + KitchenEnv::kCoordinates;
+  // Counted from the observations: a stitched record comes here before it has any rewards, and
+  // length() counts rewards.
+  if (record.obs_dim != 2 * KitchenEnv::kCoordinates) return false;
+  const int steps = static_cast<int>(record.observations.size()) / record.obs_dim;
+  if (steps == 0) return false;
+  const float* goal_part = record.observations.data() + KitchenEnv::kCoordinates;
   for (const auto& set : spec.task_sets) {
     const Eigen::VectorXd goal = spec.goalCoordinates(set.name);
     bool matches = true;
@@ -141,8 +145,9 @@ bool labelKitchenRewards(TrajectoryRecord& record, const KitchenSpec& spec) {
       matches = std::abs(goal_part[i] - goal[i]) < 1e-4;
     }
     if (!matches) continue;
-    for (int t = 0; t < record.length(); ++t) {
-      const int next = std::min(t + 1, record.length() - 1);
+    record.rewards.resize(static_cast<size_t>(steps));
+    for (int t = 0; t < steps; ++t) {
+      const int next = std::min(t + 1, steps - 1);
       record.rewards[t] = static_cast<float>(satisfiedCount(spec, set, record.observationAt(next)));
     }
     return true;

@@ -139,6 +139,14 @@ TEST(KitchenPool, IsTheSameForAnyThreadCountAndRelabelsAsD4rl) {
     for (int t = 0; t + 1 < record.length(); ++t) {
       ASSERT_FLOAT_EQ(relabelled.rewards[t], record.rewards[t]) << t;
     }
+    // And so does a record with no rewards yet, as the PTE stitcher builds one.
+    hmd_sim::TrajectoryRecord stitched = record;
+    stitched.rewards.clear();
+    ASSERT_TRUE(hmd_sim::makeSceneAdapter("kitchen")->labelRewardsFromStates(stitched));
+    ASSERT_EQ(stitched.length(), record.length());
+    for (int t = 0; t + 1 < record.length(); ++t) {
+      ASSERT_FLOAT_EQ(stitched.rewards[t], record.rewards[t]) << t;
+    }
   }
   // complete keeps only the complete sequence's demonstrations that did all four, in order.
   std::vector<hmd_sim::KitchenDemo> with_complete = one;
