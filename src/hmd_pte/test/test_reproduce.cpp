@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 
@@ -154,11 +155,14 @@ TEST_F(ReproduceScript, RunsEveryLocomotionStageAndEveryRowPlansForReturn) {
   // The committed stitcher is used, not retrained.
   EXPECT_FALSE(fs::exists(models / "stages" / "pte-stitcher-1.yaml"));
   EXPECT_TRUE(fs::exists(root_ / "hopper-work" / "pte-exponential" / "round-02.bag"));
+  // D0's value sums to its segment's end; the -X rows' the span of their windows (a stitched
+  // trajectory's end says nothing about the state).
+  const std::map<std::string, int> return_horizons = {
+      {"diffuser", 0}, {"diffuser-x", 32}, {"hd-x", 29}, {"hmd-x", 29}};
   for (const char* row : {"diffuser", "diffuser-x", "hd-x", "hmd-x"}) {
-    EXPECT_EQ(YAML::LoadFile((models / row / "value" / "config.yaml").string())["weights_dtype"]
-                  .as<std::string>(),
-              "fp16")
-        << row;
+    const YAML::Node value = YAML::LoadFile((models / row / "value" / "config.yaml").string());
+    EXPECT_EQ(value["weights_dtype"].as<std::string>(), "fp16") << row;
+    EXPECT_EQ(value["network"]["return_horizon"].as<int>(), return_horizons.at(row)) << row;
     auto planner = hmd_planner::loadPlanner((models / row).string());
     EXPECT_TRUE(planner->maximisesReturn()) << row;
     hmd_planner::PlanRequest request;
