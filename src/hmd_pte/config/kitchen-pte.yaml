@@ -13,8 +13,9 @@ stitch:
   # does: the objects a demonstration leaves alone (the hinge cabinet always, the others in
   # about a third of them) vary in D0 only by the observation noise, so dividing by their spread
   # would make the noise dominate the distance (about sqrt(2 x 30) spread units between two
-  # states that agree on everything else). 0.3 in joint radians and metres is a reasoned value,
-  # not yet a measured one: no Kitchen stitcher has been trained.
+  # states that agree on everything else). 0.3 in joint radians and metres: on kitchen-partial's
+  # segments 9-36% of the stitches tried per round found no target within it, and the kept
+  # ones' mean gap was 0.21 (docs/kitchen.md).
   normalize_reach: false
   delta: 0.3
   # The observation has positions only; one source state at dt 0.08 still says where the arm is.
