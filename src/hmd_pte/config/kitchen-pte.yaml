@@ -14,7 +14,7 @@ stitch:
   # about a third of them) vary in D0 only by the observation noise, so dividing by their spread
   # would make the noise dominate the distance (about sqrt(2 x 30) spread units between two
   # states that agree on everything else). 0.3 in joint radians and metres: on kitchen-partial's
-  # segments 9-36% of the stitches tried per round found no target within it, and the kept
+  # segments 9-32% of the stitches tried per round found no target within it, and the kept
   # ones' mean gap was 0.21 (docs/kitchen.md).
   normalize_reach: false
   delta: 0.3
