@@ -201,7 +201,8 @@ TEST(ValueObjective, RefusesAReturnHorizonNoWindowHas) {
   ValueTargetConfig targets;
   targets.return_horizon = 10000;
   try {
-    ValueObjective(dataset, toyValueConfig(dataset.actionDim() + dataset.obsDim()), 20, targets, 3);
+    const ValueObjective objective(dataset, toyValueConfig(dataset.actionDim() + dataset.obsDim()),
+                                   20, targets, 3);
     FAIL() << "a return horizon longer than every trajectory was accepted";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("return_horizon"), std::string::npos) << e.what();
@@ -459,7 +460,8 @@ TEST_F(ValueGuidanceTest, HmdReturnObjectiveGuidesTheTopLevelAndRefinesItDensely
   ASSERT_EQ(plan.dense.rows(), 29);
   EXPECT_LT((plan.dense.row(0).transpose() - request.start).norm(), 1e-4);
   for (int k = 0; k < 8; ++k) {
-    EXPECT_LT((plan.dense.row(4 * k) - plan.levels[0].states.row(k)).norm(), 1e-4) << k;
+    EXPECT_LT((plan.dense.row(Eigen::Index{4} * k) - plan.levels[0].states.row(k)).norm(), 1e-4)
+        << k;
   }
   EXPECT_EQ(plan.actions.rows(), 28);
   EXPECT_EQ(plan.actions.cols(), 3);
@@ -540,7 +542,8 @@ TEST_F(ValueGuidanceTest, HdReturnObjectiveGuidesTheHighLevelOverItsWholeWindow)
   ASSERT_EQ(plan.dense.rows(), 29);
   EXPECT_LT((plan.dense.row(0).transpose() - request.start).norm(), 1e-4);
   for (int k = 0; k < 8; ++k) {
-    EXPECT_LT((plan.dense.row(4 * k) - plan.levels[0].states.row(k)).norm(), 1e-3) << k;
+    EXPECT_LT((plan.dense.row(Eigen::Index{4} * k) - plan.levels[0].states.row(k)).norm(), 1e-3)
+        << k;
   }
   // A replanning decision fills only the kept candidate's first segment.
   request.first_segment_only = true;

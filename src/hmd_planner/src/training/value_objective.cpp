@@ -18,8 +18,9 @@ std::vector<std::vector<float>> discountedReturns(const TrajectoryDataset& datas
     const int length = dataset.length(i);
     const bool terminated = dataset.terminated(i);
     std::vector<double> rewards(static_cast<size_t>(length));
-    for (int t = 0; t < length; ++t)
+    for (int t = 0; t < length; ++t) {
       rewards[static_cast<size_t>(t)] = dataset.row(i, t)[reward_column];
+    }
     if (terminated) rewards.back() += targets.termination_penalty;
     auto& out = returns[static_cast<size_t>(i)];
     out.resize(static_cast<size_t>(length));
