@@ -32,7 +32,7 @@ network:
       conditions:
         - [0, 527]
 trainer:
-  steps: 5200
+  steps: 7800
   batch: 64
   learning_rate: 0.00050000000000000001
   ema_decay: 0.995
@@ -51,10 +51,10 @@ provenance:
     - /work/main/data/reproduce-maze2d-large/pte-linear/round-03.bag
     - /work/main/data/reproduce-maze2d-large/pte-linear/round-04.bag
     - /work/main/data/reproduce-maze2d-large/pte-linear/round-05.bag
-  steps: 5200
+  steps: 7800
   seed: 0
-  git_commit: f048e43
-  train_seconds: 13837.400613435002
-  written: 2026-12-17T19:44:47Z
+  git_commit: 12bfd9f
+  train_seconds: 19091.427633003004
+  written: 2026-12-18T02:06:03Z
 weights_dtype: fp16
 parameters: 997574

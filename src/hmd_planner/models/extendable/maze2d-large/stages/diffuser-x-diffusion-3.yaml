@@ -1,0 +1,9 @@
+stage: diffuser-x-diffusion-3
+scene: maze2d-large
+artifact: src/hmd_planner/models/extendable/maze2d-large/diffuser-x/diffusion
+seconds: 5258
+threads: 1
+host_cpus: 2
+git_commit: 9c8635c
+finished: 2026-12-18T02:06:05Z
+steps: 7800
