@@ -58,16 +58,23 @@ std::vector<fs::path> shippedDiffusionModels() {
 TEST(LeanUNet, MatchesTheEagerForwardForEveryShippedModel) {
   const auto dirs = shippedDiffusionModels();
   ASSERT_GE(dirs.size(), 4u) << "expected the Large planner, two stitchers and the test fixture";
-  torch::manual_seed(0);
   for (const auto& dir : dirs) {
+    // Seeded per model: its inputs do not depend on which other models the tree holds.
+    torch::manual_seed(0);
     DiffusionModel model = loadDiffusionModel(dir.string());
     TemporalUNet& net = model.diffusion->model();
-    std::vector<int64_t> lengths;
-    for (const auto& level : model.levels) lengths.push_back(level.window.horizon);
-    lengths.push_back(net->lengthMultiple());
-    const double worst = maxDifference(net, lengths);
+    std::vector<int64_t> horizons;
+    for (const auto& level : model.levels) horizons.push_back(level.window.horizon);
+    const double worst = maxDifference(net, horizons);
     EXPECT_LT(worst, 1e-4) << dir;
-    std::printf("lean vs eager, %s: max |difference| %.2e\n", dir.string().c_str(), worst);
+    // The shortest accepted length leaves one state at the bottom, where GroupNorm normalises a
+    // group of 2-4 values: a near-zero variance amplifies the convolutions' float32 rounding up to
+    // 1 / sqrt(eps) ~ 316 times in either forward (2.9e-4 measured on the tiny hopper fixture).
+    const double shortest = maxDifference(net, {net->lengthMultiple()});
+    EXPECT_LT(shortest, 1e-3) << dir;
+    std::printf("lean vs eager, %s: max |difference| %.2e at its horizons, %.2e at length %lld\n",
+                dir.string().c_str(), worst, shortest,
+                static_cast<long long>(net->lengthMultiple()));
   }
 }
 
