@@ -9,7 +9,6 @@
 #include "hmd_pte/pte_run.h"
 #include "hmd_sim/dataset_bag.h"
 #include "hmd_sim/episode_segments.h"
-#include "hmd_sim/scene_registry.h"
 #include "hmd_sim/scenes/kitchen/kitchen_dataset.h"
 
 namespace fs = std::filesystem;
