@@ -42,11 +42,11 @@ SEEDS ?= 200
 TASK ?=
 
 # One episode through sim + planner + controller nodes, headless, shipped model:
-# make demo [SCENE=maze2d-large|hopper] [MODEL=<planner dir>] [DEMO_SEED=0]; Maze2D keeps the best
-# of DEMO_CANDIDATES plans per request (1: the paper protocol).
+# make demo [SCENE=maze2d-large|hopper|walker2d|kitchen] [TASK=partial|mixed] [MODEL=<planner dir>]
+# [DEMO_SEED=0]; Maze2D keeps the best of DEMO_CANDIDATES plans per request (1: the paper protocol).
 MODEL_GIVEN = $(filter command line environment,$(origin MODEL))
 demo: build
-	@SCENE=$(SCENE) bash $(ROOT)/scripts/demo "$(if $(MODEL_GIVEN),$(MODEL))" $(DEMO_SEED) $(DEMO_CANDIDATES)
+	@SCENE=$(SCENE) TASK=$(TASK) bash $(ROOT)/scripts/demo "$(if $(MODEL_GIVEN),$(MODEL))" $(DEMO_SEED) $(DEMO_CANDIDATES)
 
 # Train a whole planner: make train SCENE=maze2d-large PLANNER=diffuser|hd|hmd DATA=<bag,...> OUT=<dir>
 #   (recipes written to OUT/recipes/, resumable; THREADS=2 STEP_SCALE=1)

@@ -1,7 +1,9 @@
-<!-- Locomotion planning demo: sim + planner + controller, one return-maximising episode.
-     roslaunch launch/locomotion_demo.launch [scene:=hopper|walker2d] [model:=DIR] [seed:=0]
-       [controller:=actions|idm] [max_steps:=0] [rviz:=true] [record:=true] [bag:=episode.bag]
-       [hold:=seconds]
+<!-- Return-guided planning demo: sim + planner + controller, one return-maximising episode.
+     roslaunch launch/locomotion_demo.launch [scene:=hopper|walker2d|kitchen] [task:=partial|mixed]
+       [model:=DIR] [seed:=0] [controller:=actions|idm] [max_steps:=0] [rviz:=true]
+       [record:=true] [bag:=episode.bag] [hold:=seconds]
+     kitchen: the Panda through its URDF (robot_state_publisher), the hand's plan per level, the
+     task set's subtasks as text; task is the sim node's task set (its default: partial).
      The planner replans every step (Diffuser's locomotion protocol); controller idm acts through
      the model's inverse-dynamics head (model/inverse_dynamics). hold: keep everything up that
      long after the episode (rviz screenshots). -->
@@ -15,11 +17,22 @@
   <arg name="record" default="false"/>
   <arg name="bag" default="$(dirname)/../data/$(arg scene)-demo-episode.bag"/>
   <arg name="hold" default="0"/>
+  <arg name="task" default=""/>
+  <arg name="kitchen" value="$(eval scene == 'kitchen')"/>
   <param name="/use_sim_time" value="true"/>
   <node pkg="hmd_sim" type="sim_node" name="sim_node" output="log">
     <param name="scene" value="$(arg scene)"/>
     <param name="mode" value="lockstep"/>
+    <param name="task" value="$(arg task)"/>
+    <rosparam if="$(arg kitchen)" param="tf_skip_bodies">
+      [panda0_link1, panda0_link2, panda0_link3, panda0_link4, panda0_link5, panda0_link6,
+       panda0_link7, panda0_hand, panda0_leftfinger, panda0_rightfinger]
+    </rosparam>
   </node>
+  <group if="$(arg kitchen)">
+    <param name="robot_description" textfile="$(dirname)/../src/hmd_sim/models/kitchen/panda.urdf"/>
+    <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"/>
+  </group>
   <node pkg="hmd_planner" type="planner_node" name="planner_node" output="log">
     <param name="model_dir" value="$(arg model)"/>
   </node>
@@ -35,5 +48,5 @@
   </node>
   <node if="$(arg record)" pkg="rosbag" type="record" name="record"
         args="--lz4 -O $(arg bag) /observation /action /plan /scene_markers /tf"/>
-  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/../rviz/locomotion_demo.rviz"/>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/../rviz/$(eval 'kitchen_demo' if kitchen else 'locomotion_demo').rviz"/>
 </launch>

@@ -7,5 +7,6 @@ bool truncated            # the episode reached its step limit (get_info's episo
 bool done                 # terminated or truncated: the simulator refuses actions until a reset
 uint64 step               # step index within the current episode (0 right after reset)
 uint64 episode            # number of resets so far
-string[] info_keys        # named per-step values beside the reward (Kitchen: subtasks done)
+string[] info_keys        # named per-step values beside the reward (Kitchen: each subtask
+                          # satisfied now, done_<subtask> for those rewarded this episode)
 float64[] info_values     # one per info_keys entry

@@ -1,15 +1,36 @@
-// One return-maximising episode (Hopper, Walker2d) through the ROS stack: send the seed to
-// controller_node's run_episode action, print progress every 100 steps, then
-// `normalized score: <x>`. ~hold keeps the node (and with it a launch file that requires it) up
-// for that many wall seconds afterwards, for rviz screenshots. Exits 1 when the episode is
-// refused or aborted, saying why.
+// One return-maximising episode (Hopper, Walker2d, Kitchen) through the ROS stack: send the seed
+// to controller_node's run_episode action, print progress every 100 steps, the subtasks done
+// (Kitchen), then `normalized score: <x>`. ~hold keeps the node (and with it a launch file that
+// requires it) up for that many wall seconds afterwards, for rviz screenshots. Exits 1 when the
+// episode is refused or aborted, saying why.
 #include <actionlib/client/simple_action_client.h>
 #include <hmd_msgs/RunEpisodeAction.h>
 #include <ros/ros.h>
 
 #include <cstdio>
+#include <string>
 
 namespace {
+
+// Kitchen's episode info names each subtask of the task set as done_<subtask>, 1 when the
+// return counted it; other scenes have none and print nothing.
+void printSubtasksDone(const hmd_msgs::RunEpisodeResult& result) {
+  const std::string prefix = "done_";
+  std::string done;
+  int in_set = 0;
+  int done_count = 0;
+  for (size_t i = 0; i < result.info_keys.size() && i < result.info_values.size(); ++i) {
+    const std::string& key = result.info_keys[i];
+    if (key.rfind(prefix, 0) != 0) continue;
+    ++in_set;
+    if (result.info_values[i] < 0.5) continue;
+    ++done_count;
+    done += (done.empty() ? "" : ", ") + key.substr(prefix.size());
+  }
+  if (in_set == 0) return;
+  std::printf("subtasks done: %d of %d%s%s\n", done_count, in_set, done.empty() ? "" : ": ",
+              done.c_str());
+}
 
 int runDemo(const ros::NodeHandle& pnh) {
   int seed = 0;
@@ -54,6 +75,7 @@ int runDemo(const ros::NodeHandle& pnh) {
   std::printf("%s after %u steps (%.1f decisions/s)\n",
               result->terminated ? "fell" : "episode ended", result->steps,
               result->mean_decision_seconds > 0 ? 1.0 / result->mean_decision_seconds : 0.0);
+  printSubtasksDone(*result);
   std::printf("return %.1f\nnormalized score: %.1f\n", result->total_reward,
               result->normalized_score);
   std::fflush(stdout);

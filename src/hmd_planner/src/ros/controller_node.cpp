@@ -347,6 +347,8 @@ void ControllerNode::runEpisode(const hmd_msgs::RunEpisodeGoalConstPtr& goal) {
     }
   }
   result.steps = step;
+  result.info_keys = observation->info_keys;
+  result.info_values = observation->info_values;
   result.normalized_score =
       static_cast<float>(scene->referenceScores().normalize(result.total_reward));
   result.mean_decision_seconds = static_cast<float>(decision_seconds_sum / decisions);

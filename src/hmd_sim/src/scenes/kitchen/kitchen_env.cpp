@@ -57,6 +57,14 @@ EnvInfo KitchenEnv::info() const {
   for (const auto& subtask : spec_.subtasks) {
     info[subtask.name] = spec_.subtaskSatisfied(subtask.name, coordinates) ? 1.0 : 0.0;
   }
+  // done_<name>: the task set's subtasks this episode has rewarded. A subtask once done stays
+  // done even when a later move undoes it (D4RL removes it from the remaining list), so the
+  // satisfied flags above cannot tell a client which ones the return counted.
+  for (const auto& subtask : task_set_.subtasks) {
+    const bool remaining =
+        std::find(remaining_.begin(), remaining_.end(), subtask) != remaining_.end();
+    info["done_" + subtask] = remaining ? 0.0 : 1.0;
+  }
   info["completed"] = static_cast<double>(task_set_.subtasks.size() - remaining_.size());
   return info;
 }

@@ -192,9 +192,17 @@ TEST(KitchenEnv, RewardsEachSubtaskOnceAndTerminatesWhenTheSetIsDone) {
   EXPECT_DOUBLE_EQ(step.info.at("microwave"), 1.0);
   EXPECT_DOUBLE_EQ(step.info.at("bottom_burner"), 1.0);
   EXPECT_DOUBLE_EQ(step.info.at("completed"), 1.0);
+  EXPECT_DOUBLE_EQ(step.info.at("done_microwave"), 1.0);
+  EXPECT_DOUBLE_EQ(step.info.at("done_kettle"), 0.0);
+  EXPECT_EQ(step.info.count("done_bottom_burner"), 0u);  // not in partial's set
   EXPECT_EQ(env.remainingSubtasks(),
             (std::vector<std::string>{"kettle", "light_switch", "slide_cabinet"}));
   EXPECT_DOUBLE_EQ(env.step(zero).reward, 0.0);  // removed once done
+  // Undone again: still done for the episode, as the return counted it.
+  env.setState(startWith(env, {{22, 0.0}}));
+  step = env.step(zero);
+  EXPECT_DOUBLE_EQ(step.info.at("microwave"), 0.0);
+  EXPECT_DOUBLE_EQ(step.info.at("done_microwave"), 1.0);
   EXPECT_FALSE(env.terminated());
   // The other three at their goals: three more, and the episode ends.
   Eigen::VectorXd done = startWith(env, {{22, -0.8}, {17, -0.69}, {18, -0.05}, {19, 0.37}});
