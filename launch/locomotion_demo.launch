@@ -1,7 +1,7 @@
 <!-- Return-guided planning demo: sim + planner + controller, one return-maximising episode.
      roslaunch launch/locomotion_demo.launch [scene:=hopper|walker2d|kitchen] [task:=partial|mixed]
        [model:=DIR] [seed:=0] [controller:=actions|idm] [max_steps:=0] [rviz:=true]
-       [record:=true] [bag:=episode.bag] [hold:=seconds]
+       [record:=true] [bag:=episode.bag] [hold:=seconds] [idm:=false]
      kitchen: the Panda through its URDF (robot_state_publisher), the hand's plan per level, the
      task set's subtasks as text; task is the sim node's task set (its default: partial).
      The planner replans every step (Diffuser's locomotion protocol); controller idm acts through
@@ -18,6 +18,8 @@
   <arg name="bag" default="$(dirname)/../data/$(arg scene)-demo-episode.bag"/>
   <arg name="hold" default="0"/>
   <arg name="task" default=""/>
+  <!-- idm:=false for a model without an inverse-dynamics head (the actions controller only). -->
+  <arg name="idm" default="true"/>
   <arg name="kitchen" value="$(eval scene == 'kitchen')"/>
   <param name="/use_sim_time" value="true"/>
   <node pkg="hmd_sim" type="sim_node" name="sim_node" output="log">
@@ -37,7 +39,7 @@
     <param name="model_dir" value="$(arg model)"/>
   </node>
   <node pkg="hmd_planner" type="controller_node" name="controller_node" output="log">
-    <param name="inverse_dynamics" value="$(arg model)/inverse_dynamics"/>
+    <param if="$(arg idm)" name="inverse_dynamics" value="$(arg model)/inverse_dynamics"/>
   </node>
   <node pkg="hmd_planner" type="locomotion_demo_node" name="locomotion_demo" output="screen"
         required="true">
