@@ -61,9 +61,7 @@ EnvInfo KitchenEnv::info() const {
   // done even when a later move undoes it (D4RL removes it from the remaining list), so the
   // satisfied flags above cannot tell a client which ones the return counted.
   for (const auto& subtask : task_set_.subtasks) {
-    const bool remaining =
-        std::find(remaining_.begin(), remaining_.end(), subtask) != remaining_.end();
-    info["done_" + subtask] = remaining ? 0.0 : 1.0;
+    info["done_" + subtask] = subtaskDone(subtask) ? 1.0 : 0.0;
   }
   info["completed"] = static_cast<double>(task_set_.subtasks.size() - remaining_.size());
   return info;
@@ -75,11 +73,13 @@ std::vector<std::string> KitchenEnv::statusLines() const {
                                  std::to_string(total - remaining_.size()) + " of " +
                                  std::to_string(total) + " done"};
   for (const auto& subtask : task_set_.subtasks) {
-    const bool remaining =
-        std::find(remaining_.begin(), remaining_.end(), subtask) != remaining_.end();
-    lines.push_back(subtask + (remaining ? ": to do" : ": done"));
+    lines.push_back(subtask + (subtaskDone(subtask) ? ": done" : ": to do"));
   }
   return lines;
+}
+
+bool KitchenEnv::subtaskDone(const std::string& subtask) const {
+  return std::find(remaining_.begin(), remaining_.end(), subtask) == remaining_.end();
 }
 
 void KitchenEnv::setTaskSet(const std::string& task) {

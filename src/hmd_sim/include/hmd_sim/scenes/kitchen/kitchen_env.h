@@ -72,6 +72,8 @@ class KitchenEnv : public MujocoEnv {
  private:
   //! Draws a new noisy observation of the current simulator state.
   void observe();
+  //! Whether this episode has rewarded `subtask` (it left the remaining list).
+  bool subtaskDone(const std::string& subtask) const;
 
   KitchenSpec spec_;
   KitchenTaskSet task_set_;
