@@ -1,0 +1,9 @@
+stage: pte-stitcher-1
+scene: walker2d-medium
+artifact: src/hmd_pte/models/walker2d-medium-segments-pte/stitcher
+seconds: 364
+threads: 1
+host_cpus: 2
+git_commit: 67d11e0
+finished: 2026-12-18T19:01:23Z
+steps: 20000

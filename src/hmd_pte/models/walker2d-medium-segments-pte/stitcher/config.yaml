@@ -1,0 +1,60 @@
+format: hmd_model/1
+kind: diffusion
+scene: walker2d
+obs_dim: 17
+action_dim: 6
+weights: weights.pt
+normalizer:
+  kind: gaussian
+  offset: [0.29145787228151154, 0.23150660629033806, 0.65384670072867934, 0.60577983853675443, 0.25990014297378988, 0.090481411275245352, 1.2353185999147072, 0.25189985391555431, -0.074358474059870394, -0.17499204490430856, 0.60460429442114771, -0.076079126564895724, -0.095393422095617922, 0.30025224527775735, 2.5289492916551342, -0.02012215919167671, -0.0036133563152928282, -0.076072939803743217, -0.068807803322441713, 0.13408174303728893, -0.097281779481904959, -0.037239194603440655, -0.6557655095774364]
+  scale: [0.58655000890395326, 0.5682619068409468, 0.55370903062691534, 0.37988934133131641, 0.62133253409706091, 0.79840075709983072, 0.086630058347369671, 0.23410370722724178, 0.16077445769771095, 0.27494158484190379, 0.53811289263644835, 0.16441458444496904, 0.18377635902164804, 0.60352607464829922, 0.8696239506364819, 0.86637411326000335, 2.2037245732840138, 2.6208392563600786, 3.5634553071364743, 4.2099091015655459, 2.6636268838106187, 2.7783317623076509, 6.3635299776201952]
+network:
+  unet:
+    transition_dim: 17
+    base_dim: 32
+    dim_mults: [1, 2]
+    kernel_size: 5
+    num_levels: 0
+  diffusion:
+    n_steps: 20
+    predict_epsilon: false
+    clip_denoised: false
+    action_dim: 0
+    action_weight: 1
+  condition: start_goal
+  level_batches: single
+  levels:
+    - level: 0
+      window:
+        horizon: 10
+        stride: 1
+        include_actions: false
+      conditions:
+        - [0]
+        - [0, 9]
+        - [0, 8, 9]
+        - [0, 7, 8, 9]
+        - [0, 6, 7, 8, 9]
+trainer:
+  steps: 20000
+  batch: 64
+  learning_rate: 0.00050000000000000001
+  ema_decay: 0.995
+  ema_start: 1000
+  ema_every: 10
+  grad_clip: 1
+  log_every: 100
+  checkpoint_every: 2000
+  seed: 0
+  threads: 1
+  precision: fp32
+provenance:
+  datasets:
+    - /work/main/data/reproduce-walker2d-medium/d0.bag
+  steps: 20000
+  seed: 0
+  git_commit: 67d11e0
+  train_seconds: 358.81792316899998
+  written: 2026-12-18T19:01:21Z
+weights_dtype: fp16
+parameters: 250673
