@@ -32,6 +32,9 @@ add_library(hmd_diffusion
   src/diffusion/mlp_heads.cpp
   src/diffusion/precision.cpp
   src/diffusion/lean_unet.cpp
+  src/diffusion/lean_products.cpp
+  src/diffusion/lean_products_avx512.cpp
+  src/diffusion/lean_products_avx2.cpp
   src/training/trajectory_dataset.cpp
   src/training/training_objective.cpp
   src/training/trainer.cpp
@@ -55,6 +58,12 @@ add_library(hmd_diffusion
   src/rl/sac_agent.cpp
   src/rl/sac_trainer.cpp
   src/rl/policy_collector.cpp)
+# One translation unit per instruction set for the lean U-Net's kernels; lean_products.cpp
+# calls the ones cpuid reports, so the library runs on any x86-64.
+set_source_files_properties(src/diffusion/lean_products_avx512.cpp PROPERTIES
+  COMPILE_OPTIONS "-mavx512f;-mf16c;-mfma")
+set_source_files_properties(src/diffusion/lean_products_avx2.cpp PROPERTIES
+  COMPILE_OPTIONS "-mavx2;-mf16c;-mfma")
 target_include_directories(hmd_diffusion PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(hmd_diffusion PUBLIC ${TORCH_LIBRARIES} yaml-cpp ${catkin_LIBRARIES}
   PRIVATE ${BLAS_LIBRARIES})
@@ -102,6 +111,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_hmd_diffusion
     test/test_temporal_unet.cpp
     test/test_lean_unet.cpp
+    test/test_lean_products.cpp
     test/test_gaussian_diffusion.cpp
     test/test_normalizer_dataset.cpp
     test/test_trainer.cpp

@@ -159,7 +159,10 @@ double secondsPerForward(Forward&& forward, int reps) {
 
 // Lean path vs LibTorch eager (1 and 2 threads) on the same weights and inputs, for Diffuser's
 // 3.68M U-Net at batch 1 x 16 states (the reference point) and the shipped HM-Diffuser
-// layout (1.0M, 4 channels, 28 states) over the batch sizes its planners use.
+// layout (1.0M, 4 channels, 28 states) over the batch sizes its planners use. The weights are
+// rounded to float16 as every committed model's are (hmd_pack_model), so the lean path reads
+// them as halves as it does for the shipped models; the first case is also timed on float32
+// weights, the path of a network fresh from training.
 void printLeanSpeedup() {
   torch::NoGradGuard no_grad;
   struct Case {
@@ -170,6 +173,7 @@ void printLeanSpeedup() {
   };
   const Case cases[] = {
       {"diffuser_3.7M", {6, 32, {1, 4, 8}, 5, 0}, 1, 16},
+      {"diffuser_3.7M", {6, 32, {1, 4, 8}, 5, 0}, 1, 384},
       {"hmd_1.0M", {4, 32, {1, 2, 4}, 5, 3}, 1, 28},
       {"hmd_1.0M", {4, 32, {1, 2, 4}, 5, 3}, 3, 28},
       {"hmd_1.0M", {4, 32, {1, 2, 4}, 5, 3}, 8, 28},
@@ -180,7 +184,9 @@ void printLeanSpeedup() {
     torch::manual_seed(0);
     TemporalUNet net(c.config);
     net->eval();
-    LeanUNet lean(*net);
+    const LeanUNet float_lean(*net);
+    for (torch::Tensor& p : net->parameters()) p.copy_(p.to(torch::kHalf).to(torch::kFloat32));
+    const LeanUNet lean(*net);
     const torch::Tensor x = torch::randn({c.batch, c.length, c.config.transition_dim});
     const torch::Tensor t = torch::full({c.batch}, 100, torch::kLong);
     const torch::Tensor level =
@@ -200,10 +206,15 @@ void printLeanSpeedup() {
     const double fast = secondsPerForward([&] { lean.forward(x, t, level); }, reps);
     std::printf(
         "unet_forward %-13s batch %2ld x %3ld: eager %.3f ms (best of 1/2 threads: %d), lean "
-        "%.3f ms (1 thread), lean_speedup %.2f\n",
+        "%.3f ms (1 thread, %s weights), lean_speedup %.2f\n",
         c.name, static_cast<long>(c.batch), static_cast<long>(c.length), 1e3 * eager, eager_threads,
-        1e3 * fast, eager / fast);
-    if (&c == &cases[0]) std::printf("unet_batch1_speedup: %.2f\n", eager / fast);
+        1e3 * fast, lean.halfWeights() ? "float16" : "float32", eager / fast);
+    if (&c == &cases[0]) {
+      std::printf("unet_batch1_speedup: %.2f\n", eager / fast);
+      const double float_fast = secondsPerForward([&] { float_lean.forward(x, t, level); }, reps);
+      std::printf("unet_batch1_speedup_float32_weights: %.2f (lean %.3f ms)\n", eager / float_fast,
+                  1e3 * float_fast);
+    }
   }
 }
 

@@ -72,9 +72,11 @@ TEST(LeanUNet, MatchesTheEagerForwardForEveryShippedModel) {
     // 1 / sqrt(eps) ~ 316 times in either forward (2.9e-4 measured on the tiny hopper fixture).
     const double shortest = maxDifference(net, {net->lengthMultiple()});
     EXPECT_LT(shortest, 1e-3) << dir;
-    std::printf("lean vs eager, %s: max |difference| %.2e at its horizons, %.2e at length %lld\n",
-                dir.string().c_str(), worst, shortest,
-                static_cast<long long>(net->lengthMultiple()));
+    std::printf(
+        "lean vs eager, %s: max |difference| %.2e at its horizons, %.2e at length %lld (%s "
+        "weights)\n",
+        dir.string().c_str(), worst, shortest, static_cast<long long>(net->lengthMultiple()),
+        LeanUNet(*net).halfWeights() ? "float16" : "float32");
   }
 }
 
@@ -88,6 +90,22 @@ TEST(LeanUNet, MatchesTheEagerForwardAtDiffusersWidthAndOddAcceptedLengths) {
   TemporalUNet small(UNetConfig{3, 16, {1, 2}, 3, 2});
   small->eval();
   EXPECT_LT(maxDifference(small, {2, 6, 10, 14}), 1e-4);
+}
+
+TEST(LeanUNet, ReadsFloat16ExactWeightsAsHalvesWithTheSameResults) {
+  torch::manual_seed(2);
+  TemporalUNet net(UNetConfig{6, 32, {1, 4, 8}, 5, 0});
+  net->eval();
+  // Random float32 weights are not float16 values: the kernels must keep reading float32.
+  EXPECT_FALSE(LeanUNet(*net).halfWeights());
+  torch::NoGradGuard no_grad;
+  for (torch::Tensor& p : net->parameters()) p.copy_(p.to(torch::kHalf).to(torch::kFloat32));
+  EXPECT_EQ(LeanUNet(*net).halfWeights(), LeanUNet::cpuReadsHalves())
+      << "a packed model's weights are float16 values; kernels for " << LeanUNet::kernels();
+  EXPECT_LT(maxDifference(net, {4, 16, 20}), 1e-4);
+  // One weight that float16 cannot hold sends the whole network back to float32 weights.
+  net->named_parameters()["downs.0.first.block1.conv.weight"].view(-1)[0] += 1e-6f;
+  EXPECT_FALSE(LeanUNet(*net).halfWeights());
 }
 
 TEST(LeanUNet, RefusesWhatTheEagerPathRefusesWithTheSameMessage) {

@@ -1,5 +1,6 @@
 #include "hmd_planner/diffusion/lean_unet.h"
 
+#include <c10/util/Half.h>
 #include <cblas.h>
 
 #include <algorithm>
@@ -8,6 +9,8 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+
+#include "hmd_planner/diffusion/lean_products.h"
 
 namespace hmd_planner {
 namespace {
@@ -43,7 +46,14 @@ LeanUNet::Conv loadConv(const Parameters& p, const std::string& name, int stride
   c.stride = stride;
   c.padding = padding;
   c.transposed = transposed;
-  c.weight = copyOf(transposed ? w.permute({1, 0, 2}) : w);
+  const std::vector<float> dense = copyOf(transposed ? w.permute({1, 0, 2}) : w);
+  const int depth = c.in * c.kernel;
+  c.depth = (depth + lean::kDepthAlignment - 1) / lean::kDepthAlignment * lean::kDepthAlignment;
+  c.weight.assign(static_cast<size_t>(c.out) * c.depth, 0.0f);
+  for (int o = 0; o < c.out; ++o) {
+    std::copy_n(dense.begin() + static_cast<ptrdiff_t>(o) * depth, depth,
+                c.weight.begin() + static_cast<ptrdiff_t>(o) * c.depth);
+  }
   c.bias = copyOf(find(p, name + ".bias"));
   return c;
 }
@@ -96,8 +106,13 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void affineMish(flo
 }
 
 // Below this many columns a product streams the weights once through our own dot-product
-// kernel; above it, OpenBLAS's sgemm (which repacks the weights on every call) is faster.
+// kernel; above it, OpenBLAS's sgemm (which repacks the weights on every call) is faster. This
+// is the portable kernel, for the embeddings' small layers and CPUs without AVX2 and FMA.
 constexpr int kStreamingColumns = 48;
+
+// Up to this many columns the register-blocked convolution kernels (lean_products.h) beat
+// OpenBLAS's sgemm: measured at 16 to 728 columns (docs/throughput.md).
+constexpr int kBlockedColumns = 1024;
 
 // y[o * y_stride + n * y_step] += sum_k w[o][k] x[n][k] for o < rows, n < columns: weights row
 // by row against four columns at a time, sixteen partial sums per column so that the compiler
@@ -199,10 +214,15 @@ void LeanUNet::Activation::resize(int c, int b, int l) {
 
 bool LeanUNet::fasterThanEager(int64_t batch, int64_t length) const {
   const int64_t columns = batch * length;
+  if (lean::productsForThisCpu().float_weights != nullptr) return columns <= kBlockedColumns;
   const int widest =
       config_.base_dim * *std::max_element(config_.dim_mults.begin(), config_.dim_mults.end());
   return columns <= kStreamingColumns || (columns <= 1024 && widest <= 128);
 }
+
+bool LeanUNet::cpuReadsHalves() { return lean::productsForThisCpu().half_weights != nullptr; }
+
+const char* LeanUNet::kernels() { return lean::productsForThisCpu().instruction_set; }
 
 int LeanUNet::Conv::outputLength(int length) const {
   if (transposed) return (length - 1) * stride - 2 * padding + kernel;
@@ -238,6 +258,41 @@ LeanUNet::LeanUNet(TemporalUNetImpl& net) : config_(net.config()), net_(net) {
   }
   final_block_ = loadBlock(p, "final_block", k);
   final_conv_ = loadConv(p, "final_conv", 1, 0);
+  if (!cpuReadsHalves()) return;
+  std::vector<Conv*> convs = convolutions();
+  for (Conv* c : convs) {
+    c->half_weight.resize(c->weight.size());
+    for (size_t i = 0; i < c->weight.size(); ++i) {
+      const c10::Half half(c->weight[i]);
+      if (static_cast<float>(half) != c->weight[i]) {
+        for (Conv* undo : convs) undo->half_weight.clear();
+        return;
+      }
+      c->half_weight[i] = half.x;
+    }
+  }
+  half_weights_ = true;
+}
+
+std::vector<LeanUNet::Conv*> LeanUNet::convolutions() {
+  std::vector<Conv*> convs;
+  const auto addResidual = [&convs](Residual& r) {
+    convs.push_back(&r.block1.conv);
+    convs.push_back(&r.block2.conv);
+    if (r.has_residual_conv) convs.push_back(&r.residual);
+  };
+  for (std::vector<PathLevel>* path : {&downs_, &ups_}) {
+    for (PathLevel& level : *path) {
+      addResidual(level.first);
+      addResidual(level.second);
+      if (level.resample) convs.push_back(&level.resampler);
+    }
+  }
+  addResidual(mid1_);
+  addResidual(mid2_);
+  convs.push_back(&final_block_.conv);
+  convs.push_back(&final_conv_);
+  return convs;
 }
 
 void LeanUNet::conv(const Conv& c, const Activation& in, Activation& out, Workspace& w) const {
@@ -250,7 +305,7 @@ void LeanUNet::conv(const Conv& c, const Activation& in, Activation& out, Worksp
   // im2col, one row per output position: entry (i, j) is the input of channel i that kernel
   // tap j sees there (zero outside the sequence); a transposed convolution gathers x[i] into
   // y[o] where o = i * stride - padding + j.
-  const int depth = c.in * c.kernel;
+  const int depth = c.depth;
   w.columns.assign(static_cast<size_t>(columns) * depth, 0.0f);
   for (int b = 0; b < batch; ++b) {
     for (int o = 0; o < out_length; ++o) {
@@ -270,7 +325,18 @@ void LeanUNet::conv(const Conv& c, const Activation& in, Activation& out, Worksp
       }
     }
   }
-  product(c.weight, w.columns.data(), out.data.data(), c.out, columns, depth, columns, 1);
+  const lean::Products& kernels = lean::productsForThisCpu();
+  if (columns <= kBlockedColumns && kernels.float_weights != nullptr) {
+    if (half_weights_) {
+      kernels.half_weights(c.half_weight.data(), w.columns.data(), out.data.data(), c.out, columns,
+                           depth, columns);
+    } else {
+      kernels.float_weights(c.weight.data(), w.columns.data(), out.data.data(), c.out, columns,
+                            depth, columns);
+    }
+  } else {
+    product(c.weight, w.columns.data(), out.data.data(), c.out, columns, depth, columns, 1);
+  }
 }
 
 void LeanUNet::block(const Block& b, const Activation& in, Activation& out, Workspace& w) const {

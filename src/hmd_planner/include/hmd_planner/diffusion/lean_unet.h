@@ -10,11 +10,17 @@
 namespace hmd_planner {
 
 //! The temporal U-Net's inference forward for the small batches of replanning and control,
-//! without LibTorch's per-op dispatch and allocation: weights copied once into contiguous float
-//! arrays, every convolution one BLAS sgemm over an im2col buffer with its bias folded in,
-//! GroupNorm + Mish in one hand-written pass, the embeddings' MLPs once per call, and buffers
-//! reused from call to call. Float32 throughout; it matches TemporalUNet::forward within 1e-4
-//! (test_lean_unet.cpp) and refuses what the eager path refuses with the same messages.
+//! without LibTorch's per-op dispatch and allocation: weights copied once into contiguous
+//! arrays, every convolution one product over an im2col buffer with its bias folded in (our
+//! register-blocked kernels up to a few dozen columns, BLAS sgemm above), GroupNorm + Mish in one
+//! hand-written pass, the embeddings' MLPs once per call. Float32 arithmetic throughout; it
+//! matches TemporalUNet::forward within 1e-4 (test_lean_unet.cpp) and refuses what the eager
+//! path refuses with the same messages.
+//!
+//! At a few columns the products are bound by reading the weights, so where every convolution
+//! weight is exactly a float16 value (as in every model packed by hmd_pack_model) and the CPU
+//! converts halves (F16C), the streaming kernels read them as halves: half the bytes, the same
+//! float32 values, hence the same results.
 //!
 //! A snapshot: weights changed in the module afterwards are not seen. Thread-safe (each call
 //! has its own buffers, as the evaluator's parallel episodes need); single-threaded inside a
@@ -31,10 +37,16 @@ class LeanUNet {
   const UNetConfig& config() const { return config_; }
 
   //! Whether this forward measured faster than LibTorch's (at its best thread count) for a
-  //! batch x length input, docs/throughput.md: always while the products stream their weights
-  //! (<= 48 columns), and up to 1024 columns for networks at most 128 channels wide; LibTorch's
-  //! oneDNN convolutions win on wider ones (Diffuser's 256 channels) at hundreds of columns.
+  //! batch x length input, docs/throughput.md: with the AVX2 / AVX-512 kernels up to 1024
+  //! columns (Diffuser's 256-channel network at 384 columns included); with the portable kernel
+  //! up to 48 columns, and to 1024 for networks at most 128 channels wide.
   bool fasterThanEager(int64_t batch, int64_t length) const;
+
+  //! Whether the streaming kernels read the convolution weights as float16 (see above).
+  bool halfWeights() const { return half_weights_; }
+  //! Whether this CPU's kernels read float16 weights (F16C); which instruction set they use.
+  static bool cpuReadsHalves();
+  static const char* kernels();
 
   //! Activations live channel-major: row c holds B samples x L positions back to back.
   struct Activation {
@@ -58,8 +70,10 @@ class LeanUNet {
     int stride = 1;
     int padding = 0;
     bool transposed = false;
-    std::vector<float> weight;  // [out][in * kernel]
-    std::vector<float> bias;    // [out]
+    int depth = 0;                      // in * kernel, rounded up to lean::kDepthAlignment
+    std::vector<float> weight;          // [out][depth], zeros past in * kernel
+    std::vector<uint16_t> half_weight;  // the same as float16 bits, where halfWeights()
+    std::vector<float> bias;            // [out]
     int outputLength(int length) const;
   };
   struct Dense {
@@ -100,6 +114,7 @@ class LeanUNet {
   void block(const Block& b, const Activation& in, Activation& out, Workspace& w) const;
   void residual(const Residual& r, const Activation& in, Activation& out, Workspace& w) const;
   void embed(const torch::Tensor& t, const torch::Tensor& level, int batch, Workspace& w) const;
+  std::vector<Conv*> convolutions();
 
   UNetConfig config_;
   TemporalUNetImpl& net_;  // for the input checks, shared with the eager path
@@ -109,6 +124,7 @@ class LeanUNet {
   std::vector<PathLevel> ups_;
   Block final_block_;
   Conv final_conv_;
+  bool half_weights_ = false;
 };
 
 }  // namespace hmd_planner
