@@ -4,8 +4,9 @@
 // each planner's evaluation protocol with guidance on. Diffuser's own protocol is the reference:
 // H 32 with actions, its hopper U-Net (base 32, mults 1, 2, 4, 8), 64 candidates, 20 DDPM steps,
 // 2 guide steps. The table rows' lighter protocol (16 candidates, DDIM 5) runs for every planner
-// at the shapes scripts/extendable-segments.sh trains. Networks are untrained with those shapes:
-// speed does not depend on the weights. Prints `locomotion_decision_hz: <x>` (HM-Diffuser-X),
+// at the shapes scripts/extendable-segments.sh trains. Networks are untrained with those shapes,
+// their U-Net weights rounded to float16 as the committed models are packed (the lean path reads
+// such weights as halves; otherwise speed does not depend on the weights). Prints `locomotion_decision_hz: <x>` (HM-Diffuser-X),
 // `locomotion_speedup_vs_diffuser: <y>` and `locomotion_decision_hz_warm: <z>` (HM-Diffuser-X
 // warm-started from its previous decision one step on, 0.4 of the schedule: DDIM 2 of 5).
 // `hmd_locomotion_bench [--repeats N] [--threads 1]`
@@ -42,6 +43,10 @@ DiffusionModel untrainedDiffusion(const UNetConfig& unet, std::vector<LevelWindo
   model.levels = std::move(levels);
   TemporalUNet net(unet);
   net->eval();
+  {
+    torch::NoGradGuard no_grad;
+    for (torch::Tensor& p : net->parameters()) p.copy_(p.to(torch::kHalf).to(torch::kFloat32));
+  }
   const bool actions = model.levels.front().window.include_actions;
   model.diffusion = std::make_unique<GaussianDiffusion>(
       net, DiffusionConfig{20, false, false, actions ? kActionDim : 0, actions ? 10.0 : 1.0});
