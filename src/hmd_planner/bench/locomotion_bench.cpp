@@ -6,10 +6,10 @@
 // 2 guide steps. The table rows' lighter protocol (16 candidates, DDIM 5) runs for every planner
 // at the shapes scripts/extendable-segments.sh trains. Networks are untrained with those shapes,
 // their U-Net weights rounded to float16 as the committed models are packed (the lean path reads
-// such weights as halves; otherwise speed does not depend on the weights). Prints `locomotion_decision_hz: <x>` (HM-Diffuser-X),
-// `locomotion_speedup_vs_diffuser: <y>` and `locomotion_decision_hz_warm: <z>` (HM-Diffuser-X
-// warm-started from its previous decision one step on, 0.4 of the schedule: DDIM 2 of 5).
-// `hmd_locomotion_bench [--repeats N] [--threads 1]`
+// such weights as halves; otherwise speed does not depend on the weights). Prints
+// `locomotion_decision_hz: <x>` (HM-Diffuser-X), `locomotion_speedup_vs_diffuser: <y>` and
+// `locomotion_decision_hz_warm: <z>` (HM-Diffuser-X warm-started from its previous decision one
+// step on, 0.4 of the schedule: DDIM 2 of 5). `hmd_locomotion_bench [--repeats N] [--threads 1]`
 #include <algorithm>
 #include <cstdio>
 
