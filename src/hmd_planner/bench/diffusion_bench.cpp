@@ -9,6 +9,7 @@
 #include <cstdio>
 
 #include "hmd_planner/diffusion/lean_unet.h"
+#include "hmd_planner/diffusion/precision.h"
 #include "hmd_planner/training/training_objective.h"
 #include "hmd_sim/scene_registry.h"
 
@@ -185,7 +186,7 @@ void printLeanSpeedup() {
     TemporalUNet net(c.config);
     net->eval();
     const LeanUNet float_lean(*net);
-    for (torch::Tensor& p : net->parameters()) p.copy_(p.to(torch::kHalf).to(torch::kFloat32));
+    roundParametersToFloat16(*net);
     const LeanUNet lean(*net);
     const torch::Tensor x = torch::randn({c.batch, c.length, c.config.transition_dim});
     const torch::Tensor t = torch::full({c.batch}, 100, torch::kLong);

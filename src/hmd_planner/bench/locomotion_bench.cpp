@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "hmd_planner/diffusion/precision.h"
 #include "hmd_planner/planning/recursive_planner.h"
 #include "hmd_sim/cli_args.h"
 #include "hmd_sim/scene_registry.h"
@@ -43,10 +44,7 @@ DiffusionModel untrainedDiffusion(const UNetConfig& unet, std::vector<LevelWindo
   model.levels = std::move(levels);
   TemporalUNet net(unet);
   net->eval();
-  {
-    torch::NoGradGuard no_grad;
-    for (torch::Tensor& p : net->parameters()) p.copy_(p.to(torch::kHalf).to(torch::kFloat32));
-  }
+  roundParametersToFloat16(*net);
   const bool actions = model.levels.front().window.include_actions;
   model.diffusion = std::make_unique<GaussianDiffusion>(
       net, DiffusionConfig{20, false, false, actions ? kActionDim : 0, actions ? 10.0 : 1.0});

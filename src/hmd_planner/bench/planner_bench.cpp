@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <string>
 
+#include "hmd_planner/diffusion/precision.h"
 #include "hmd_planner/planning/recursive_planner.h"
 #include "hmd_sim/cli_args.h"
 #include "hmd_sim/scene_registry.h"
@@ -39,10 +40,7 @@ DiffusionModel untrained(const UNetConfig& unet, const DiffusionConfig& diffusio
   torch::manual_seed(0);
   TemporalUNet net(unet);
   net->eval();
-  if (float16_weights) {
-    torch::NoGradGuard no_grad;
-    for (torch::Tensor& p : net->parameters()) p.copy_(p.to(torch::kHalf).to(torch::kFloat32));
-  }
+  if (float16_weights) roundParametersToFloat16(*net);
   model.diffusion = std::make_unique<GaussianDiffusion>(net, diffusion);
   model.diffusion->setInferencePath(path);
   return model;

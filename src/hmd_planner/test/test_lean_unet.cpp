@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "hmd_planner/diffusion/lean_unet.h"
+#include "hmd_planner/diffusion/precision.h"
 #include "hmd_planner/planning/trained_models.h"
 
 namespace fs = std::filesystem;
@@ -99,7 +100,7 @@ TEST(LeanUNet, ReadsFloat16ExactWeightsAsHalvesWithTheSameResults) {
   // Random float32 weights are not float16 values: the kernels must keep reading float32.
   EXPECT_FALSE(LeanUNet(*net).halfWeights());
   torch::NoGradGuard no_grad;
-  for (torch::Tensor& p : net->parameters()) p.copy_(p.to(torch::kHalf).to(torch::kFloat32));
+  roundParametersToFloat16(*net);
   EXPECT_EQ(LeanUNet(*net).halfWeights(), LeanUNet::cpuReadsHalves())
       << "a packed model's weights are float16 values; kernels for " << LeanUNet::kernels();
   EXPECT_LT(maxDifference(net, {4, 16, 20}), 1e-4);

@@ -74,4 +74,9 @@ torch::Tensor applyLinear(torch::nn::LinearImpl& linear, const torch::Tensor& x,
   return F::linear(toBf16(x), toBf16(linear.weight), toBf16(linear.bias)).to(torch::kFloat32);
 }
 
+void roundParametersToFloat16(torch::nn::Module& module) {
+  torch::NoGradGuard no_grad;
+  for (torch::Tensor& p : module.parameters()) p.copy_(p.to(torch::kHalf).to(torch::kFloat32));
+}
+
 }  // namespace hmd_planner

@@ -12,14 +12,14 @@ namespace hmd_planner {
 //! The temporal U-Net's inference forward for the small batches of replanning and control,
 //! without LibTorch's per-op dispatch and allocation: weights copied once into contiguous
 //! arrays, every convolution one product over an im2col buffer with its bias folded in (our
-//! register-blocked kernels up to a few dozen columns, BLAS sgemm above), GroupNorm + Mish in one
+//! register-blocked kernels up to 1024 columns, BLAS sgemm above), GroupNorm + Mish in one
 //! hand-written pass, the embeddings' MLPs once per call. Float32 arithmetic throughout; it
 //! matches TemporalUNet::forward within 1e-4 (test_lean_unet.cpp) and refuses what the eager
 //! path refuses with the same messages.
 //!
 //! At a few columns the products are bound by reading the weights, so where every convolution
 //! weight is exactly a float16 value (as in every model packed by hmd_pack_model) and the CPU
-//! converts halves (F16C), the streaming kernels read them as halves: half the bytes, the same
+//! converts halves (F16C), the blocked kernels read them as halves: half the bytes, the same
 //! float32 values, hence the same results.
 //!
 //! A snapshot: weights changed in the module afterwards are not seen. Thread-safe (each call
@@ -42,7 +42,7 @@ class LeanUNet {
   //! up to 48 columns, and to 1024 for networks at most 128 channels wide.
   bool fasterThanEager(int64_t batch, int64_t length) const;
 
-  //! Whether the streaming kernels read the convolution weights as float16 (see above).
+  //! Whether the blocked kernels read the convolution weights as float16 (see above).
   bool halfWeights() const { return half_weights_; }
   //! Whether this CPU's kernels read float16 weights (F16C); which instruction set they use.
   static bool cpuReadsHalves();

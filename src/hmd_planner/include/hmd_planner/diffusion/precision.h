@@ -21,6 +21,10 @@ const char* precisionName(Precision precision);
 //! it oneDNN emulates bf16 and kBFloat16 is slower and coarser than float32 (docs/throughput.md).
 bool cpuHasNativeBf16();
 
+//! Rounds every parameter of `module` in place to the nearest float16 value: the weights a model
+//! packed by hmd_pack_model (fp16 storage) loads with, which the lean U-Net reads as halves.
+void roundParametersToFloat16(torch::nn::Module& module);
+
 //! The layer applied at `precision`; the result is float32 either way.
 torch::Tensor applyConv1d(torch::nn::Conv1dImpl& conv, const torch::Tensor& x, Precision precision);
 torch::Tensor applyConvTranspose1d(torch::nn::ConvTranspose1dImpl& conv, const torch::Tensor& x,
