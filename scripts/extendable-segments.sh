@@ -5,10 +5,10 @@
 # pte_transitions, pte_models, models, docs, full_scale, bin.
 #
 # D0 is the dataset's 10-step segments (the parent episodes withheld); the -X rows train on the
-# union of the Exponential PTE rounds grown from them (src/hmd_pte/config/<family>-pte.yaml:
-# minimum lengths 20 / 40 / 80, each round the standard dataset's size: 1M transitions for
-# locomotion, 137k for Kitchen). Every row plans for return, guided by a value head of its own
-# windows:
+# union of the Exponential PTE rounds grown from them (src/hmd_pte/config/<scene>-pte.yaml where
+# the scene has one, else <family>-pte.yaml: minimum lengths 20 / 40 / 80, each round the
+# standard dataset's size: 1M transitions for locomotion, 137k for Kitchen). Every row plans for
+# return, guided by a value head of its own windows:
 #   Diffuser (D0)   flat, 8 states + actions (the longest window a 10-step segment holds)
 #   Diffuser-X      flat, 32 states + actions (Diffuser's locomotion horizon)
 #   HD-X            high 8 states 4 steps apart (29 steps), low 8 states pinned at 0 and 4
@@ -23,7 +23,6 @@
 # on the hopper-medium rounds; docs/reproduce.md states them; Kitchen's 69 channels against
 # hopper's 14 change only the first and last convolutions); inverse dynamics and the PTE models
 # are apart.
-default_rounds=3
 
 extendable_geometry() {
   case "$1" in
@@ -37,6 +36,12 @@ extendable_geometry() {
   esac
   env_scene="${1%%-*}"
   dataset_kind="${1#*-}"
+  # A scene's own PTE settings file (walker2d's) replaces its family's; its rounds are the
+  # scene's default ROUNDS (locomotion 3, walker2d 2: docs/pte-locomotion.md).
+  pte_config="$root/src/hmd_pte/config/$env_scene-pte.yaml"
+  [[ -f "$pte_config" ]] || pte_config="$root/src/hmd_pte/config/$segment_family-pte.yaml"
+  default_rounds="$(sed -n 's/^rounds: *\([0-9][0-9]*\).*/\1/p' "$pte_config")"
+  [[ -n "$default_rounds" ]] || { echo "$pte_config: no top-level 'rounds: <n>'" >&2; return 2; }
   # Locomotion episodes are scored on the return task; Kitchen on the dataset's task set.
   eval_task=return
   [[ "$segment_family" == kitchen ]] && eval_task="$dataset_kind"
@@ -267,7 +272,7 @@ run_data_stage() {  # run_data_stage NAME WHAT TO STARTED
       fi
       touch "$work/.done-d0" ;;
     pte)
-      "$bin/hmd_pte/hmd_pte" --scene "$env_scene" --config "$root/src/hmd_pte/config/$segment_family-pte.yaml" \
+      "$bin/hmd_pte/hmd_pte" --scene "$env_scene" --config "$pte_config" \
         --rounds "$rounds" --base "$work/d0.bag" --models "$pte_models" --out "$work/pte-exponential" \
         --transitions "$pte_transitions" --threads 2
       touch "$work/.done-pte" ;;

@@ -37,10 +37,11 @@ TEST(LeanProducts, EveryKernelThisCpuRunsMatchesADoublePrecisionProduct) {
   EXPECT_STREQ(lean::productsForThisCpu().instruction_set, kernels.back().name);
   std::mt19937 rng(7);
   std::normal_distribution<float> normal;
-  // Row and column counts off the 4 x 4 and 2 x 4 blocks, depths of one and several vectors.
-  for (const int rows : {1, 3, 4, 7, 13}) {
+  // Row and column counts off the 4 x 4 and 3 x 4 blocks and their 2- and 1-row tails, depths of
+  // one and several vectors (1280: Diffuser's widest layer).
+  for (const int rows : {1, 2, 3, 4, 5, 7, 13}) {
     for (const int columns : {1, 2, 5, 16, 37}) {
-      for (const int depth : {16, 48, 160}) {
+      for (const int depth : {16, 48, 160, 1280}) {
         std::vector<float> w(static_cast<size_t>(rows) * depth);
         std::vector<uint16_t> half(w.size());
         for (size_t i = 0; i < w.size(); ++i) {

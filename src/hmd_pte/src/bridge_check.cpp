@@ -20,6 +20,26 @@ float scaledReachDistance(const float* a, const float* b, const std::vector<int>
   return static_cast<float>(std::sqrt(squared));
 }
 
+void clampToBounds(float* states, int obs_dim, int first, int last, const std::vector<float>& low,
+                   const std::vector<float>& high) {
+  const auto columns = static_cast<size_t>(obs_dim);
+  if (low.size() != columns || high.size() != columns) {
+    throw std::invalid_argument("clamp to bounds: expected " + std::to_string(obs_dim) +
+                                " low and high bounds, got " + std::to_string(low.size()) +
+                                " and " + std::to_string(high.size()));
+  }
+  for (size_t d = 0; d < columns; ++d) {
+    if (!(low[d] <= high[d])) {
+      throw std::invalid_argument("clamp to bounds: column " + std::to_string(d) +
+                                  " has low > high");
+    }
+  }
+  for (int t = first; t < last; ++t) {
+    float* s = states + static_cast<size_t>(t) * columns;
+    for (size_t d = 0; d < columns; ++d) s[d] = std::clamp(s[d], low[d], high[d]);
+  }
+}
+
 std::vector<double> spreadScale(const std::vector<hmd_sim::TrajectoryRecord>& records,
                                 const std::vector<int>& dims) {
   std::vector<double> sum(dims.size(), 0.0);

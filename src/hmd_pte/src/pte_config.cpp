@@ -90,11 +90,11 @@ PteConfig loadPteConfig(const std::string& path) {
       optionalField(root, "max_attempts_per_stitch", c.max_attempts_per_stitch, path);
   if (const YAML::Node node = root["stitch"]) {
     const std::string where = path + " (stitch)";
-    requireKnownFields(
-        node,
-        {"delta", "candidates", "source_context", "max_prefix", "min_bridge_index", "max_step",
-         "step_margin", "normalize_reach", "smooth_iterations", "sampler", "steps", "batch"},
-        where);
+    requireKnownFields(node,
+                       {"delta", "candidates", "source_context", "max_prefix", "min_bridge_index",
+                        "max_step", "step_margin", "normalize_reach", "clip_to_observation_bounds",
+                        "smooth_iterations", "sampler", "steps", "batch"},
+                       where);
     StitchConfig& s = c.stitch;
     s.delta = optionalField(node, "delta", s.delta, where);
     s.candidates = optionalField(node, "candidates", s.candidates, where);
@@ -104,6 +104,8 @@ PteConfig loadPteConfig(const std::string& path) {
     s.max_step = optionalField(node, "max_step", s.max_step, where);
     s.step_margin = optionalField(node, "step_margin", s.step_margin, where);
     s.normalize_reach = optionalField(node, "normalize_reach", s.normalize_reach, where);
+    s.clip_to_observation_bounds =
+        optionalField(node, "clip_to_observation_bounds", s.clip_to_observation_bounds, where);
     s.smooth_iterations = optionalField(node, "smooth_iterations", s.smooth_iterations, where);
     s.sampler = optionalField(node, "sampler", s.sampler, where);
     s.steps = optionalField(node, "steps", s.steps, where);
@@ -132,6 +134,9 @@ void emitConfig(YAML::Emitter& out, const PteConfig& config) {
   out << YAML::Key << "smooth_iterations" << YAML::Value << config.stitch.smooth_iterations;
   // Written only when set, so that the run files of raw-unit runs stay as they were.
   if (config.stitch.normalize_reach) out << YAML::Key << "normalize_reach" << YAML::Value << true;
+  if (config.stitch.clip_to_observation_bounds) {
+    out << YAML::Key << "clip_to_observation_bounds" << YAML::Value << true;
+  }
   out << YAML::Key << "sampler" << YAML::Value << config.stitch.sampler;
   out << YAML::Key << "steps" << YAML::Value << config.stitch.steps;
   out << YAML::Key << "batch" << YAML::Value << config.stitch.batch;

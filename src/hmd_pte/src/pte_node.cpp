@@ -53,6 +53,8 @@ bool PteNode::init() {
   pnh_.param<std::string>("sampler", c.stitch.sampler, c.stitch.sampler);
   pnh_.param("plots", plots_, plots_);
   pnh_.param("normalize_reach", c.stitch.normalize_reach, c.stitch.normalize_reach);
+  pnh_.param("clip_to_observation_bounds", c.stitch.clip_to_observation_bounds,
+             c.stitch.clip_to_observation_bounds);
   // A transition budget replaces the stitch budget.
   c.stitches = transitions > 0 ? 0 : stitches;
   c.transitions = transitions;

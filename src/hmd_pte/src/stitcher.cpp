@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "hmd_planner/planning/model_files.h"
+#include "hmd_sim/env.h"
 
 namespace hmd_pte {
 namespace {
@@ -112,6 +113,17 @@ Stitcher::Stitcher(StitchModels models, std::shared_ptr<const hmd_sim::SceneAdap
   }
   sampler_.sampler = config_.sampler;
   sampler_.steps = config_.steps;
+  if (config_.clip_to_observation_bounds) {
+    const hmd_sim::Bounds bounds = scene_->makeEnv()->observationBounds();
+    if (bounds.low.size() != obs_dim_ || bounds.high.size() != obs_dim_) {
+      throw std::invalid_argument(
+          "stitcher: scene '" + scene_->scene() + "' bounds " + std::to_string(bounds.low.size()) +
+          " observation columns, the models have obs_dim " + std::to_string(obs_dim_));
+    }
+    // Infinite bounds stay infinite in float: those columns are left as sampled.
+    observation_low_.assign(bounds.low.data(), bounds.low.data() + obs_dim_);
+    observation_high_.assign(bounds.high.data(), bounds.high.data() + obs_dim_);
+  }
 }
 
 torch::Tensor Stitcher::normalizeObs(const float* obs, int rows) const {
@@ -269,6 +281,9 @@ std::vector<StitchedTrajectory> Stitcher::stitchBatch(
                 r + std::ptrdiff_t{first + interior} * obs_dim_);
     path.insert(path.end(), t.observationAt(0), t.observationAt(0) + obs_dim_);
     if (config_.smooth_iterations > 0) smoothPath(path);
+    if (config_.clip_to_observation_bounds) {
+      clampToBounds(path.data(), obs_dim_, 1, interior + 1, observation_low_, observation_high_);
+    }
     const BridgeVerdict verdict = check_.check(path.data(), obs_dim_, 0, interior + 2);
     if (verdict == BridgeVerdict::kWall) {
       ++counts.wall;

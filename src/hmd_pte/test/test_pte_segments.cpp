@@ -121,6 +121,20 @@ TEST_F(PteSegmentsTest, FamilySettingsFitTenStepSegments) {
   EXPECT_TRUE(c.stitch.normalize_reach);
   EXPECT_LE(c.stitch.source_context + c.stitch.max_prefix + 2, kSegment);
   EXPECT_LT(c.stitch.min_bridge_index, kSegment);
+  EXPECT_FALSE(c.stitch.clip_to_observation_bounds);  // hopper's committed rounds: as sampled
+  // Walker2d's own file: the family's settings, bridges projected onto the velocity clip.
+  const PteConfig walker = loadPteConfig(std::string(HMD_PTE_DIR) + "/config/walker2d-pte.yaml");
+  EXPECT_TRUE(walker.stitch.clip_to_observation_bounds);
+  EXPECT_EQ(walker.rounds, 2);  // round 3 finds no reachable target for 92% of its sources
+  PteConfig walker_unclipped = walker;
+  walker_unclipped.stitch.clip_to_observation_bounds = false;
+  const auto emitted = [](const PteConfig& config) {
+    YAML::Emitter out;
+    emitConfig(out, config);
+    return std::string(out.c_str());
+  };
+  EXPECT_EQ(emitted(walker_unclipped), emitted(c));
+  EXPECT_NE(emitted(walker), emitted(c));  // a resumed run notices the setting changed
   // Kitchen's file: the same segment geometry, rounds the size of its 137k-transition pool.
   const PteConfig kitchen = loadPteConfig(std::string(HMD_PTE_DIR) + "/config/kitchen-pte.yaml");
   EXPECT_EQ(kitchen.strategy, Strategy::kExponential);

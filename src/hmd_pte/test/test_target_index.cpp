@@ -8,6 +8,7 @@
 #include "hmd_pte/bridge_check.h"
 #include "hmd_pte/kd_tree.h"
 #include "hmd_pte/target_index.h"
+#include "hmd_sim/env.h"
 #include "hmd_sim/scene_registry.h"
 
 using hmd_pte::BridgeCheck;
@@ -268,4 +269,46 @@ TEST(BridgeCheck, MeasuresStepsInUnitsOfTheDataSpreadWhenScaled) {
   EXPECT_EQ(BridgeCheck(scene, 3.0, scale).check(jump), BridgeVerdict::kStep);
   EXPECT_THROW(BridgeCheck(scene, 3.0, {1.0, 2.0}), std::invalid_argument);
   EXPECT_THROW(hmd_pte::spreadScale({}, dims), std::invalid_argument);
+}
+
+// Walker2d's observation clips velocities at +-10 and many of its data states sit on the clip, so
+// sampled bridges overshoot it; the stitcher projects them back (clip_to_observation_bounds).
+TEST(BridgeCheck, ClampingToTheObservationBoundsTurnsAnOvershootIntoAStateTheSceneShows) {
+  const auto scene = hmd_sim::makeSceneAdapter("walker2d");
+  auto env = scene->makeEnv();
+  const Eigen::VectorXd start = env->reset(hmd_sim::ResetRequest{});
+  const hmd_sim::Bounds bounds = env->observationBounds();
+  const int dim = static_cast<int>(start.size());
+  const std::vector<float> low(bounds.low.data(), bounds.low.data() + dim);
+  const std::vector<float> high(bounds.high.data(), bounds.high.data() + dim);
+  const int foot_velocity = dim - 1;  // the left foot's angular velocity, the last qvel
+  ASSERT_EQ(high[static_cast<size_t>(foot_velocity)], 10.0F);
+  ASSERT_TRUE(std::isinf(high[0]));  // the torso height has no observation bound
+  std::vector<float> path;
+  for (int t = 0; t < 3; ++t) {
+    for (int d = 0; d < dim; ++d) path.push_back(static_cast<float>(start[d]));
+  }
+  const BridgeCheck check(scene, 1e6);
+  path[static_cast<size_t>(dim + foot_velocity)] = 10.3F;
+  path[static_cast<size_t>(2 * dim + foot_velocity)] = -10.2F;
+  path[static_cast<size_t>(dim)] = 7.0F;  // a height far above the data, but unbounded
+  EXPECT_EQ(check.check(path.data(), dim, 0, 3), BridgeVerdict::kWall);
+  hmd_pte::clampToBounds(path.data(), dim, 1, 2, low, high);
+  EXPECT_EQ(path[static_cast<size_t>(dim + foot_velocity)], 10.0F);
+  EXPECT_EQ(path[static_cast<size_t>(dim)], 7.0F);
+  EXPECT_EQ(path[static_cast<size_t>(2 * dim + foot_velocity)], -10.2F);  // outside [first, last)
+  EXPECT_EQ(check.check(path.data(), dim, 0, 2), BridgeVerdict::kValid);
+  hmd_pte::clampToBounds(path.data(), dim, 0, 3, low, high);
+  EXPECT_EQ(check.check(path.data(), dim, 0, 3), BridgeVerdict::kValid);
+  // A NaN is not projected into range: the check still refuses it.
+  path[static_cast<size_t>(dim + 3)] = std::nanf("");
+  hmd_pte::clampToBounds(path.data(), dim, 0, 3, low, high);
+  EXPECT_EQ(check.check(path.data(), dim, 0, 3), BridgeVerdict::kWall);
+  EXPECT_THROW(hmd_pte::clampToBounds(path.data(), dim, 0, 3, {0.0F}, high), std::invalid_argument);
+  std::vector<float> crossed = low;
+  crossed[0] = 1.0F;
+  std::vector<float> below = high;
+  below[0] = 0.0F;
+  EXPECT_THROW(hmd_pte::clampToBounds(path.data(), dim, 0, 3, crossed, below),
+               std::invalid_argument);
 }

@@ -9,9 +9,9 @@
 // is distinct and nothing compiled for one instruction set is linked into another's callers.
 namespace hmd_planner::lean {
 
-// Isa provides: V; kLanes; kRowBlock (rows per block, bounded by the vector registers: the block
-// holds kRowBlock x 4 accumulators); zero(); load(const float*); load(const uint16_t*) (half to
-// float); fma(a, b, c) = a * b + c; sum(V).
+// Isa provides: V; kLanes; kRowBlock (rows per block, >= 2, bounded by the vector registers: the
+// block holds kRowBlock x 4 accumulators); zero(); load(const float*); load(const uint16_t*) (half
+// to float); fma(a, b, c) = a * b + c; sum(V).
 template <typename Isa, int Rows, int Columns, typename Weight>
 inline void productTile(const Weight* w, const float* x, float* y, int depth, ptrdiff_t y_stride) {
   using V = typename Isa::V;
@@ -51,6 +51,11 @@ void blockedProduct(const Weight* w, const float* x, float* y, int rows, int col
   for (; o + Isa::kRowBlock <= rows; o += Isa::kRowBlock) {
     productRows<Isa, Isa::kRowBlock>(w + static_cast<ptrdiff_t>(o) * depth, x, y + o * y_stride,
                                      columns, depth, y_stride);
+  }
+  // Channel counts are powers of two: AVX2's 3-row blocks leave 1 or 2 rows.
+  for (; o + 2 <= rows; o += 2) {
+    productRows<Isa, 2>(w + static_cast<ptrdiff_t>(o) * depth, x, y + o * y_stride, columns, depth,
+                        y_stride);
   }
   for (; o < rows; ++o) {
     productRows<Isa, 1>(w + static_cast<ptrdiff_t>(o) * depth, x, y + o * y_stride, columns, depth,

@@ -30,8 +30,14 @@ bool cpuRunsAvx512Kernels() {
 
 const Products& productsForThisCpu() {
   static const Products products = [] {
-    if (cpuRunsAvx512Kernels()) return Products{floatProductAvx512, halfProductAvx512, "avx512"};
-    if (cpuRunsAvx2Kernels()) return Products{floatProductAvx2, halfProductAvx2, "avx2"};
+    // The column limits are where the single-threaded kernels stop beating LibTorch's sgemm on
+    // both cores (hmd_diffusion_bench, docs/throughput.md): on AVX-512 measured faster at 16 to
+    // 728 columns and for Diffuser's 256-channel network at 384; on AVX2 (half the lanes) 1.3-1.7x
+    // at 224 columns, 0.9-1.2x at 728 and 0.7-0.9x for Diffuser at 384.
+    if (cpuRunsAvx512Kernels()) {
+      return Products{floatProductAvx512, halfProductAvx512, "avx512", 1024};
+    }
+    if (cpuRunsAvx2Kernels()) return Products{floatProductAvx2, halfProductAvx2, "avx2", 256};
     return Products{};
   }();
   return products;

@@ -10,7 +10,8 @@ namespace {
 struct Avx2 {
   using V = __m256;
   static constexpr int kLanes = 8;
-  static constexpr int kRowBlock = 2;  // 8 accumulators + 2 weights + 1 column of 16 registers
+  // 12 accumulators + 3 weights + 1 column: all 16 registers, 7 loads per 12 FMAs (2 rows: 6 per 8)
+  static constexpr int kRowBlock = 3;
   static V zero() { return _mm256_setzero_ps(); }
   static V load(const float* p) { return _mm256_loadu_ps(p); }
   static V load(const uint16_t* p) {

@@ -110,10 +110,6 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void affineMish(flo
 // is the portable kernel, for the embeddings' small layers and CPUs without AVX2 and FMA.
 constexpr int kStreamingColumns = 48;
 
-// Up to this many columns the register-blocked convolution kernels (lean_products.h) beat
-// OpenBLAS's sgemm: measured at 16 to 728 columns (docs/throughput.md).
-constexpr int kBlockedColumns = 1024;
-
 // y[o * y_stride + n * y_step] += sum_k w[o][k] x[n][k] for o < rows, n < columns: weights row
 // by row against four columns at a time, sixteen partial sums per column so that the compiler
 // vectorises without reassociating. Cloned per instruction set and picked at load time (ifunc),
@@ -214,7 +210,8 @@ void LeanUNet::Activation::resize(int c, int b, int l) {
 
 bool LeanUNet::fasterThanEager(int64_t batch, int64_t length) const {
   const int64_t columns = batch * length;
-  if (lean::productsForThisCpu().float_weights != nullptr) return columns <= kBlockedColumns;
+  const lean::Products& kernels = lean::productsForThisCpu();
+  if (kernels.float_weights != nullptr) return columns <= kernels.blocked_columns;
   const int widest =
       config_.base_dim * *std::max_element(config_.dim_mults.begin(), config_.dim_mults.end());
   return columns <= kStreamingColumns || (columns <= 1024 && widest <= 128);
@@ -326,7 +323,7 @@ void LeanUNet::conv(const Conv& c, const Activation& in, Activation& out, Worksp
     }
   }
   const lean::Products& kernels = lean::productsForThisCpu();
-  if (columns <= kBlockedColumns && kernels.float_weights != nullptr) {
+  if (kernels.float_weights != nullptr && columns <= kernels.blocked_columns) {
     if (half_weights_) {
       kernels.half_weights(c.half_weight.data(), w.columns.data(), out.data.data(), c.out, columns,
                            depth, columns);

@@ -52,6 +52,12 @@ class BridgeCheck {
 float scaledReachDistance(const float* a, const float* b, const std::vector<int>& dims,
                           const std::vector<double>& scale);
 
+//! Clamps rows [first, last) of a rows x obs_dim array to [low[d], high[d]] in each column d
+//! (infinite bounds leave a column as it is; a NaN stays NaN, which BridgeCheck refuses).
+//! Throws std::invalid_argument unless low and high have obs_dim entries with low <= high.
+void clampToBounds(float* states, int obs_dim, int first, int last, const std::vector<float>& low,
+                   const std::vector<float>& high);
+
 //! 1 / the standard deviation of each of `dims` over every state of the records (a constant
 //! dimension gets 1): the scale of a normalised full-state distance. Throws
 //! std::invalid_argument for records without states.

@@ -41,6 +41,12 @@ struct StitchConfig {
   //! reach dimensions are the whole observation (locomotion), where angles and velocities differ
   //! in scale by orders of magnitude. False: raw units (Maze2D's metres).
   bool normalize_reach = false;
+  //! Project each sampled bridge state onto the scene's observation bounds (Env::
+  //! observationBounds) before the check, as the env clips its own observations. Walker2d's
+  //! observation clips velocities at +-10 and 39% of its D0 states sit exactly on that clip, so
+  //! the sampler's bridges overshoot it by noise and the check would refuse them as states the
+  //! scene never shows. False: bridges are checked as sampled (Maze2D, hopper's committed rounds).
+  bool clip_to_observation_bounds = false;
   //! Jacobi passes of x_q <- (x_(q-1) + 2 x_q + x_(q+1)) / 4 over the bridge's free positions
   //! before the check: they remove the sampler's step-to-step jitter and keep the route and the
   //! pinned ends. Velocities are then rewritten as position differences over dt, so every bridge

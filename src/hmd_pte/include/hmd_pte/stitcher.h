@@ -108,6 +108,9 @@ class Stitcher {
   int obs_dim_;
   int action_dim_;
   double dt_;
+  //! The scene's observation bounds, read when config_.clip_to_observation_bounds is set.
+  std::vector<float> observation_low_;
+  std::vector<float> observation_high_;
 };
 
 }  // namespace hmd_pte

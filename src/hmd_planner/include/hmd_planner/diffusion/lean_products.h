@@ -24,6 +24,8 @@ struct Products {
   FloatProduct float_weights = nullptr;  //!< null on CPUs without AVX2 and FMA
   HalfProduct half_weights = nullptr;    //!< null on CPUs without F16C as well
   const char* instruction_set = "baseline";
+  //! Products of up to this many columns run on these kernels, wider ones on sgemm (0: none).
+  int blocked_columns = 0;
 };
 
 //! The fastest kernels this CPU runs (checked once with cpuid).

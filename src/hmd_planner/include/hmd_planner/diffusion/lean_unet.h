@@ -12,8 +12,9 @@ namespace hmd_planner {
 //! The temporal U-Net's inference forward for the small batches of replanning and control,
 //! without LibTorch's per-op dispatch and allocation: weights copied once into contiguous
 //! arrays, every convolution one product over an im2col buffer with its bias folded in (our
-//! register-blocked kernels up to 1024 columns, BLAS sgemm above), GroupNorm + Mish in one
-//! hand-written pass, the embeddings' MLPs once per call. Float32 arithmetic throughout; it
+//! register-blocked kernels up to Products::blocked_columns: 1024 on AVX-512, 256 on AVX2;
+//! BLAS sgemm above), GroupNorm + Mish in one hand-written pass, the embeddings' MLPs once per
+//! call. Float32 arithmetic throughout; it
 //! matches TemporalUNet::forward within 1e-4 (test_lean_unet.cpp) and refuses what the eager
 //! path refuses with the same messages.
 //!
@@ -37,9 +38,9 @@ class LeanUNet {
   const UNetConfig& config() const { return config_; }
 
   //! Whether this forward measured faster than LibTorch's (at its best thread count) for a
-  //! batch x length input, docs/throughput.md: with the AVX2 / AVX-512 kernels up to 1024
-  //! columns (Diffuser's 256-channel network at 384 columns included); with the portable kernel
-  //! up to 48 columns, and to 1024 for networks at most 128 channels wide.
+  //! batch x length input, docs/throughput.md: with the AVX-512 kernels up to 1024 columns
+  //! (Diffuser's 256-channel network at 384 columns included), AVX2's up to 256; with the portable
+  //! kernel up to 48 columns, and to 1024 for networks at most 128 channels wide.
   bool fasterThanEager(int64_t batch, int64_t length) const;
 
   //! Whether the blocked kernels read the convolution weights as float16 (see above).
