@@ -90,14 +90,16 @@ TEST(TargetIndex, FullStateIndexFindsWhatABruteForceScanFindsUnderPerDimensionSc
     r.obs_dim = kDim;
     r.action_dim = 3;
     std::vector<float> x(kDim);
-    for (int d = 0; d < kDim; ++d)
+    for (int d = 0; d < kDim; ++d) {
       x[static_cast<size_t>(d)] = spread[static_cast<size_t>(d)] * unit(rng);
+    }
     for (int t = 0; t < length; ++t) {
       r.observations.insert(r.observations.end(), x.begin(), x.end());
       r.actions.insert(r.actions.end(), {0.0F, 0.0F, 0.0F});
       r.rewards.push_back(0.0F);
-      for (int d = 0; d < kDim; ++d)
+      for (int d = 0; d < kDim; ++d) {
         x[static_cast<size_t>(d)] += 0.3F * spread[static_cast<size_t>(d)] * unit(rng);
+      }
     }
     return r;
   };
@@ -281,27 +283,28 @@ TEST(BridgeCheck, ClampingToTheObservationBoundsTurnsAnOvershootIntoAStateTheSce
   const int dim = static_cast<int>(start.size());
   const std::vector<float> low(bounds.low.data(), bounds.low.data() + dim);
   const std::vector<float> high(bounds.high.data(), bounds.high.data() + dim);
-  const int foot_velocity = dim - 1;  // the left foot's angular velocity, the last qvel
-  ASSERT_EQ(high[static_cast<size_t>(foot_velocity)], 10.0F);
+  const auto row = static_cast<size_t>(dim);
+  const size_t foot_velocity = row - 1;  // the left foot's angular velocity, the last qvel
+  ASSERT_EQ(high[foot_velocity], 10.0F);
   ASSERT_TRUE(std::isinf(high[0]));  // the torso height has no observation bound
   std::vector<float> path;
   for (int t = 0; t < 3; ++t) {
     for (int d = 0; d < dim; ++d) path.push_back(static_cast<float>(start[d]));
   }
   const BridgeCheck check(scene, 1e6);
-  path[static_cast<size_t>(dim + foot_velocity)] = 10.3F;
-  path[static_cast<size_t>(2 * dim + foot_velocity)] = -10.2F;
-  path[static_cast<size_t>(dim)] = 7.0F;  // a height far above the data, but unbounded
+  path[row + foot_velocity] = 10.3F;
+  path[2 * row + foot_velocity] = -10.2F;
+  path[row] = 7.0F;  // a height far above the data, but unbounded
   EXPECT_EQ(check.check(path.data(), dim, 0, 3), BridgeVerdict::kWall);
   hmd_pte::clampToBounds(path.data(), dim, 1, 2, low, high);
-  EXPECT_EQ(path[static_cast<size_t>(dim + foot_velocity)], 10.0F);
-  EXPECT_EQ(path[static_cast<size_t>(dim)], 7.0F);
-  EXPECT_EQ(path[static_cast<size_t>(2 * dim + foot_velocity)], -10.2F);  // outside [first, last)
+  EXPECT_EQ(path[row + foot_velocity], 10.0F);
+  EXPECT_EQ(path[row], 7.0F);
+  EXPECT_EQ(path[2 * row + foot_velocity], -10.2F);  // outside [first, last)
   EXPECT_EQ(check.check(path.data(), dim, 0, 2), BridgeVerdict::kValid);
   hmd_pte::clampToBounds(path.data(), dim, 0, 3, low, high);
   EXPECT_EQ(check.check(path.data(), dim, 0, 3), BridgeVerdict::kValid);
   // A NaN is not projected into range: the check still refuses it.
-  path[static_cast<size_t>(dim + 3)] = std::nanf("");
+  path[row + 3] = std::nanf("");
   hmd_pte::clampToBounds(path.data(), dim, 0, 3, low, high);
   EXPECT_EQ(check.check(path.data(), dim, 0, 3), BridgeVerdict::kWall);
   EXPECT_THROW(hmd_pte::clampToBounds(path.data(), dim, 0, 3, {0.0F}, high), std::invalid_argument);
