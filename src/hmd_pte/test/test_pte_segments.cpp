@@ -180,7 +180,8 @@ TEST_F(PteSegmentsTest, ExponentialRoundsJoinSegmentsWithinTheStepBoundAndLabelR
       EXPECT_TRUE(std::equal(target.rewards.begin(), target.rewards.end(),
                              t.rewards.end() - static_cast<long>(target.rewards.size())));
       for (int q = 0; q < bridge; ++q) {
-        const float reward = t.rewards[static_cast<size_t>(source.length() - 1 + q)];
+        const float reward =
+            t.rewards[static_cast<size_t>(source.length() - 1) + static_cast<size_t>(q)];
         EXPECT_TRUE(std::isfinite(reward));
         EXPECT_GT(reward, -1.0F);
         EXPECT_LT(reward, 6.0F);
@@ -220,7 +221,7 @@ TEST_F(PteSegmentsTest, WithoutARewardHeadTheRunStopsNamingIt) {
 
 TEST_F(PteSegmentsTest, SettingsFilesRefuseUnknownAndInvalidFields) {
   auto write = [&](const std::string& name, const std::string& text) {
-    const std::string path = (root_ / name).string();
+    std::string path = (root_ / name).string();
     std::ofstream(path) << text;
     return path;
   };
