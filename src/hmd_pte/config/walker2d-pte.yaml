@@ -4,8 +4,9 @@
 #   make pte SCENE=walker2d PTE_CONFIG=src/hmd_pte/config/walker2d-pte.yaml BASE=... PTE_MODELS=...
 # 39% of walker2d-medium's D0 states carry a velocity exactly at the clip (+-10: the feet's
 # angular velocities), so sampled bridges overshoot it by the sampler's noise; checked as
-# sampled, half the bridges were refused for it and round 3 kept 9.7% of its stitches at about
-# 39 transitions/s (docs/pte-locomotion.md). The env clips its own observations the same way.
+# sampled, half the refusals were for it, rounds 1 and 2 kept 9.7% and 13.8% of their stitches
+# and round 3 ran at about 39 transitions/s (clipped: 13.2%, 16.6%; docs/pte-locomotion.md).
+# The env clips its own observations the same way.
 # Round 3 (S = T = round 2's 17k trajectories) finds no target within delta for 92% of its
 # sources: it kept 523 stitches in 345,088 tries and stopped. Round 2's trajectories (55-64
 # steps) hold every row's window (Diffuser-X 32 states, the HD-X / HM-Diffuser-X top level's 29

@@ -114,15 +114,12 @@ Stitcher::Stitcher(StitchModels models, std::shared_ptr<const hmd_sim::SceneAdap
   sampler_.sampler = config_.sampler;
   sampler_.steps = config_.steps;
   if (config_.clip_to_observation_bounds) {
+    // The models are the scene's (checked above), so the bounds have obs_dim_ columns;
+    // clampToBounds checks them again per call. Infinite bounds stay infinite in float: those
+    // columns are left as sampled.
     const hmd_sim::Bounds bounds = scene_->makeEnv()->observationBounds();
-    if (bounds.low.size() != obs_dim_ || bounds.high.size() != obs_dim_) {
-      throw std::invalid_argument(
-          "stitcher: scene '" + scene_->scene() + "' bounds " + std::to_string(bounds.low.size()) +
-          " observation columns, the models have obs_dim " + std::to_string(obs_dim_));
-    }
-    // Infinite bounds stay infinite in float: those columns are left as sampled.
-    observation_low_.assign(bounds.low.data(), bounds.low.data() + obs_dim_);
-    observation_high_.assign(bounds.high.data(), bounds.high.data() + obs_dim_);
+    observation_low_.assign(bounds.low.data(), bounds.low.data() + bounds.low.size());
+    observation_high_.assign(bounds.high.data(), bounds.high.data() + bounds.high.size());
   }
 }
 

@@ -14,9 +14,8 @@ namespace hmd_planner {
 //! arrays, every convolution one product over an im2col buffer with its bias folded in (our
 //! register-blocked kernels up to Products::blocked_columns: 1024 on AVX-512, 256 on AVX2;
 //! BLAS sgemm above), GroupNorm + Mish in one hand-written pass, the embeddings' MLPs once per
-//! call. Float32 arithmetic throughout; it
-//! matches TemporalUNet::forward within 1e-4 (test_lean_unet.cpp) and refuses what the eager
-//! path refuses with the same messages.
+//! call. Float32 arithmetic throughout; it matches TemporalUNet::forward within 1e-4
+//! (test_lean_unet.cpp) and refuses what the eager path refuses with the same messages.
 //!
 //! At a few columns the products are bound by reading the weights, so where every convolution
 //! weight is exactly a float16 value (as in every model packed by hmd_pack_model) and the CPU
