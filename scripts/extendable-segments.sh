@@ -36,8 +36,9 @@ extendable_geometry() {
   esac
   env_scene="${1%%-*}"
   dataset_kind="${1#*-}"
-  # A scene's own PTE settings file (walker2d's) replaces its family's; its rounds are the
-  # scene's default ROUNDS (locomotion 3, walker2d 2: docs/pte-locomotion.md).
+  # A scene's own PTE settings file (walker2d's, which extends its family's) is used in place
+  # of the family's; its top-level rounds are the scene's default ROUNDS (locomotion 3,
+  # walker2d 2: docs/pte-locomotion.md).
   pte_config="$root/src/hmd_pte/config/$env_scene-pte.yaml"
   [[ -f "$pte_config" ]] || pte_config="$root/src/hmd_pte/config/$segment_family-pte.yaml"
   default_rounds="$(sed -n 's/^rounds: *\([0-9][0-9]*\).*/\1/p' "$pte_config")"

@@ -19,7 +19,7 @@ stitch:
   max_prefix: 3
   min_bridge_index: 3
   # The positions-and-velocities consistency smoothing enforces is Maze2D's point mass; a
-  # hopper's bridge states come from the stitcher as sampled.
+  # hopper's bridge states come from the stitcher as sampled (walker2d-pte.yaml clips them).
   smooth_iterations: 0
   sampler: ddim
   steps: 10

@@ -1,6 +1,5 @@
-# PTE settings of walker2d on 10-step segments: the locomotion family's
-# (config/locomotion-pte.yaml, which hopper runs) with two changes, bridge states projected onto
-# the observation's velocity clip and two rounds instead of three:
+# PTE settings of walker2d on 10-step segments: the locomotion family's (which hopper runs) with
+# two changes, bridge states projected onto the observation's velocity clip and two rounds:
 #   make pte SCENE=walker2d PTE_CONFIG=src/hmd_pte/config/walker2d-pte.yaml BASE=... PTE_MODELS=...
 # 39% of walker2d-medium's D0 states carry a velocity exactly at the clip (+-10: the feet's
 # angular velocities), so sampled bridges overshoot it by the sampler's noise; checked as
@@ -11,24 +10,7 @@
 # sources: it kept 523 stitches in 345,088 tries and stopped. Round 2's trajectories (55-64
 # steps) hold every row's window (Diffuser-X 32 states, the HD-X / HM-Diffuser-X top level's 29
 # steps), so walker2d's -X rows train on rounds 1-2.
-strategy: exponential
+extends: locomotion-pte.yaml
 rounds: 2
-transitions: 1000000
 stitch:
-  # Reachability and steps in units of D0's spread per observation dimension: joint angles and
-  # velocities differ in scale by orders of magnitude.
-  normalize_reach: true
-  delta: 0.5
-  # Velocities are in the observation, so the source's last state carries its motion.
-  source_context: 1
-  # A 10-state bridge: the source's last state, then at least 5 free states, then the target's
-  # first k + 1 <= 4 states; the first pass must approach the target at index >= 3.
-  max_prefix: 3
-  min_bridge_index: 3
-  # The positions-and-velocities consistency smoothing enforces is Maze2D's point mass; a
-  # walker's bridge states come from the stitcher as sampled (then clipped, below).
-  smooth_iterations: 0
   clip_to_observation_bounds: true
-  sampler: ddim
-  steps: 10
-  batch: 256

@@ -1,11 +1,14 @@
 #include "hmd_pte/pte_config.h"
 
+#include <filesystem>
 #include <set>
 #include <stdexcept>
 
 #include "hmd_planner/planning/model_files.h"
 
 namespace hmd_pte {
+
+namespace fs = std::filesystem;
 
 Strategy parseStrategy(const std::string& text) {
   if (text == "linear") return Strategy::kLinear;
@@ -68,22 +71,51 @@ void requireKnownFields(const YAML::Node& node, const std::set<std::string>& kno
 
 }  // namespace
 
-PteConfig loadPteConfig(const std::string& path) {
+namespace {
+
+// A chain longer than this is a cycle or a mistake: real files extend their family's, one level.
+constexpr int kMaxExtendsDepth = 8;
+
+// The file's fields applied over `c` (its base's settings, or the defaults): what the file leaves
+// out keeps the value `c` holds.
+PteConfig loadPteConfigOver(const std::string& path, int depth) {
   using hmd_planner::optionalField;
   const YAML::Node root = hmd_planner::loadYamlFile(path);
   requireKnownFields(root,
-                     {"strategy", "rounds", "stitches", "transitions", "seed", "threads",
+                     {"extends", "strategy", "rounds", "stitches", "transitions", "seed", "threads",
                       "max_attempts_per_stitch", "stitch"},
                      path);
   PteConfig c;
+  if (root["extends"]) {
+    const std::string base = optionalField<std::string>(root, "extends", "", path);
+    if (base.empty()) {
+      throw hmd_planner::ModelError(path +
+                                    ": field 'extends': expected the path of a PTE settings file");
+    }
+    if (depth >= kMaxExtendsDepth) {
+      throw hmd_planner::ModelError(path + ": field 'extends': more than " +
+                                    std::to_string(kMaxExtendsDepth) +
+                                    " files deep (a file that extends itself?)");
+    }
+    const fs::path base_path = fs::path(base).is_absolute()
+                                   ? fs::path(base)
+                                   : fs::path(path).parent_path() / fs::path(base);
+    if (!fs::exists(base_path)) {
+      throw hmd_planner::ModelError(path + ": field 'extends': no file " + base_path.string());
+    }
+    c = loadPteConfigOver(base_path.string(), depth + 1);
+  }
   try {
-    c.strategy = parseStrategy(optionalField<std::string>(root, "strategy", "linear", path));
+    c.strategy =
+        parseStrategy(optionalField<std::string>(root, "strategy", toString(c.strategy), path));
   } catch (const std::invalid_argument& e) {
     throw hmd_planner::ModelError(path + ": field 'strategy': " + e.what());
   }
   c.rounds = optionalField(root, "rounds", c.rounds, path);
   c.transitions = optionalField(root, "transitions", c.transitions, path);
-  c.stitches = optionalField(root, "stitches", c.transitions > 0 ? int64_t{0} : c.stitches, path);
+  // A budget in transitions replaces the stitch count unless the file sets both.
+  c.stitches = optionalField(
+      root, "stitches", root["transitions"] && c.transitions > 0 ? int64_t{0} : c.stitches, path);
   c.seed = optionalField(root, "seed", c.seed, path);
   c.threads = optionalField(root, "threads", c.threads, path);
   c.max_attempts_per_stitch =
@@ -111,6 +143,13 @@ PteConfig loadPteConfig(const std::string& path) {
     s.steps = optionalField(node, "steps", s.steps, where);
     s.batch = optionalField(node, "batch", s.batch, where);
   }
+  return c;
+}
+
+}  // namespace
+
+PteConfig loadPteConfig(const std::string& path) {
+  PteConfig c = loadPteConfigOver(path, 0);
   try {
     c.validate();
   } catch (const std::invalid_argument& e) {

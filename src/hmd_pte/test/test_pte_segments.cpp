@@ -243,3 +243,43 @@ TEST_F(PteSegmentsTest, SettingsFilesRefuseUnknownAndInvalidFields) {
   EXPECT_NE(strategy.find("strategy"), std::string::npos) << strategy;
   EXPECT_NE(message((root_ / "absent.yaml").string()).find("absent.yaml"), std::string::npos);
 }
+
+TEST_F(PteSegmentsTest, SettingsFilesExtendAnotherFileAndOverrideOnlyWhatTheyName) {
+  auto write = [&](const std::string& name, const std::string& text) {
+    std::string path = (root_ / name).string();
+    std::ofstream(path) << text;
+    return path;
+  };
+  write("family.yaml",
+        "strategy: exponential\nrounds: 3\ntransitions: 5000\n"
+        "stitch: {delta: 0.7, steps: 12, normalize_reach: true}\n");
+  const PteConfig scene =
+      loadPteConfig(write("scene.yaml", "extends: family.yaml\nrounds: 2\nstitch: {batch: 64}\n"));
+  EXPECT_EQ(scene.strategy, Strategy::kExponential);
+  EXPECT_EQ(scene.rounds, 2);
+  EXPECT_EQ(scene.transitions, 5000);
+  EXPECT_EQ(scene.stitches, 0);  // the family's budget in transitions, not the default count
+  EXPECT_DOUBLE_EQ(scene.stitch.delta, 0.7);
+  EXPECT_EQ(scene.stitch.steps, 12);
+  EXPECT_TRUE(scene.stitch.normalize_reach);
+  EXPECT_EQ(scene.stitch.batch, 64);
+  auto message = [](const std::string& path) {
+    try {
+      loadPteConfig(path);
+    } catch (const std::exception& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string absent = message(write("orphan.yaml", "extends: no-such-family.yaml\n"));
+  EXPECT_NE(absent.find("'extends'"), std::string::npos) << absent;
+  EXPECT_NE(absent.find("no-such-family.yaml"), std::string::npos) << absent;
+  const std::string cycle = message(write("self.yaml", "extends: self.yaml\n"));
+  EXPECT_NE(cycle.find("'extends'"), std::string::npos) << cycle;
+  const std::string typed = message(write("typed-extends.yaml", "extends: [family.yaml]\n"));
+  EXPECT_NE(typed.find("'extends'"), std::string::npos) << typed;
+  // The base's own fields are checked with the base's name.
+  write("bad-family.yaml", "stitch: {deltaa: 1.0}\n");
+  const std::string base = message(write("child.yaml", "extends: bad-family.yaml\n"));
+  EXPECT_NE(base.find("bad-family.yaml"), std::string::npos) << base;
+}

@@ -81,7 +81,9 @@ struct PteConfig {
 
 //! Reads a scene's PTE settings file (config/<scene>-pte.yaml): optional top-level strategy,
 //! rounds, stitches, transitions, seed, threads and max_attempts_per_stitch, and an optional
-//! `stitch` map of StitchConfig's fields by name; what the file leaves out keeps its default.
+//! `stitch` map of StitchConfig's fields by name; what the file leaves out keeps its default, or
+//! with `extends: <file>` (relative to this file's folder) that file's value, so that a scene
+//! states only how it differs from its family's settings.
 //! The bridge geometry differs per scene family (Maze2D's 80-state bridges against
 //! locomotion's 10-state segments), so it lives in these files rather than in one set of
 //! defaults. Throws hmd_planner::ModelError naming the file and the field for an unknown,
