@@ -2,6 +2,9 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "hmd_planner/control/action_controllers.h"
 #include "hmd_planner/evaluation/evaluation.h"
@@ -217,6 +220,31 @@ TEST_F(LocomotionControlTest, ReturnEvaluationReplansEveryStepUntilTheEpisodeEnd
                             "\"controller\": \"", "\"replan_every\": 1"}) {
       EXPECT_NE(json.find(key), std::string::npos) << key;
     }
+    // The trajectory file: a header, then the start and one row per step, executed then planned.
+    const EpisodeResult& first = summary.episodes[0];
+    std::istringstream csv(toTrajectoryCsv(first));
+    std::string line;
+    std::vector<std::vector<std::string>> rows;
+    while (std::getline(csv, line)) {
+      std::vector<std::string> cells;
+      std::istringstream fields(line);
+      for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(cell);
+      rows.push_back(cells);
+    }
+    const auto columns = static_cast<size_t>(1 + 2 * first.executed.cols());
+    ASSERT_EQ(rows.size(), static_cast<size_t>(first.steps + 2));
+    EXPECT_EQ(rows[0].size(), columns);
+    EXPECT_EQ(rows[0][1], "executed_0");
+    EXPECT_EQ(rows[0][1 + first.executed.cols()], "planned_0");
+    const auto last = static_cast<size_t>(first.steps);
+    ASSERT_EQ(rows[last + 1].size(), columns);
+    EXPECT_EQ(rows[last + 1][0], std::to_string(first.steps));
+    EXPECT_NEAR(std::stod(rows[last + 1][1]), first.executed(first.steps, 0), 1e-5);
+    EXPECT_NEAR(std::stod(rows[last + 1][columns - 1]),
+                first.planned(first.steps, first.executed.cols() - 1), 1e-5);
+    EpisodeResult mismatched = first;
+    mismatched.planned.conservativeResize(2, Eigen::NoChange);
+    EXPECT_THROW(toTrajectoryCsv(mismatched), std::invalid_argument);
   }
 }
 

@@ -8,6 +8,9 @@
 // --warm-start-noise F in (0, 1] warm-starts every replan from the plan being followed, F of the
 // schedule run again.
 // `--inference auto|eager|lean` overrides the planner.yaml's U-Net forward.
+// `--trajectory FILE.csv` writes the first episode's states per step: the executed state and,
+// for return tasks, the one the decision before planned for that step (to see whether the
+// controller follows the plan, or the plan goes anywhere).
 #include <cstdio>
 #include <iostream>
 #include <optional>
@@ -24,7 +27,7 @@ int main(int argc, char** argv) {
         argc, argv,
         {"planner", "seeds", "task", "out", "threads", "first-seed", "candidates", "sampler",
          "steps", "eta", "free-radius", "png", "replan-every", "replan-steps", "replan-lookahead",
-         "inference", "controller", "warm-start-noise"});
+         "inference", "controller", "warm-start-noise", "trajectory"});
     std::optional<InferencePath> inference;
     if (args.has("inference")) {
       inference = parseInferencePath(args.text("inference", ""), "--inference");
@@ -88,6 +91,11 @@ int main(int argc, char** argv) {
       }
       plotEpisode(planner->scene(), first, title, args.text("png", ""));
       std::printf("wrote %s\n", args.text("png", "").c_str());
+    }
+    if (args.has("trajectory")) {
+      const std::string path = args.text("trajectory", "");
+      writeTextAtomically(path, toTrajectoryCsv(summary.episodes.front()));
+      std::printf("wrote %s\n", path.c_str());
     }
     if (args.has("out")) {
       const std::string path = args.text("out", "");

@@ -261,6 +261,35 @@ EvalSummary evaluate(Planner& planner, const EvalConfig& config,
   return summary;
 }
 
+std::string toTrajectoryCsv(const EpisodeResult& episode) {
+  const Eigen::MatrixXd& executed = episode.executed;
+  const bool has_plan = episode.planned.rows() > 0;
+  if (has_plan &&
+      (episode.planned.rows() != executed.rows() || episode.planned.cols() != executed.cols())) {
+    throw std::invalid_argument(
+        "episode: planned states are " + std::to_string(episode.planned.rows()) + " x " +
+        std::to_string(episode.planned.cols()) + ", expected " + std::to_string(executed.rows()) +
+        " x " + std::to_string(executed.cols()) + " as the executed ones");
+  }
+  std::ostringstream csv;
+  csv.precision(7);
+  csv << "step";
+  for (Eigen::Index i = 0; i < executed.cols(); ++i) csv << ",executed_" << i;
+  if (has_plan) {
+    for (Eigen::Index i = 0; i < executed.cols(); ++i) csv << ",planned_" << i;
+  }
+  csv << "\n";
+  for (Eigen::Index t = 0; t < executed.rows(); ++t) {
+    csv << t;
+    for (Eigen::Index i = 0; i < executed.cols(); ++i) csv << "," << executed(t, i);
+    if (has_plan) {
+      for (Eigen::Index i = 0; i < executed.cols(); ++i) csv << "," << episode.planned(t, i);
+    }
+    csv << "\n";
+  }
+  return csv.str();
+}
+
 std::string toJson(const EvalSummary& s) {
   std::ostringstream out;
   out.precision(10);

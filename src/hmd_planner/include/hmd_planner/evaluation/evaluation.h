@@ -98,6 +98,11 @@ EvalSummary evaluate(Planner& planner, const EvalConfig& config,
 //! {"scene", "planner", "task", "seeds", "mean", "stderr", "scores", ...} as JSON text.
 std::string toJson(const EvalSummary& summary);
 
+//! The episode's states as CSV, one row per step from the start: `step,executed_0,..` and, where
+//! the episode has them (return tasks), `planned_0,..`, the state the decision before planned for
+//! that step. Shows whether the controller follows the plan, or the plan goes anywhere.
+std::string toTrajectoryCsv(const EpisodeResult& episode);
+
 //! Draws an episode through the scene's adapter (Maze2D: every plan level, coarse levels as
 //! larger dots, the executed path, start and goal); writes a PNG.
 void plotEpisode(const hmd_sim::SceneAdapter& scene, const EpisodeResult& episode,
