@@ -321,5 +321,5 @@ eval_row() {  # eval_row ROW: the row's evaluations on the committed planner, JS
 
 write_table() {
   "$root/scripts/extendable-table" "$scene" "$models" "$docs" "$budget" "$table_targets" \
-    "value=$value_budget,seeds=$seeds,full_seeds=$full_seeds"
+    "value=$value_budget,seeds=$seeds,full_seeds=$full_seeds,rounds=$rounds"
 }
