@@ -1,0 +1,9 @@
+stage: diffuser-diffusion-1
+scene: walker2d-medium
+artifact: src/hmd_planner/models/extendable/walker2d-medium/diffuser/diffusion
+seconds: 5010
+threads: 1
+host_cpus: 2
+git_commit: e58eda8
+finished: 2026-12-20T19:59:14Z
+steps: 71000
