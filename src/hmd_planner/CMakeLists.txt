@@ -64,9 +64,14 @@ set_source_files_properties(src/diffusion/lean_products_avx512.cpp PROPERTIES
   COMPILE_OPTIONS "-mavx512f;-mf16c;-mfma")
 set_source_files_properties(src/diffusion/lean_products_avx2.cpp PROPERTIES
   COMPILE_OPTIONS "-mavx2;-mf16c;-mfma")
+# The lean U-Net splits its larger products over LibTorch's intra-op threads with
+# at::parallel_for, whose OpenMP backend (Debian's LibTorch uses libgomp) is a pragma in the
+# header: compiled without -fopenmp (OpenMP::OpenMP_CXX, below) every split runs on the calling
+# thread.
+find_package(OpenMP REQUIRED)
 target_include_directories(hmd_diffusion PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(hmd_diffusion PUBLIC ${TORCH_LIBRARIES} yaml-cpp ${catkin_LIBRARIES}
-  PRIVATE ${BLAS_LIBRARIES})
+  PRIVATE ${BLAS_LIBRARIES} OpenMP::OpenMP_CXX)
 
 add_dependencies(hmd_diffusion ${catkin_EXPORTED_TARGETS})
 

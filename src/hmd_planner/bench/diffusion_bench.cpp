@@ -203,13 +203,27 @@ void printLeanSpeedup() {
         eager_threads = threads;
       }
     }
+    // The lean path splits its larger products' rows over the threads (lean_unet.cpp): the
+    // same choice of one or two threads as eager's.
+    double fast = 1e9;
+    double fast_one_thread = 1e9;
+    int lean_threads = 1;
+    for (int threads : {1, 2}) {
+      torch::set_num_threads(threads);
+      const double s = secondsPerForward([&] { lean.forward(x, t, level); }, reps);
+      if (threads == 1) fast_one_thread = s;
+      if (s < fast) {
+        fast = s;
+        lean_threads = threads;
+      }
+    }
     torch::set_num_threads(1);
-    const double fast = secondsPerForward([&] { lean.forward(x, t, level); }, reps);
     std::printf(
         "unet_forward %-13s batch %2ld x %3ld: eager %.3f ms (best of 1/2 threads: %d), lean "
-        "%.3f ms (1 thread, %s weights), lean_speedup %.2f\n",
+        "%.3f ms (best of 1/2 threads: %d; 1 thread %.3f ms, %s weights), lean_speedup %.2f\n",
         c.name, static_cast<long>(c.batch), static_cast<long>(c.length), 1e3 * eager, eager_threads,
-        1e3 * fast, lean.halfWeights() ? "float16" : "float32", eager / fast);
+        1e3 * fast, lean_threads, 1e3 * fast_one_thread, lean.halfWeights() ? "float16" : "float32",
+        eager / fast);
     if (&c == &cases[0]) {
       std::printf("unet_batch1_speedup: %.2f\n", eager / fast);
       const double float_fast = secondsPerForward([&] { float_lean.forward(x, t, level); }, reps);

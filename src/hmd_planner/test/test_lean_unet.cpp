@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "hmd_planner/diffusion/lean_products.h"
 #include "hmd_planner/diffusion/lean_unet.h"
 #include "hmd_planner/diffusion/precision.h"
 #include "hmd_planner/planning/trained_models.h"
@@ -107,6 +108,31 @@ TEST(LeanUNet, ReadsFloat16ExactWeightsAsHalvesWithTheSameResults) {
   // One weight that float16 cannot hold sends the whole network back to float32 weights.
   net->named_parameters()["downs.0.first.block1.conv.weight"].view(-1)[0] += 1e-6f;
   EXPECT_FALSE(LeanUNet(*net).halfWeights());
+}
+
+// On two threads the larger products split their rows between the cores; every output row is
+// computed by the same kernel over the same depth either way, so the results are the same bits.
+TEST(LeanUNet, SplittingProductsOverTwoThreadsGivesTheSameOutputs) {
+  // Built without OpenMP the split would silently run on one thread and this test pass anyway.
+  ASSERT_TRUE(lean::productsSplitOverThreads());
+  torch::manual_seed(3);
+  TemporalUNet net(UNetConfig{6, 32, {1, 4, 8}, 5, 0});
+  net->eval();
+  torch::NoGradGuard no_grad;
+  roundParametersToFloat16(*net);
+  const LeanUNet lean(*net);
+  const int threads = torch::get_num_threads();
+  for (int64_t batch : {1, 8}) {
+    const torch::Tensor x = torch::randn({batch, 16, 6});
+    const torch::Tensor t = torch::randint(0, 256, {batch}, torch::kLong);
+    torch::set_num_threads(1);
+    const torch::Tensor one = lean.forward(x, t, torch::Tensor());
+    torch::set_num_threads(2);
+    const torch::Tensor two = lean.forward(x, t, torch::Tensor());
+    EXPECT_TRUE(torch::equal(one, two))
+        << "batch " << batch << ": max |difference| " << (one - two).abs().max().item<double>();
+  }
+  torch::set_num_threads(threads);
 }
 
 TEST(LeanUNet, RefusesWhatTheEagerPathRefusesWithTheSameMessage) {

@@ -18,6 +18,14 @@ bool cpuHasF16cAndFma() {
 
 }  // namespace
 
+bool productsSplitOverThreads() {
+#ifdef _OPENMP
+  return true;
+#else
+  return false;
+#endif
+}
+
 bool cpuRunsAvx2Kernels() {
   __builtin_cpu_init();
   return __builtin_cpu_supports("avx2") && cpuHasF16cAndFma();

@@ -1,5 +1,6 @@
 #include "hmd_planner/diffusion/lean_unet.h"
 
+#include <ATen/Parallel.h>
 #include <c10/util/Half.h>
 #include <cblas.h>
 
@@ -192,6 +193,37 @@ void product(const std::vector<float>& w, const float* x, float* y, int rows, in
 }
 
 // y = W x + b for every sample: W [out][in], x [batch][in], y [batch][out].
+// Products of at least this many multiply-adds split their rows over LibTorch's intra-op threads
+// (torch::set_num_threads, which the planner node, the benches and the evaluation set per call):
+// OpenMP's workers spin between regions, so a handoff costs a few microseconds, and below this
+// size (about 10 us on one AVX2 core) it would eat what the second core buys.
+constexpr int64_t kRowSplitMultiplyAdds = int64_t{1} << 18;
+// Splits fall on multiples of four rows, so each part keeps whole row blocks of the kernels.
+constexpr int kRowSplitAlignment = 4;
+
+template <typename Weight, typename Kernel>
+void rowSplitProduct(Kernel kernel, const Weight* w, const float* x, float* y, int rows,
+                     int columns, int depth, ptrdiff_t y_stride) {
+  const int64_t work = int64_t{rows} * columns * depth;
+  const int parts = std::min(at::get_num_threads(), rows / (2 * kRowSplitAlignment));
+  if (parts < 2 || work < kRowSplitMultiplyAdds || at::in_parallel_region()) {
+    kernel(w, x, y, rows, columns, depth, y_stride);
+    return;
+  }
+  const auto boundary = [&](int64_t part) {
+    if (part == parts) return rows;
+    return static_cast<int>(rows * part / parts) / kRowSplitAlignment * kRowSplitAlignment;
+  };
+  at::parallel_for(0, parts, 1, [&](int64_t begin, int64_t end) {
+    for (int64_t part = begin; part < end; ++part) {
+      const int first = boundary(part);
+      const int last = boundary(part + 1);
+      kernel(w + static_cast<ptrdiff_t>(first) * depth, x, y + first * y_stride, last - first,
+             columns, depth, y_stride);
+    }
+  });
+}
+
 void applyDense(const LeanUNet::Dense& d, const float* x, int batch, float* y) {
   for (int b = 0; b < batch; ++b) {
     std::copy(d.bias.begin(), d.bias.end(), y + static_cast<ptrdiff_t>(b) * d.out);
@@ -325,11 +357,11 @@ void LeanUNet::conv(const Conv& c, const Activation& in, Activation& out, Worksp
   const lean::Products& kernels = lean::productsForThisCpu();
   if (kernels.float_weights != nullptr && columns <= kernels.blocked_columns) {
     if (half_weights_) {
-      kernels.half_weights(c.half_weight.data(), w.columns.data(), out.data.data(), c.out, columns,
-                           depth, columns);
+      rowSplitProduct(kernels.half_weights, c.half_weight.data(), w.columns.data(), out.data.data(),
+                      c.out, columns, depth, columns);
     } else {
-      kernels.float_weights(c.weight.data(), w.columns.data(), out.data.data(), c.out, columns,
-                            depth, columns);
+      rowSplitProduct(kernels.float_weights, c.weight.data(), w.columns.data(), out.data.data(),
+                      c.out, columns, depth, columns);
     }
   } else {
     product(c.weight, w.columns.data(), out.data.data(), c.out, columns, depth, columns, 1);

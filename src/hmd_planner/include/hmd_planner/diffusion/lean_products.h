@@ -31,6 +31,11 @@ struct Products {
 //! The fastest kernels this CPU runs (checked once with cpuid).
 const Products& productsForThisCpu();
 
+//! Whether the lean U-Net splits its larger products' rows over LibTorch's intra-op threads:
+//! true where the library is compiled with OpenMP, the backend of Debian's LibTorch (without it
+//! at::parallel_for runs on the calling thread alone).
+bool productsSplitOverThreads();
+
 //! Whether this CPU runs the AVX2 (with F16C and FMA) and the AVX-512 kernels below.
 bool cpuRunsAvx2Kernels();
 bool cpuRunsAvx512Kernels();
