@@ -1,0 +1,9 @@
+stage: diffuser-value-1
+scene: walker2d-medium
+artifact: src/hmd_planner/models/extendable/walker2d-medium/diffuser/value
+seconds: 2688
+threads: 1
+host_cpus: 2
+git_commit: c618c83
+finished: 2026-12-20T20:44:03Z
+steps: 59500
