@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 #include "hmd_planner/rl/policy_collector.h"
 #include "hmd_planner/training/trainer.h"
@@ -78,6 +79,23 @@ class PteSegmentsTest : public ::testing::Test {
   }
 
   static std::string basePath() { return (root_ / "d0.bag").string(); }
+
+  // A settings file under the suite's folder; returns its path.
+  static std::string writeSettings(const std::string& name, const std::string& text) {
+    std::string path = (root_ / name).string();
+    std::ofstream(path) << text;
+    return path;
+  }
+
+  // What loadPteConfig refuses the file with; empty when it loads.
+  static std::string loadError(const std::string& path) {
+    try {
+      loadPteConfig(path);
+    } catch (const std::exception& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  }
 
   // The family's settings with a test-sized budget.
   static PteRunSpec spec(const std::string& out, const std::string& models = "models") {
@@ -220,41 +238,23 @@ TEST_F(PteSegmentsTest, WithoutARewardHeadTheRunStopsNamingIt) {
 }
 
 TEST_F(PteSegmentsTest, SettingsFilesRefuseUnknownAndInvalidFields) {
-  auto write = [&](const std::string& name, const std::string& text) {
-    std::string path = (root_ / name).string();
-    std::ofstream(path) << text;
-    return path;
-  };
-  auto message = [](const std::string& path) {
-    try {
-      loadPteConfig(path);
-    } catch (const std::exception& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
-  const std::string unknown = message(write("unknown.yaml", "stitch: {deltaa: 1.0}\n"));
+  const std::string unknown = loadError(writeSettings("unknown.yaml", "stitch: {deltaa: 1.0}\n"));
   EXPECT_NE(unknown.find("'deltaa'"), std::string::npos) << unknown;
-  const std::string typed = message(write("typed.yaml", "rounds: many\n"));
+  const std::string typed = loadError(writeSettings("typed.yaml", "rounds: many\n"));
   EXPECT_NE(typed.find("'rounds'"), std::string::npos) << typed;
-  const std::string invalid = message(write("invalid.yaml", "stitch: {delta: -1}\n"));
+  const std::string invalid = loadError(writeSettings("invalid.yaml", "stitch: {delta: -1}\n"));
   EXPECT_NE(invalid.find("delta"), std::string::npos) << invalid;
-  const std::string strategy = message(write("strategy.yaml", "strategy: doubling\n"));
+  const std::string strategy = loadError(writeSettings("strategy.yaml", "strategy: doubling\n"));
   EXPECT_NE(strategy.find("strategy"), std::string::npos) << strategy;
-  EXPECT_NE(message((root_ / "absent.yaml").string()).find("absent.yaml"), std::string::npos);
+  EXPECT_NE(loadError((root_ / "absent.yaml").string()).find("absent.yaml"), std::string::npos);
 }
 
 TEST_F(PteSegmentsTest, SettingsFilesExtendAnotherFileAndOverrideOnlyWhatTheyName) {
-  auto write = [&](const std::string& name, const std::string& text) {
-    std::string path = (root_ / name).string();
-    std::ofstream(path) << text;
-    return path;
-  };
-  write("family.yaml",
-        "strategy: exponential\nrounds: 3\ntransitions: 5000\n"
-        "stitch: {delta: 0.7, steps: 12, normalize_reach: true}\n");
-  const PteConfig scene =
-      loadPteConfig(write("scene.yaml", "extends: family.yaml\nrounds: 2\nstitch: {batch: 64}\n"));
+  writeSettings("family.yaml",
+                "strategy: exponential\nrounds: 3\ntransitions: 5000\n"
+                "stitch: {delta: 0.7, steps: 12, normalize_reach: true}\n");
+  const PteConfig scene = loadPteConfig(
+      writeSettings("scene.yaml", "extends: family.yaml\nrounds: 2\nstitch: {batch: 64}\n"));
   EXPECT_EQ(scene.strategy, Strategy::kExponential);
   EXPECT_EQ(scene.rounds, 2);
   EXPECT_EQ(scene.transitions, 5000);
@@ -263,23 +263,17 @@ TEST_F(PteSegmentsTest, SettingsFilesExtendAnotherFileAndOverrideOnlyWhatTheyNam
   EXPECT_EQ(scene.stitch.steps, 12);
   EXPECT_TRUE(scene.stitch.normalize_reach);
   EXPECT_EQ(scene.stitch.batch, 64);
-  auto message = [](const std::string& path) {
-    try {
-      loadPteConfig(path);
-    } catch (const std::exception& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
-  const std::string absent = message(write("orphan.yaml", "extends: no-such-family.yaml\n"));
+  const std::string absent =
+      loadError(writeSettings("orphan.yaml", "extends: no-such-family.yaml\n"));
   EXPECT_NE(absent.find("'extends'"), std::string::npos) << absent;
   EXPECT_NE(absent.find("no-such-family.yaml"), std::string::npos) << absent;
-  const std::string cycle = message(write("self.yaml", "extends: self.yaml\n"));
+  const std::string cycle = loadError(writeSettings("self.yaml", "extends: self.yaml\n"));
   EXPECT_NE(cycle.find("'extends'"), std::string::npos) << cycle;
-  const std::string typed = message(write("typed-extends.yaml", "extends: [family.yaml]\n"));
+  const std::string typed =
+      loadError(writeSettings("typed-extends.yaml", "extends: [family.yaml]\n"));
   EXPECT_NE(typed.find("'extends'"), std::string::npos) << typed;
   // The base's own fields are checked with the base's name.
-  write("bad-family.yaml", "stitch: {deltaa: 1.0}\n");
-  const std::string base = message(write("child.yaml", "extends: bad-family.yaml\n"));
+  writeSettings("bad-family.yaml", "stitch: {deltaa: 1.0}\n");
+  const std::string base = loadError(writeSettings("child.yaml", "extends: bad-family.yaml\n"));
   EXPECT_NE(base.find("bad-family.yaml"), std::string::npos) << base;
 }

@@ -192,7 +192,6 @@ void product(const std::vector<float>& w, const float* x, float* y, int rows, in
   }
 }
 
-// y = W x + b for every sample: W [out][in], x [batch][in], y [batch][out].
 // Products of at least this many multiply-adds split their rows over LibTorch's intra-op threads
 // (torch::set_num_threads, which the planner node, the benches and the evaluation set per call):
 // OpenMP's workers spin between regions, so a handoff costs a few microseconds, and below this
@@ -224,6 +223,7 @@ void rowSplitProduct(Kernel kernel, const Weight* w, const float* x, float* y, i
   });
 }
 
+// y = W x + b for every sample: W [out][in], x [batch][in], y [batch][out].
 void applyDense(const LeanUNet::Dense& d, const float* x, int batch, float* y) {
   for (int b = 0; b < batch; ++b) {
     std::copy(d.bias.begin(), d.bias.end(), y + static_cast<ptrdiff_t>(b) * d.out);

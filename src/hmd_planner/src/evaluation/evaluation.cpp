@@ -9,6 +9,8 @@
 #include <sstream>
 #include <stdexcept>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include "hmd_planner/control/action_controllers.h"
 #include "hmd_planner/control/closed_loop.h"
@@ -271,19 +273,19 @@ std::string toTrajectoryCsv(const EpisodeResult& episode) {
         std::to_string(episode.planned.cols()) + ", expected " + std::to_string(executed.rows()) +
         " x " + std::to_string(executed.cols()) + " as the executed ones");
   }
+  std::vector<std::pair<const char*, const Eigen::MatrixXd*>> blocks{{"executed", &executed}};
+  if (has_plan) blocks.emplace_back("planned", &episode.planned);
   std::ostringstream csv;
   csv.precision(7);
   csv << "step";
-  for (Eigen::Index i = 0; i < executed.cols(); ++i) csv << ",executed_" << i;
-  if (has_plan) {
-    for (Eigen::Index i = 0; i < executed.cols(); ++i) csv << ",planned_" << i;
+  for (const auto& [name, states] : blocks) {
+    for (Eigen::Index i = 0; i < states->cols(); ++i) csv << "," << name << "_" << i;
   }
   csv << "\n";
   for (Eigen::Index t = 0; t < executed.rows(); ++t) {
     csv << t;
-    for (Eigen::Index i = 0; i < executed.cols(); ++i) csv << "," << executed(t, i);
-    if (has_plan) {
-      for (Eigen::Index i = 0; i < executed.cols(); ++i) csv << "," << episode.planned(t, i);
+    for (const auto& [name, states] : blocks) {
+      for (Eigen::Index i = 0; i < states->cols(); ++i) csv << "," << (*states)(t, i);
     }
     csv << "\n";
   }
