@@ -32,6 +32,8 @@ add_library(hmd_diffusion
   src/diffusion/mlp_heads.cpp
   src/diffusion/precision.cpp
   src/diffusion/lean_unet.cpp
+  src/diffusion/lean_layers.cpp
+  src/guidance/lean_value_gradient.cpp
   src/diffusion/lean_products.cpp
   src/diffusion/lean_products_avx512.cpp
   src/diffusion/lean_products_avx2.cpp
@@ -117,6 +119,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_temporal_unet.cpp
     test/test_lean_unet.cpp
     test/test_lean_products.cpp
+    test/test_lean_value_gradient.cpp
     test/test_gaussian_diffusion.cpp
     test/test_normalizer_dataset.cpp
     test/test_trainer.cpp

@@ -1,6 +1,7 @@
-// Diffusion-core benchmarks: denoiser forward latency over batch x length, the data pipeline's
-// cost relative to the bare forward/backward of the same batch, and training steps/s of every
-// shipped recipe in fp32 and bf16 at one and two threads.
+// Diffusion-core benchmarks: denoiser forward latency over batch x length, the lean U-Net and the
+// lean value gradient against LibTorch, the data pipeline's cost relative to the bare
+// forward/backward of the same batch, and training steps/s of every shipped recipe in fp32 and
+// bf16 at one and two threads.
 // `hmd_diffusion_bench [--benchmark_filter=...]`; ratios print after the table.
 #include <benchmark/benchmark.h>
 
@@ -10,6 +11,7 @@
 
 #include "hmd_planner/diffusion/lean_unet.h"
 #include "hmd_planner/diffusion/precision.h"
+#include "hmd_planner/guidance/lean_value_gradient.h"
 #include "hmd_planner/training/training_objective.h"
 #include "hmd_sim/scene_registry.h"
 
@@ -233,6 +235,52 @@ void printLeanSpeedup() {
   }
 }
 
+// The value's gradient for one guide step, by the lean path against autograd on one thread (the
+// evaluation's regime: one episode per core), at the value heads the locomotion rows train: the
+// jumpy 8-state top level of HD-X and HM-Diffuser-X, Diffuser-X's 32 steps with actions and
+// Diffuser's own protocol (four levels, 64 candidates). Prints `value_gradient_speedup: <x>` for
+// HM-Diffuser-X's 16 candidates.
+void printValueGradientSpeedup() {
+  struct Case {
+    const char* name;
+    ValueConfig config;
+    int64_t batch;
+  };
+  const Case cases[] = {
+      {"hmd_x_top", {11, 8, 4, false, 32, {1, 2, 4}, 5}, 1},
+      {"hmd_x_top", {11, 8, 4, false, 32, {1, 2, 4}, 5}, 16},
+      {"hmd_x_top", {11, 8, 4, false, 32, {1, 2, 4}, 5}, 64},
+      {"diffuser_x", {14, 32, 1, true, 32, {1, 2, 4}, 5}, 16},
+      {"diffuser_protocol", {14, 32, 1, true, 32, {1, 2, 4, 8}, 5}, 64},
+      {"diffuser_protocol", {14, 32, 1, true, 32, {1, 2, 4, 8}, 5}, 256},
+  };
+  torch::set_num_threads(1);
+  for (const Case& c : cases) {
+    torch::manual_seed(0);
+    ValueFunction value(c.config);
+    value->eval();
+    const LeanValueGradient lean(*value);
+    const torch::Tensor x = torch::randn({c.batch, c.config.horizon, c.config.transition_dim});
+    const torch::Tensor t = torch::full({c.batch}, 10, torch::kLong);
+    const int reps = c.batch * c.config.horizon > 512 ? 10 : 50;
+    const double autograd = secondsPerForward(
+        [&] {
+          torch::Tensor input = x.clone().requires_grad_(true);
+          torch::autograd::grad({value->forward(input, t).sum()}, {input});
+        },
+        reps);
+    const double fast = secondsPerForward([&] { lean.evaluate(x, t); }, reps);
+    std::printf(
+        "value_gradient %-17s batch %3ld x %2d: autograd %.3f ms, lean %.3f ms (1 thread), "
+        "speedup %.2f\n",
+        c.name, static_cast<long>(c.batch), c.config.horizon, 1e3 * autograd, 1e3 * fast,
+        autograd / fast);
+    if (c.batch == 16 && &c == &cases[1]) {
+      std::printf("value_gradient_speedup: %.2f\n", autograd / fast);
+    }
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -240,6 +288,7 @@ int main(int argc, char** argv) {
     benchmark::Initialize(&argc, argv);
     benchmark::RunSpecifiedBenchmarks();
     printLeanSpeedup();
+    printValueGradientSpeedup();
     printPipelineOverhead();
     printTrainingThroughput(1);
     printTrainingThroughput(2);

@@ -9,7 +9,9 @@
 // such weights as halves; otherwise speed does not depend on the weights). Prints
 // `locomotion_decision_hz: <x>` (HM-Diffuser-X), `locomotion_speedup_vs_diffuser: <y>` and
 // `locomotion_decision_hz_warm: <z>` (HM-Diffuser-X warm-started from its previous decision one
-// step on, 0.4 of the schedule: DDIM 2 of 5). `hmd_locomotion_bench [--repeats N] [--threads 1]`
+// step on, 0.4 of the schedule: DDIM 2 of 5) and `locomotion_lean_value_gradient_speedup: <w>`
+// (HM-Diffuser-X with the value's gradient by autograd over the lean gradient, the default).
+// `hmd_locomotion_bench [--repeats N] [--threads 1]`
 #include <algorithm>
 #include <cstdio>
 
@@ -51,12 +53,17 @@ DiffusionModel untrainedDiffusion(const UNetConfig& unet, std::vector<LevelWindo
   return model;
 }
 
-ValueModel untrainedValue(const ValueConfig& config) {
+ValueModel untrainedValue(const ValueConfig& config,
+                          InferencePath inference = InferencePath::kAuto) {
   ValueModel value;
   value.header = hopperHeader("value");
   value.value = ValueFunction(config);
   value.value->eval();
   value.n_steps = 20;
+  value.inference = inference;
+  if (inference != InferencePath::kEager) {
+    value.lean = std::make_shared<const LeanValueGradient>(*value.value);
+  }
   return value;
 }
 
@@ -124,13 +131,17 @@ int main(int argc, char** argv) {
                            untrainedValue(jumpy), guide);
     UNetConfig hmd_unet = shared_unet;
     hmd_unet.num_levels = 2;
-    RecursivePlanner hmd(scene,
-                         untrainedDiffusion(hmd_unet,
-                                            {{1, WindowSpec{8, 1, false}, {{0}, {0, 4}}},
-                                             {2, WindowSpec{8, 4, false}, {{0}}}},
-                                            ConditionMode::kStart),
-                         std::nullopt, untrainedInverseDynamics(), LevelLayout{{1, 4}, 7, 8},
-                         {"ddim", 5, 0.0}, 16, untrainedValue(jumpy), guide);
+    auto hmd_planner = [&](InferencePath value_gradient) {
+      return RecursivePlanner(scene,
+                              untrainedDiffusion(hmd_unet,
+                                                 {{1, WindowSpec{8, 1, false}, {{0}, {0, 4}}},
+                                                  {2, WindowSpec{8, 4, false}, {{0}}}},
+                                                 ConditionMode::kStart),
+                              std::nullopt, untrainedInverseDynamics(), LevelLayout{{1, 4}, 7, 8},
+                              {"ddim", 5, 0.0}, 16, untrainedValue(jumpy, value_gradient), guide);
+    };
+    RecursivePlanner hmd = hmd_planner(InferencePath::kAuto);
+    RecursivePlanner hmd_autograd = hmd_planner(InferencePath::kEager);
 
     const double reference =
         secondsPerDecision(diffuser_protocol, 64, "ddpm", 20, std::max(1, repeats / 10));
@@ -139,6 +150,7 @@ int main(int argc, char** argv) {
     const double hd_s = secondsPerDecision(hd, 16, "ddim", 5, repeats);
     const double hmd_s = secondsPerDecision(hmd, 16, "ddim", 5, repeats);
     const double hmd_warm = secondsPerDecision(hmd, 16, "ddim", 5, repeats, 0.4);
+    const double hmd_autograd_s = secondsPerDecision(hmd_autograd, 16, "ddim", 5, repeats);
     std::printf("hopper return decision (guided, first window of each level), %d thread(s):\n",
                 torch::get_num_threads());
     auto row = [](const char* name, double seconds) {
@@ -150,9 +162,11 @@ int main(int argc, char** argv) {
     row("HD-X row (8 x 4 high, 8 low, 16 candidates, DDIM 5)", hd_s);
     row("HM-Diffuser-X row (levels 1/4, 8-state windows, 16 candidates, DDIM 5)", hmd_s);
     row("HM-Diffuser-X row, warm start 0.4 (DDIM 2 of 5)", hmd_warm);
+    row("HM-Diffuser-X row, the value's gradient by autograd", hmd_autograd_s);
     std::printf("locomotion_decision_hz: %.1f\n", 1.0 / hmd_s);
     std::printf("locomotion_speedup_vs_diffuser: %.1f\n", reference / hmd_s);
     std::printf("locomotion_decision_hz_warm: %.1f\n", 1.0 / hmd_warm);
+    std::printf("locomotion_lean_value_gradient_speedup: %.2f\n", hmd_autograd_s / hmd_s);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "hmd_locomotion_bench: %s\n", e.what());

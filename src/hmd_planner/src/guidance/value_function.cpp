@@ -65,7 +65,7 @@ ValueFunctionImpl::ValueFunctionImpl(const ValueConfig& config) : config_(config
                                                    nn::Mish(), nn::Linear(features / 2, 1)));
 }
 
-torch::Tensor ValueFunctionImpl::forward(const torch::Tensor& x, const torch::Tensor& t) {
+void ValueFunctionImpl::checkInput(const torch::Tensor& x, const torch::Tensor& t) const {
   if (x.dim() != 3 || x.size(1) != config_.horizon || x.size(2) != config_.transition_dim) {
     throw std::invalid_argument("value: expected input [B, " + std::to_string(config_.horizon) +
                                 ", " + std::to_string(config_.transition_dim) + "]");
@@ -73,6 +73,10 @@ torch::Tensor ValueFunctionImpl::forward(const torch::Tensor& x, const torch::Te
   if (t.dim() != 1 || t.size(0) != x.size(0)) {
     throw std::invalid_argument("value: expected one diffusion step per sample");
   }
+}
+
+torch::Tensor ValueFunctionImpl::forward(const torch::Tensor& x, const torch::Tensor& t) {
+  checkInput(x, t);
   const torch::Tensor embedding = time_mlp_->forward(sinusoidalStepEmbedding(t, config_.base_dim));
   torch::Tensor h = x.transpose(1, 2);
   for (const auto& module : *blocks_) {

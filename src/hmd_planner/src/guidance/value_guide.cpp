@@ -1,7 +1,5 @@
 #include "hmd_planner/guidance/value_guide.h"
 
-#include <c10/core/InferenceMode.h>
-
 #include <stdexcept>
 #include <string>
 
@@ -38,16 +36,7 @@ SampleGuide makeValueGuide(const ValueModel& value, const GuideSettings& setting
     }
     torch::Tensor x = x_t;
     for (int step = 0; step < settings.n_guide_steps; ++step) {
-      torch::Tensor grad;
-      {
-        // Planners sample in inference mode, whose tensors autograd cannot record: the value
-        // head alone runs outside it, on a copy of x_t.
-        c10::InferenceMode outside_inference(false);
-        torch::AutoGradMode enable(true);
-        torch::Tensor input = x.clone().requires_grad_(true);
-        const torch::Tensor returns = value(input, t);
-        grad = torch::autograd::grad({returns.sum()}, {input})[0];
-      }
+      torch::Tensor grad = value.gradient(x, t);
       if (settings.scale_grad_by_std) grad = grad * posterior_variance;
       x = condition.apply(x + settings.scale * grad * active);
     }

@@ -78,7 +78,7 @@ std::unique_ptr<Planner> loadPlanner(const std::string& dir,
     auto value = [&] {
       std::optional<ValueModel> v;
       if (root["value"]) {
-        v = loadValueModel(dir + "/" + requireField<std::string>(root, "value", file));
+        v = loadValueModel(dir + "/" + requireField<std::string>(root, "value", file), *inference);
         requireScene(v->header, scene_name, file);
       }
       return v;

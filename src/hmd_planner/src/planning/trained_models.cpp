@@ -1,5 +1,7 @@
 #include "hmd_planner/planning/trained_models.h"
 
+#include <c10/core/InferenceMode.h>
+
 #include "hmd_planner/planning/model_files.h"
 #include "hmd_planner/planning/planner.h"
 
@@ -118,7 +120,21 @@ torch::Tensor ValueModel::operator()(const torch::Tensor& x_t, const torch::Tens
   return value.ptr()->forward(x_t, t) * target_std + target_mean;
 }
 
-ValueModel loadValueModel(const std::string& dir) {
+torch::Tensor ValueModel::gradient(const torch::Tensor& x_t, const torch::Tensor& t) const {
+  const bool use_lean = lean && (inference == InferencePath::kLean ||
+                                 (inference == InferencePath::kAuto &&
+                                  lean->fasterThanAutograd(x_t.dim() > 0 ? x_t.size(0) : 0)));
+  if (use_lean) return lean->evaluate(x_t, t).gradient * target_std;
+  // Planners sample in inference mode, whose tensors autograd cannot record: the value head
+  // alone runs outside it, on a copy of x_t.
+  c10::InferenceMode outside_inference(false);
+  torch::AutoGradMode enable(true);
+  torch::Tensor input = x_t.clone().requires_grad_(true);
+  const torch::Tensor returns = (*this)(input, t);
+  return torch::autograd::grad({returns.sum()}, {input})[0];
+}
+
+ValueModel loadValueModel(const std::string& dir, InferencePath inference) {
   const std::string file = dir + "/config.yaml";
   const YAML::Node root = loadYamlFile(file);
   ValueModel model;
@@ -145,6 +161,10 @@ ValueModel loadValueModel(const std::string& dir) {
   model.value = ValueFunction(config);
   loadWeights(*model.value, dir + "/" + requireField<std::string>(root, "weights", file));
   model.value->eval();
+  model.inference = inference;
+  if (inference != InferencePath::kEager) {
+    model.lean = std::make_shared<const LeanValueGradient>(*model.value);
+  }
   return model;
 }
 

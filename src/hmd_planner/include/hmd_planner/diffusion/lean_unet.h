@@ -58,6 +58,7 @@ class LeanUNet {
     const float* row(int c) const { return data.data() + static_cast<size_t>(c) * batch * length; }
     //! Sample s's positions of channel c.
     float* sample(int c, int s) { return row(c) + static_cast<size_t>(s) * length; }
+    const float* sample(int c, int s) const { return row(c) + static_cast<size_t>(s) * length; }
     void resize(int c, int b, int l);
   };
 

@@ -32,6 +32,8 @@ class ValueFunctionImpl : public torch::nn::Module {
   explicit ValueFunctionImpl(const ValueConfig& config);
 
   torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& t);
+  //! Throws std::invalid_argument for what forward refuses (the lean gradient shares it).
+  void checkInput(const torch::Tensor& x, const torch::Tensor& t) const;
   const ValueConfig& config() const { return config_; }
 
  private:

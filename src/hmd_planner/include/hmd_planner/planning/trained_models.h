@@ -8,6 +8,7 @@
 #include "hmd_planner/diffusion/gaussian_diffusion.h"
 #include "hmd_planner/diffusion/mlp_heads.h"
 #include "hmd_planner/diffusion/normalizer.h"
+#include "hmd_planner/guidance/lean_value_gradient.h"
 #include "hmd_planner/guidance/value_function.h"
 #include "hmd_planner/training/training_objective.h"
 #include "hmd_planner/training/value_objective.h"
@@ -47,9 +48,17 @@ struct ValueModel {
   double target_mean = 0.0;
   double target_std = 1.0;
 
+  //! The hand-written gradient, loaded unless the inference path is eager.
+  std::shared_ptr<const LeanValueGradient> lean;
+  InferencePath inference = InferencePath::kAuto;
+
   //! Discounted returns-to-go of normalised windows x_t [B, horizon, Da + Do] at steps t [B];
   //! differentiable in x_t.
   torch::Tensor operator()(const torch::Tensor& x_t, const torch::Tensor& t) const;
+  //! d operator()(x_b, t_b) / d x_b for every window, [B, horizon, Da + Do]: by the lean path
+  //! where `inference` is lean, or auto and lean is faster for B windows; by autograd (outside
+  //! inference mode, which the samplers run in) otherwise.
+  torch::Tensor gradient(const torch::Tensor& x_t, const torch::Tensor& t) const;
 };
 
 //! Loads `<dir>/config.yaml` and its weights; every missing, mistyped or inconsistent field and
@@ -58,7 +67,7 @@ struct ValueModel {
 DiffusionModel loadDiffusionModel(const std::string& dir,
                                   InferencePath inference = InferencePath::kAuto);
 HeadModel loadHeadModel(const std::string& dir, const std::string& expected_kind);
-ValueModel loadValueModel(const std::string& dir);
+ValueModel loadValueModel(const std::string& dir, InferencePath inference = InferencePath::kAuto);
 
 //! Rows of an Eigen matrix as a float tensor [rows, cols].
 torch::Tensor rowsAsTensor(const Eigen::MatrixXd& rows);

@@ -1,0 +1,138 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "hmd_planner/guidance/lean_value_gradient.h"
+#include "hmd_planner/planning/trained_models.h"
+
+namespace fs = std::filesystem;
+using namespace hmd_planner;
+
+namespace {
+
+struct Differences {
+  double values = 0.0;    // largest |lean - eager| over the values
+  double gradient = 0.0;  // largest |lean - autograd| over the gradients, over their largest |.|
+};
+
+// Lean against the eager forward and autograd over random windows at several batch sizes.
+Differences compare(ValueFunction& value, int n_steps) {
+  const LeanValueGradient lean(*value);
+  const ValueConfig& c = value->config();
+  Differences worst;
+  for (int64_t batch : {1, 3, 16}) {
+    const torch::Tensor x = torch::randn({batch, c.horizon, c.transition_dim});
+    const torch::Tensor t = torch::randint(0, n_steps, {batch}, torch::kLong);
+    torch::Tensor input = x.clone().requires_grad_(true);
+    const torch::Tensor eager = value->forward(input, t);
+    const torch::Tensor autograd = torch::autograd::grad({eager.sum()}, {input})[0];
+    const LeanValueGradient::Result fast = lean.evaluate(x, t);
+    EXPECT_EQ(fast.values.sizes(), eager.sizes());
+    EXPECT_EQ(fast.gradient.sizes(), autograd.sizes());
+    worst.values =
+        std::max(worst.values, (fast.values - eager.detach()).abs().max().item<double>());
+    const double scale = autograd.abs().max().item<double>();
+    worst.gradient =
+        std::max(worst.gradient,
+                 (fast.gradient - autograd).abs().max().item<double>() / std::max(scale, 1e-12));
+  }
+  return worst;
+}
+
+// Every value head the repository ships.
+std::vector<fs::path> shippedValueModels() {
+  std::vector<fs::path> dirs;
+  const fs::path src = fs::canonical(HMD_SOURCE_DIR).parent_path();
+  for (const auto& entry : fs::recursive_directory_iterator(src)) {
+    if (entry.path().filename() != "config.yaml") continue;
+    std::ifstream in(entry.path());
+    std::string line;
+    while (std::getline(in, line)) {
+      if (line == "kind: value") {
+        dirs.push_back(entry.path().parent_path());
+        break;
+      }
+    }
+  }
+  return dirs;
+}
+
+}  // namespace
+
+TEST(LeanValueGradient, MatchesAutogradForEveryShippedValueHead) {
+  const auto dirs = shippedValueModels();
+  ASSERT_GE(dirs.size(), 6u) << "expected the locomotion rows' and Kitchen's value heads";
+  for (const auto& dir : dirs) {
+    torch::manual_seed(0);
+    ValueModel model = loadValueModel(dir.string(), InferencePath::kEager);
+    const Differences d = compare(model.value, model.n_steps);
+    EXPECT_LT(d.values, 1e-4) << dir;
+    EXPECT_LT(d.gradient, 1e-4) << dir;
+    std::printf("lean vs autograd, %s: values %.2e, gradient %.2e of its largest entry\n",
+                dir.string().c_str(), d.values, d.gradient);
+  }
+}
+
+TEST(LeanValueGradient, MatchesAutogradForOtherShapes) {
+  // Odd horizons (lengths that round up when halved), Diffuser's four levels, a narrow kernel
+  // and inputs whose channels differ from the first level's (the 1x1 residual convolutions).
+  const std::vector<ValueConfig> configs = {
+      {14, 32, 1, true, 32, {1, 2, 4, 8}, 5},
+      {11, 7, 4, false, 16, {1, 2}, 3},
+      {23, 29, 1, true, 32, {1, 4}, 5},
+      {32, 8, 1, true, 32, {1, 1, 2}, 5},
+  };
+  for (const ValueConfig& config : configs) {
+    torch::manual_seed(1);
+    ValueFunction value(config);
+    value->eval();
+    const Differences d = compare(value, 20);
+    EXPECT_LT(d.values, 1e-4) << "horizon " << config.horizon;
+    EXPECT_LT(d.gradient, 1e-4) << "horizon " << config.horizon;
+  }
+}
+
+TEST(LeanValueGradient, RefusesWhatTheEagerForwardRefusesWithItsMessages) {
+  ValueFunction value(ValueConfig{11, 8, 4, false, 32, {1, 2, 4}, 5});
+  const LeanValueGradient lean(*value);
+  const auto messageOf = [](const auto& call) {
+    try {
+      call();
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no exception");
+  };
+  for (const auto& [x, t] : std::vector<std::pair<torch::Tensor, torch::Tensor>>{
+           {torch::zeros({2, 9, 11}), torch::zeros({2}, torch::kLong)},
+           {torch::zeros({2, 8, 12}), torch::zeros({2}, torch::kLong)},
+           {torch::zeros({8, 11}), torch::zeros({1}, torch::kLong)},
+           {torch::zeros({2, 8, 11}), torch::zeros({3}, torch::kLong)}}) {
+    const std::string eager = messageOf([&] { value->forward(x, t); });
+    EXPECT_NE(eager, "no exception");
+    EXPECT_EQ(messageOf([&] { lean.evaluate(x, t); }), eager);
+  }
+}
+
+TEST(LeanValueGradient, TheValueModelUsesItUnlessTheInferencePathIsEager) {
+  const auto dirs = shippedValueModels();
+  ASSERT_FALSE(dirs.empty());
+  const ValueModel lean = loadValueModel(dirs.front().string());
+  const ValueModel eager = loadValueModel(dirs.front().string(), InferencePath::kEager);
+  EXPECT_NE(lean.lean, nullptr);
+  EXPECT_EQ(eager.lean, nullptr);
+  torch::manual_seed(2);
+  const ValueConfig& c = lean.value->config();
+  const torch::Tensor x = torch::randn({4, c.horizon, c.transition_dim});
+  const torch::Tensor t = torch::randint(0, lean.n_steps, {4}, torch::kLong);
+  const torch::Tensor by_hand = lean.gradient(x, t);
+  const torch::Tensor by_autograd = eager.gradient(x, t);
+  // Both in the value's own units (target_std times the network's gradient).
+  EXPECT_LT((by_hand - by_autograd).abs().max().item<double>(),
+            1e-4 * by_autograd.abs().max().item<double>());
+}
