@@ -108,14 +108,16 @@ TEST(LeanValueGradient, RefusesWhatTheEagerForwardRefusesWithItsMessages) {
     }
     return std::string("no exception");
   };
-  for (const auto& [x, t] : std::vector<std::pair<torch::Tensor, torch::Tensor>>{
-           {torch::zeros({2, 9, 11}), torch::zeros({2}, torch::kLong)},
-           {torch::zeros({2, 8, 12}), torch::zeros({2}, torch::kLong)},
-           {torch::zeros({8, 11}), torch::zeros({1}, torch::kLong)},
-           {torch::zeros({2, 8, 11}), torch::zeros({3}, torch::kLong)}}) {
-    const std::string eager = messageOf([&] { value->forward(x, t); });
+  // A lambda may not capture a structured binding in C++17: plain pairs.
+  const std::vector<std::pair<torch::Tensor, torch::Tensor>> refused = {
+      {torch::zeros({2, 9, 11}), torch::zeros({2}, torch::kLong)},
+      {torch::zeros({2, 8, 12}), torch::zeros({2}, torch::kLong)},
+      {torch::zeros({8, 11}), torch::zeros({1}, torch::kLong)},
+      {torch::zeros({2, 8, 11}), torch::zeros({3}, torch::kLong)}};
+  for (const auto& input : refused) {
+    const std::string eager = messageOf([&] { value->forward(input.first, input.second); });
     EXPECT_NE(eager, "no exception");
-    EXPECT_EQ(messageOf([&] { lean.evaluate(x, t); }), eager);
+    EXPECT_EQ(messageOf([&] { lean.evaluate(input.first, input.second); }), eager);
   }
 }
 

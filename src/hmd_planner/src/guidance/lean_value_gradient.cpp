@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <string>
 
 #include "hmd_planner/diffusion/lean_layers.h"
@@ -277,7 +278,9 @@ LeanValueGradient::Result LeanValueGradient::evaluate(const torch::Tensor& x,
   std::vector<float> head_input(static_cast<size_t>(batch) * inputs);
   for (int s = 0; s < batch; ++s) {
     float* row = head_input.data() + static_cast<size_t>(s) * inputs;
-    for (int c = 0; c < h.channels; ++c) std::copy_n(h.sample(c, s), h.length, row + c * h.length);
+    for (int c = 0; c < h.channels; ++c) {
+      std::copy_n(h.sample(c, s), h.length, row + static_cast<ptrdiff_t>(c) * h.length);
+    }
     std::copy_n(embedding.data() + static_cast<size_t>(s) * dim, dim, row + features);
   }
   std::vector<float> pre(static_cast<size_t>(batch) * final1_.out);
@@ -304,12 +307,13 @@ LeanValueGradient::Result LeanValueGradient::evaluate(const torch::Tensor& x,
   d_h.resize(h.channels, batch, h.length);
   for (int s = 0; s < batch; ++s) {
     const float* row = d_input.data() + static_cast<size_t>(s) * inputs;
-    for (int c = 0; c < h.channels; ++c)
-      std::copy_n(row + c * h.length, h.length, d_h.sample(c, s));
+    for (int c = 0; c < h.channels; ++c) {
+      std::copy_n(row + static_cast<ptrdiff_t>(c) * h.length, h.length, d_h.sample(c, s));
+    }
   }
   d_h = convInputGradient(mid_down2_, d_h, last_channels, mid2_length, w);
   d_h = residualBackward(mid2_, mid2_tape, d_h, mid2_channels, w);
-  d_h = convInputGradient(mid_down1_, d_h, mid1_.block1.conv.out, mid1_length, w);
+  d_h = convInputGradient(mid_down1_, d_h, mid1_.block2.conv.out, mid1_length, w);
   d_h = residualBackward(mid1_, mid1_tape, d_h, mid_channels, w);
   for (size_t i = levels_.size(); i-- > 0;) {
     d_h = convInputGradient(levels_[i].down, d_h, levels_[i].second.block2.conv.out,
