@@ -1,7 +1,5 @@
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
 
@@ -9,8 +7,8 @@
 #include "hmd_planner/diffusion/lean_unet.h"
 #include "hmd_planner/diffusion/precision.h"
 #include "hmd_planner/planning/trained_models.h"
+#include "shipped_models.h"
 
-namespace fs = std::filesystem;
 using namespace hmd_planner;
 
 namespace {
@@ -37,28 +35,10 @@ double maxDifference(TemporalUNet& net, const std::vector<int64_t>& lengths) {
   return worst;
 }
 
-// Every diffusion model the repository ships (planners, PTE stitchers, test fixtures).
-std::vector<fs::path> shippedDiffusionModels() {
-  std::vector<fs::path> dirs;
-  const fs::path src = fs::canonical(HMD_SOURCE_DIR).parent_path();
-  for (const auto& entry : fs::recursive_directory_iterator(src)) {
-    if (entry.path().filename() != "config.yaml") continue;
-    std::ifstream in(entry.path());
-    std::string line;
-    while (std::getline(in, line)) {
-      if (line == "kind: diffusion") {
-        dirs.push_back(entry.path().parent_path());
-        break;
-      }
-    }
-  }
-  return dirs;
-}
-
 }  // namespace
 
 TEST(LeanUNet, MatchesTheEagerForwardForEveryShippedModel) {
-  const auto dirs = shippedDiffusionModels();
+  const auto dirs = shippedModelDirs("diffusion");
   ASSERT_GE(dirs.size(), 4u) << "expected the Large planner, two stitchers and the test fixture";
   for (const auto& dir : dirs) {
     // Seeded per model: its inputs do not depend on which other models the tree holds.

@@ -2,15 +2,13 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
 
 #include "hmd_planner/guidance/lean_value_gradient.h"
 #include "hmd_planner/planning/trained_models.h"
+#include "shipped_models.h"
 
-namespace fs = std::filesystem;
 using namespace hmd_planner;
 
 namespace {
@@ -44,28 +42,10 @@ Differences compare(ValueFunction& value, int n_steps) {
   return worst;
 }
 
-// Every value head the repository ships.
-std::vector<fs::path> shippedValueModels() {
-  std::vector<fs::path> dirs;
-  const fs::path src = fs::canonical(HMD_SOURCE_DIR).parent_path();
-  for (const auto& entry : fs::recursive_directory_iterator(src)) {
-    if (entry.path().filename() != "config.yaml") continue;
-    std::ifstream in(entry.path());
-    std::string line;
-    while (std::getline(in, line)) {
-      if (line == "kind: value") {
-        dirs.push_back(entry.path().parent_path());
-        break;
-      }
-    }
-  }
-  return dirs;
-}
-
 }  // namespace
 
 TEST(LeanValueGradient, MatchesAutogradForEveryShippedValueHead) {
-  const auto dirs = shippedValueModels();
+  const auto dirs = shippedModelDirs("value");
   ASSERT_GE(dirs.size(), 6u) << "expected the locomotion rows' and Kitchen's value heads";
   for (const auto& dir : dirs) {
     torch::manual_seed(0);
@@ -122,7 +102,7 @@ TEST(LeanValueGradient, RefusesWhatTheEagerForwardRefusesWithItsMessages) {
 }
 
 TEST(LeanValueGradient, TheValueModelUsesItUnlessTheInferencePathIsEager) {
-  const auto dirs = shippedValueModels();
+  const auto dirs = shippedModelDirs("value");
   ASSERT_FALSE(dirs.empty());
   const ValueModel lean = loadValueModel(dirs.front().string());
   const ValueModel eager = loadValueModel(dirs.front().string(), InferencePath::kEager);

@@ -196,6 +196,22 @@ std::vector<float> sinusoidalEmbedding(const torch::Tensor& t, int dim) {
   return sinusoid;
 }
 
+GroupStatistics groupStatistics(const LeanUNet::Activation& a, int s, int first, int count) {
+  double sum = 0.0;
+  double square = 0.0;
+  for (int c = first; c < first + count; ++c) {
+    const float* v = a.sample(c, s);
+    for (int l = 0; l < a.length; ++l) {
+      sum += v[l];
+      square += static_cast<double>(v[l]) * v[l];
+    }
+  }
+  const double values = static_cast<double>(count) * a.length;
+  const double mean = sum / values;
+  const double variance = std::max(0.0, square / values - mean * mean);
+  return {static_cast<float>(mean), static_cast<float>(1.0 / std::sqrt(variance + 1e-5))};
+}
+
 void toActivation(const torch::Tensor& x, LeanUNet::Activation& out) {
   const torch::Tensor input = x.to(torch::kFloat32).contiguous();
   const int batch = static_cast<int>(x.size(0));

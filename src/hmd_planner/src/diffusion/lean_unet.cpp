@@ -173,26 +173,13 @@ void LeanUNet::block(const Block& b, const Activation& in, Activation& out, Work
   // Mish, in one pass over the data after the statistics.
   const int groups = kGroupNormGroups;
   const int per_group = out.channels / groups;
-  const int length = out.length;
-  const double count = static_cast<double>(per_group) * length;
   for (int s = 0; s < out.batch; ++s) {
     for (int g = 0; g < groups; ++g) {
-      double sum = 0.0;
-      double square = 0.0;
+      const lean::GroupStatistics stats = lean::groupStatistics(out, s, g * per_group, per_group);
       for (int c = g * per_group; c < (g + 1) * per_group; ++c) {
-        const float* v = out.sample(c, s);
-        for (int l = 0; l < length; ++l) {
-          sum += v[l];
-          square += static_cast<double>(v[l]) * v[l];
-        }
-      }
-      const double mean = sum / count;
-      const double variance = std::max(0.0, square / count - mean * mean);
-      const float inv_std = static_cast<float>(1.0 / std::sqrt(variance + 1e-5));
-      for (int c = g * per_group; c < (g + 1) * per_group; ++c) {
-        const float scale = b.gamma[c] * inv_std;
-        const float shift = b.beta[c] - static_cast<float>(mean) * scale;
-        affineMish(out.sample(c, s), length, scale, shift);
+        const float scale = b.gamma[c] * stats.inv_std;
+        const float shift = b.beta[c] - stats.mean * scale;
+        affineMish(out.sample(c, s), out.length, scale, shift);
       }
     }
   }

@@ -73,31 +73,19 @@ void blockForward(const LeanUNet::Block& b, const Activation& in, Activation& ou
   const int groups = kGroupNormGroups;
   const int per_group = out.channels / groups;
   const int length = out.length;
-  const double count = static_cast<double>(per_group) * length;
   tape.normalized.resize(out.channels, out.batch, length);
   tape.pre_activation.resize(out.channels, out.batch, length);
   tape.inv_std.resize(static_cast<size_t>(out.batch) * groups);
   for (int s = 0; s < out.batch; ++s) {
     for (int g = 0; g < groups; ++g) {
-      double sum = 0.0;
-      double square = 0.0;
-      for (int c = g * per_group; c < (g + 1) * per_group; ++c) {
-        const float* v = out.sample(c, s);
-        for (int l = 0; l < length; ++l) {
-          sum += v[l];
-          square += static_cast<double>(v[l]) * v[l];
-        }
-      }
-      const double mean = sum / count;
-      const double variance = std::max(0.0, square / count - mean * mean);
-      const float inv_std = static_cast<float>(1.0 / std::sqrt(variance + 1e-5));
-      tape.inv_std[static_cast<size_t>(s) * groups + g] = inv_std;
+      const lean::GroupStatistics stats = lean::groupStatistics(out, s, g * per_group, per_group);
+      tape.inv_std[static_cast<size_t>(s) * groups + g] = stats.inv_std;
       for (int c = g * per_group; c < (g + 1) * per_group; ++c) {
         float* v = out.sample(c, s);
         float* normalized = tape.normalized.sample(c, s);
         float* pre = tape.pre_activation.sample(c, s);
         for (int l = 0; l < length; ++l) {
-          normalized[l] = (v[l] - static_cast<float>(mean)) * inv_std;
+          normalized[l] = (v[l] - stats.mean) * stats.inv_std;
           pre[l] = b.gamma[c] * normalized[l] + b.beta[c];
           v[l] = pre[l];
         }

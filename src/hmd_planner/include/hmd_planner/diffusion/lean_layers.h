@@ -52,6 +52,14 @@ std::vector<float> sinusoidalEmbedding(const torch::Tensor& t, int dim);
 void toActivation(const torch::Tensor& x, LeanUNet::Activation& out);
 torch::Tensor toTensor(const LeanUNet::Activation& a);
 
+//! GroupNorm's statistics over channels [first, first + count) of sample s (every position):
+//! the mean and 1 / sqrt(variance + 1e-5), accumulated in double as LibTorch does.
+struct GroupStatistics {
+  float mean = 0.0f;
+  float inv_std = 1.0f;
+};
+GroupStatistics groupStatistics(const LeanUNet::Activation& a, int s, int first, int count);
+
 //! v = mish(v * scale + shift) over n values.
 void affineMish(float* v, int n, float scale, float shift);
 
