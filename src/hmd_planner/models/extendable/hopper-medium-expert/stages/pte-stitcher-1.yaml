@@ -1,0 +1,9 @@
+stage: pte-stitcher-1
+scene: hopper-medium-expert
+artifact: src/hmd_pte/models/hopper-medium-expert-segments-pte/stitcher
+seconds: 1511
+threads: 1
+host_cpus: 2
+git_commit: 45d54c1
+finished: 2026-12-21T02:36:11Z
+steps: 20000
