@@ -130,6 +130,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_family_includes GTest::gtest_main)
   catkin_add_gtest(test_hmd_sim_dataset test/test_dataset_bag.cpp)
   target_link_libraries(test_hmd_sim_dataset hmd_sim_dataset GTest::gtest_main)
+  # Runs scripts/dataset-steps on bags it writes.
+  target_compile_definitions(test_hmd_sim_dataset PRIVATE HMD_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
   find_package(rostest REQUIRED)
   add_rostest_gtest(test_sim_node test/sim_node.test test/test_sim_node.cpp)

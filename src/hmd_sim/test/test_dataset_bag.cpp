@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 #include <rosbag/bag.h>
+#include <sys/wait.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -163,4 +165,60 @@ TEST_F(DatasetBagTest, EpisodeFieldsRoundTrip) {
   record.states.pop_back();
   EXPECT_THROW(hmd_sim::writeDatasetBag((dir_ / "bad.bag").string(), {record}),
                hmd_sim::DatasetError);
+}
+
+// scripts/dataset-steps on a reference bag and a copy whose trajectories jump half-way: the copy's
+// steps above the reference's 99.9th percentile show up (one per trajectory), the reference's own
+// share stays at about 0.1%, and dimensions outside the observation are refused by name.
+TEST_F(DatasetBagTest, DatasetStepsScriptFindsStepsFasterThanTheReference) {
+  auto records = sample(4);
+  hmd_sim::writeDatasetBag((dir_ / "reference.bag").string(), records);
+  int steps = 0;
+  int jumps = 0;
+  for (auto& record : records) {
+    const int half = record.length() / 2;
+    if (half > 0) ++jumps;
+    for (int t = half; t < record.length(); ++t) {  // x moves 3 at once, then stays moved
+      record.observations[static_cast<size_t>(t) * static_cast<size_t>(record.obs_dim)] += 3.0F;
+    }
+    steps += record.length() - 1;
+  }
+  hmd_sim::writeDatasetBag((dir_ / "jumps.bag").string(), records);
+  const fs::path script =
+      fs::canonical(HMD_SOURCE_DIR).parent_path().parent_path() / "scripts" / "dataset-steps";
+  auto run = [&](const std::string& args, std::string* output) {
+    const fs::path out = dir_ / "steps.txt";
+    const std::string command = script.string() + " " + args + " > " + out.string() + " 2>&1";
+    const int status = std::system(command.c_str());
+    std::ifstream in(out);
+    *output = {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
+  std::string text;
+  ASSERT_EQ(
+      run((dir_ / "reference.bag").string() + " " + (dir_ / "jumps.bag").string() + " --dims 0,1",
+          &text),
+      0)
+      << text;
+  // The share column of each bag's row: the text after the row's 5th '|'.
+  auto share = [&](const std::string& bag) {
+    const size_t row = text.find("| " + (dir_ / bag).string() + " |");
+    EXPECT_NE(row, std::string::npos) << text;
+    size_t at = row;
+    for (int bar = 1; bar < 5; ++bar) at = text.find('|', at + 1);
+    return std::stod(text.substr(at + 1));
+  };
+  const double jumped = 100.0 * jumps / steps;
+  EXPECT_LT(share("reference.bag"), 0.2) << text;
+  EXPECT_NEAR(share("jumps.bag"), jumped + share("reference.bag"), 0.2) << text;
+  EXPECT_NE(run((dir_ / "reference.bag").string() + " --dims 4", &text), 0);
+  EXPECT_NE(text.find("--dims [4] outside the observation's 0..3"), std::string::npos) << text;
+  // --near counts states within the margin of a bound: every one for bounds a margin covers,
+  // none for bounds far outside the maze.
+  ASSERT_EQ(run((dir_ / "reference.bag").string() + " --near 0:-100:100 --margin 200", &text), 0);
+  EXPECT_NE(text.find("| 100.0% |"), std::string::npos) << text;
+  ASSERT_EQ(run((dir_ / "reference.bag").string() + " --near 1:-100:100", &text), 0);
+  EXPECT_NE(text.find("| 0.0% |"), std::string::npos) << text;
+  EXPECT_NE(run((dir_ / "reference.bag").string() + " --near 9:0:1", &text), 0);
+  EXPECT_NE(text.find("--near [9] outside"), std::string::npos) << text;
 }
