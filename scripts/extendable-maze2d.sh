@@ -134,11 +134,8 @@ run_data_stage() {  # run_data_stage NAME WHAT TO STARTED
       "$bin/hmd_sim/hmd_collect" --scene "$scene" --kind base --n "$d0_transitions" --seed 0 --out "$work/d0.bag"
       touch "$work/.done-d0" ;;
     pte)
-      # Two threads always (the rounds' bits depend on the thread count); OpenMP's passive wait
-      # leaves them the same and keeps them from spinning against the jobs beside them (hopper
-      # medium-expert round 1 beside three busy jobs: 7.8 -> 14.1 stitches/s, docs/reproduce.md).
-      OMP_WAIT_POLICY="${OMP_WAIT_POLICY:-PASSIVE}" \
-        "$bin/hmd_pte/hmd_pte" --scene "$scene" --strategy linear --rounds "$rounds" --base "$work/d0.bag" \
+      # Two threads always: the rounds' bits depend on the thread count (docs/reproduce.md).
+      "$bin/hmd_pte/hmd_pte" --scene "$scene" --strategy linear --rounds "$rounds" --base "$work/d0.bag" \
         --models "$pte_models" --out "$work/pte-linear" --transitions "$pte_transitions" --threads 2
       touch "$work/.done-pte" ;;
     stitcher)
