@@ -1,0 +1,9 @@
+stage: diffuser-diffusion-1
+scene: maze2d-large
+artifact: src/hmd_planner/models/extendable/maze2d-large/diffuser/diffusion
+seconds: 2074
+threads: 1
+host_cpus: 2
+git_commit: 62fffcd
+finished: 2026-12-21T05:28:42Z
+steps: 9800
