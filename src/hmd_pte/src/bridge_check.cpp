@@ -88,6 +88,16 @@ BridgeCheck::BridgeCheck(std::shared_ptr<const hmd_sim::SceneAdapter> scene, dou
 }
 
 BridgeVerdict BridgeCheck::check(const float* states, int obs_dim, int first, int last) const {
+  return checkRows(states, obs_dim, first, last, first, last);
+}
+
+BridgeVerdict BridgeCheck::checkBetweenDataStates(const float* states, int obs_dim, int first,
+                                                  int last) const {
+  return checkRows(states, obs_dim, first, last, first + 1, last - 1);
+}
+
+BridgeVerdict BridgeCheck::checkRows(const float* states, int obs_dim, int first, int last,
+                                     int fit_first, int fit_last) const {
   Eigen::VectorXd state(obs_dim);
   for (int t = first; t < last; ++t) {
     const float* s = states + static_cast<size_t>(t) * static_cast<size_t>(obs_dim);
@@ -95,7 +105,7 @@ BridgeVerdict BridgeCheck::check(const float* states, int obs_dim, int first, in
       if (!std::isfinite(s[d])) return BridgeVerdict::kWall;
       state[d] = s[d];
     }
-    if (!scene_->stateFits(state)) return BridgeVerdict::kWall;
+    if (t >= fit_first && t < fit_last && !scene_->stateFits(state)) return BridgeVerdict::kWall;
     if (t > first && scaledReachDistance(s - obs_dim, s, reach_dims_, scale_) > max_step_) {
       return BridgeVerdict::kStep;
     }

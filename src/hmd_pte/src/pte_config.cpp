@@ -122,11 +122,12 @@ PteConfig loadPteConfigOver(const std::string& path, int depth) {
       optionalField(root, "max_attempts_per_stitch", c.max_attempts_per_stitch, path);
   if (const YAML::Node node = root["stitch"]) {
     const std::string where = path + " (stitch)";
-    requireKnownFields(node,
-                       {"delta", "candidates", "source_context", "max_prefix", "min_bridge_index",
-                        "max_step", "step_margin", "normalize_reach", "clip_to_observation_bounds",
-                        "smooth_iterations", "sampler", "steps", "batch"},
-                       where);
+    requireKnownFields(
+        node,
+        {"delta", "candidates", "source_context", "max_prefix", "min_bridge_index", "max_step",
+         "step_margin", "normalize_reach", "clip_to_observation_bounds", "clip_to_state_box",
+         "check_end_states", "smooth_iterations", "sampler", "steps", "batch"},
+        where);
     StitchConfig& s = c.stitch;
     s.delta = optionalField(node, "delta", s.delta, where);
     s.candidates = optionalField(node, "candidates", s.candidates, where);
@@ -138,6 +139,8 @@ PteConfig loadPteConfigOver(const std::string& path, int depth) {
     s.normalize_reach = optionalField(node, "normalize_reach", s.normalize_reach, where);
     s.clip_to_observation_bounds =
         optionalField(node, "clip_to_observation_bounds", s.clip_to_observation_bounds, where);
+    s.clip_to_state_box = optionalField(node, "clip_to_state_box", s.clip_to_state_box, where);
+    s.check_end_states = optionalField(node, "check_end_states", s.check_end_states, where);
     s.smooth_iterations = optionalField(node, "smooth_iterations", s.smooth_iterations, where);
     s.sampler = optionalField(node, "sampler", s.sampler, where);
     s.steps = optionalField(node, "steps", s.steps, where);
@@ -175,6 +178,12 @@ void emitConfig(YAML::Emitter& out, const PteConfig& config) {
   if (config.stitch.normalize_reach) out << YAML::Key << "normalize_reach" << YAML::Value << true;
   if (config.stitch.clip_to_observation_bounds) {
     out << YAML::Key << "clip_to_observation_bounds" << YAML::Value << true;
+  }
+  if (config.stitch.clip_to_state_box) {
+    out << YAML::Key << "clip_to_state_box" << YAML::Value << true;
+  }
+  if (!config.stitch.check_end_states) {
+    out << YAML::Key << "check_end_states" << YAML::Value << false;
   }
   out << YAML::Key << "sampler" << YAML::Value << config.stitch.sampler;
   out << YAML::Key << "steps" << YAML::Value << config.stitch.steps;

@@ -55,6 +55,8 @@ bool PteNode::init() {
   pnh_.param("normalize_reach", c.stitch.normalize_reach, c.stitch.normalize_reach);
   pnh_.param("clip_to_observation_bounds", c.stitch.clip_to_observation_bounds,
              c.stitch.clip_to_observation_bounds);
+  pnh_.param("clip_to_state_box", c.stitch.clip_to_state_box, c.stitch.clip_to_state_box);
+  pnh_.param("check_end_states", c.stitch.check_end_states, c.stitch.check_end_states);
   // A transition budget replaces the stitch budget.
   c.stitches = transitions > 0 ? 0 : stitches;
   c.transitions = transitions;

@@ -1,8 +1,10 @@
 #include "hmd_pte/stitcher.h"
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <limits>
 #include <stdexcept>
 
 #include "hmd_planner/planning/model_files.h"
@@ -113,13 +115,23 @@ Stitcher::Stitcher(StitchModels models, std::shared_ptr<const hmd_sim::SceneAdap
   }
   sampler_.sampler = config_.sampler;
   sampler_.steps = config_.steps;
-  if (config_.clip_to_observation_bounds) {
+  if (config_.clip_to_observation_bounds || config_.clip_to_state_box) {
     // The models are the scene's (checked above), so the bounds have obs_dim_ columns;
     // clampToBounds checks them again per call. Infinite bounds stay infinite in float: those
     // columns are left as sampled.
-    const hmd_sim::Bounds bounds = scene_->makeEnv()->observationBounds();
-    observation_low_.assign(bounds.low.data(), bounds.low.data() + bounds.low.size());
-    observation_high_.assign(bounds.high.data(), bounds.high.data() + bounds.high.size());
+    const double inf = std::numeric_limits<double>::infinity();
+    Eigen::VectorXd low = Eigen::VectorXd::Constant(obs_dim_, -inf);
+    Eigen::VectorXd high = Eigen::VectorXd::Constant(obs_dim_, inf);
+    const auto intersect = [&](const hmd_sim::Bounds& bounds) {
+      low = low.cwiseMax(bounds.low);
+      high = high.cwiseMin(bounds.high);
+    };
+    if (config_.clip_to_observation_bounds) intersect(scene_->makeEnv()->observationBounds());
+    if (config_.clip_to_state_box) intersect(scene_->stateBox());
+    const Eigen::VectorXf low_f = low.cast<float>();
+    const Eigen::VectorXf high_f = high.cast<float>();
+    clamp_low_.assign(low_f.data(), low_f.data() + low_f.size());
+    clamp_high_.assign(high_f.data(), high_f.data() + high_f.size());
   }
 }
 
@@ -278,10 +290,13 @@ std::vector<StitchedTrajectory> Stitcher::stitchBatch(
                 r + std::ptrdiff_t{first + interior} * obs_dim_);
     path.insert(path.end(), t.observationAt(0), t.observationAt(0) + obs_dim_);
     if (config_.smooth_iterations > 0) smoothPath(path);
-    if (config_.clip_to_observation_bounds) {
-      clampToBounds(path.data(), obs_dim_, 1, interior + 1, observation_low_, observation_high_);
+    if (!clamp_low_.empty()) {
+      clampToBounds(path.data(), obs_dim_, 1, interior + 1, clamp_low_, clamp_high_);
     }
-    const BridgeVerdict verdict = check_.check(path.data(), obs_dim_, 0, interior + 2);
+    const BridgeVerdict verdict =
+        config_.check_end_states
+            ? check_.check(path.data(), obs_dim_, 0, interior + 2)
+            : check_.checkBetweenDataStates(path.data(), obs_dim_, 0, interior + 2);
     if (verdict == BridgeVerdict::kWall) {
       ++counts.wall;
     } else if (verdict == BridgeVerdict::kStep) {

@@ -140,6 +140,8 @@ TEST_F(PteSegmentsTest, FamilySettingsFitTenStepSegments) {
   EXPECT_LE(c.stitch.source_context + c.stitch.max_prefix + 2, kSegment);
   EXPECT_LT(c.stitch.min_bridge_index, kSegment);
   EXPECT_FALSE(c.stitch.clip_to_observation_bounds);  // hopper's committed rounds: as sampled
+  EXPECT_FALSE(c.stitch.clip_to_state_box);
+  EXPECT_TRUE(c.stitch.check_end_states);
   // Walker2d's own file: the family's settings, bridges projected onto the velocity clip.
   const PteConfig walker = loadPteConfig(std::string(HMD_PTE_DIR) + "/config/walker2d-pte.yaml");
   EXPECT_TRUE(walker.stitch.clip_to_observation_bounds);
@@ -213,6 +215,51 @@ TEST_F(PteSegmentsTest, ExponentialRoundsJoinSegmentsWithinTheStepBoundAndLabelR
   EXPECT_TRUE(fs::exists(s.out_dir + "/round-02.yaml"));
   EXPECT_NEAR(loadRoundStats(roundStatsPath(s.out_dir, 2)).dataset.mean_return_per_step,
               rounds[2].dataset.mean_return_per_step, 1e-6);
+}
+
+TEST_F(PteSegmentsTest, BridgesProjectedOntoTheStateBoxStayInsideItAndNoneIsRefusedForItsStates) {
+  PteRunSpec s = spec("state-box");
+  s.config.rounds = 1;
+  s.config.stitch.clip_to_state_box = true;
+  s.config.stitch.check_end_states = false;
+  const auto rounds = runPte(s);
+  ASSERT_EQ(rounds.size(), 2U);
+  // Joint angles and velocities clamped into the box that stateFits accepts and the data's own
+  // ends taken as they are, so no bridge is refused for a state; steps may still refuse them.
+  EXPECT_EQ(rounds[1].counts.wall, 0);
+  const auto scene = hmd_sim::makeSceneAdapter("hopper");
+  const hmd_sim::Bounds box = scene->stateBox();
+  const auto trajectories = hmd_sim::readDatasetBag(roundBagPath(s.out_dir, 1));
+  ASSERT_EQ(trajectories.size(), 24U);
+  for (const auto& t : trajectories) {
+    const TrajectoryRecord& source = byId(*base_, t.parent_ids[0]);
+    const TrajectoryRecord& target = byId(*base_, t.parent_ids[1]);
+    for (int q = source.length(); q < t.length() - target.length(); ++q) {
+      const float* state = t.observationAt(q);
+      for (int d = 0; d < t.obs_dim; ++d) {
+        EXPECT_GE(state[d], static_cast<float>(box.low[d]))
+            << "trajectory " << t.id << " dim " << d;
+        EXPECT_LE(state[d], static_cast<float>(box.high[d]))
+            << "trajectory " << t.id << " dim " << d;
+      }
+    }
+  }
+  // Both options are part of the run's settings: a resumed run notices either changed.
+  const auto emitted = [](const PteConfig& config) {
+    YAML::Emitter out;
+    emitConfig(out, config);
+    return std::string(out.c_str());
+  };
+  PteConfig unclipped = s.config;
+  unclipped.stitch.clip_to_state_box = false;
+  EXPECT_NE(emitted(s.config), emitted(unclipped));
+  PteConfig ends_checked = s.config;
+  ends_checked.stitch.check_end_states = true;
+  EXPECT_NE(emitted(s.config), emitted(ends_checked));
+  const PteConfig read = loadPteConfig(writeSettings(
+      "state-box.yaml", "stitch: {clip_to_state_box: true, check_end_states: false}\n"));
+  EXPECT_TRUE(read.stitch.clip_to_state_box);
+  EXPECT_FALSE(read.stitch.check_end_states);
 }
 
 TEST_F(PteSegmentsTest, ReturnPerStepPlotIsWrittenPerRun) {

@@ -315,3 +315,32 @@ TEST(BridgeCheck, ClampingToTheObservationBoundsTurnsAnOvershootIntoAStateTheSce
   EXPECT_THROW(hmd_pte::clampToBounds(path.data(), dim, 0, 3, crossed, below),
                std::invalid_argument);
 }
+
+// Walker2d's data shows feet past their stops by more than the check's tolerance (MuJoCo's soft
+// limits); between two data states only the free bridge states must fit.
+TEST(BridgeCheck, BetweenDataStatesOnlyTheFreeStatesMustFitButEveryStepIsChecked) {
+  const auto scene = hmd_sim::makeSceneAdapter("walker2d");
+  const Eigen::VectorXd start = scene->makeEnv()->reset(hmd_sim::ResetRequest{});
+  const int dim = static_cast<int>(start.size());
+  const auto row = static_cast<size_t>(dim);
+  const size_t right_foot = 4;  // observation index of foot_joint, range -45..45 deg
+  std::vector<float> path;
+  for (int t = 0; t < 4; ++t) {
+    for (int d = 0; d < dim; ++d) path.push_back(static_cast<float>(start[d]));
+  }
+  path[right_foot] = 1.2F;          // the source's last state: 0.41 rad past the stop
+  path[row + right_foot] = 0.785F;  // the free states at the stop
+  path[2 * row + right_foot] = 0.785F;
+  path[3 * row + right_foot] = 0.9F;  // the target's first state, 0.115 rad past it
+  const BridgeCheck loose(scene, 1e6);
+  EXPECT_EQ(loose.check(path.data(), dim, 0, 4), BridgeVerdict::kWall);
+  EXPECT_EQ(loose.checkBetweenDataStates(path.data(), dim, 0, 4), BridgeVerdict::kValid);
+  path[row + right_foot] = 1.0F;  // a free state past the stop is still refused
+  EXPECT_EQ(loose.checkBetweenDataStates(path.data(), dim, 0, 4), BridgeVerdict::kWall);
+  path[row + right_foot] = 0.785F;
+  // The step out of the source's last state still counts: 0.415 rad, the others 0 and 0.115.
+  const BridgeCheck tight(scene, 0.3);
+  EXPECT_EQ(tight.checkBetweenDataStates(path.data(), dim, 0, 4), BridgeVerdict::kStep);
+  path[3 * row + 2] = std::nanf("");  // and an end that is not finite is refused
+  EXPECT_EQ(loose.checkBetweenDataStates(path.data(), dim, 0, 4), BridgeVerdict::kWall);
+}

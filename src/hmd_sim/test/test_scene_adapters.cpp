@@ -79,6 +79,31 @@ TEST(LocomotionAdapter, HasNoGoalAndJudgesPlansByJointLimitsAndVelocityClip) {
   plan.row(2) = fast.transpose();
   plan.row(3) = ok.transpose();
   EXPECT_DOUBLE_EQ(hopper->planFeasibility(plan), 0.75);
+
+  // The state box: the joints' ranges and the velocity clip, the height and pitch unbounded.
+  const hmd_sim::Bounds box = hopper->stateBox();
+  ASSERT_EQ(box.low.size(), 11);
+  ASSERT_EQ(box.high.size(), 11);
+  EXPECT_TRUE(std::isinf(box.low[0]) && std::isinf(box.high[0]));
+  EXPECT_TRUE(std::isinf(box.low[1]) && std::isinf(box.high[1]));
+  EXPECT_NEAR(box.low[2], -150.0 * M_PI / 180.0, 1e-6);  // thigh
+  EXPECT_DOUBLE_EQ(box.high[2], 0.0);
+  for (int d = 5; d < 11; ++d) {
+    EXPECT_DOUBLE_EQ(box.low[d], -10.0);
+    EXPECT_DOUBLE_EQ(box.high[d], 10.0);
+  }
+  // A state projected onto it fits, however far out it was.
+  Eigen::VectorXd wild = ok;
+  wild[2] = 1.0;
+  wild[3] = -3.0;
+  wild[7] = -40.0;
+  EXPECT_FALSE(hopper->stateFits(wild));
+  EXPECT_TRUE(hopper->stateFits(wild.cwiseMax(box.low).cwiseMin(box.high)));
+
+  const auto maze = hmd_sim::makeSceneAdapter("maze2d-umaze");
+  const hmd_sim::Bounds free = maze->stateBox();  // walls are no box
+  ASSERT_EQ(free.low.size(), 4);
+  EXPECT_TRUE(free.low.array().isInf().all() && free.high.array().isInf().all());
 }
 
 namespace {
@@ -226,7 +251,7 @@ TEST(LocomotionAdapter, LeavesRewardsToAHeadAndDrawsFromFullStates) {
   EXPECT_GT(std::abs(trace.back().x() - trace.front().x()), 0.002);  // it moved
   EXPECT_LT(far, 0.01);
   Eigen::MatrixXd every_second(10, executed.cols());
-  for (int k = 0; k < 10; ++k) every_second.row(k) = executed.row(2 * k);
+  for (int k = 0; k < 10; ++k) every_second.row(k) = executed.row(Eigen::Index{2} * k);
   const auto coarse = hopper->planPoints(every_second, 2, origin);
   EXPECT_LT(std::abs(coarse.back().x() - trace[18].x()), 0.02);
   EXPECT_THROW(hopper->planPoints(executed.leftCols(5), 1, origin), std::invalid_argument);

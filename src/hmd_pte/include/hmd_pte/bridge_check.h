@@ -30,6 +30,10 @@ class BridgeCheck {
   //! States rows [first, last) of a rows x obs_dim array; steps are checked between consecutive
   //! rows of that range.
   BridgeVerdict check(const float* states, int obs_dim, int first, int last) const;
+  //! The same for a bridge between two states of the data, rows first and last - 1: every step
+  //! is checked, but only the free rows between them must fit the scene, the ends being states
+  //! the data shows (PteConfig's stitch.check_end_states = false).
+  BridgeVerdict checkBetweenDataStates(const float* states, int obs_dim, int first, int last) const;
   BridgeVerdict check(const hmd_sim::TrajectoryRecord& record) const {
     return check(record.observations.data(), record.obs_dim, 0, record.length());
   }
@@ -41,6 +45,10 @@ class BridgeCheck {
                             const std::vector<double>& scale = {});
 
  private:
+  //! Steps between consecutive rows of [first, last); fitting for rows of [fit_first, fit_last).
+  BridgeVerdict checkRows(const float* states, int obs_dim, int first, int last, int fit_first,
+                          int fit_last) const;
+
   std::shared_ptr<const hmd_sim::SceneAdapter> scene_;
   std::vector<int> reach_dims_;
   std::vector<double> scale_;

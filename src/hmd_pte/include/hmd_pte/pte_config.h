@@ -47,6 +47,20 @@ struct StitchConfig {
   //! the sampler's bridges overshoot it by noise and the check would refuse them as states the
   //! scene never shows. False: bridges are checked as sampled (Maze2D, hopper's committed rounds).
   bool clip_to_observation_bounds = false;
+  //! Project each sampled bridge state onto the scene's state box (SceneAdapter::stateBox:
+  //! locomotion's joint ranges and velocity clip) before the check, as MuJoCo's limit constraints
+  //! hold a joint at its range's end; with clip_to_observation_bounds, onto both. The check's
+  //! refusals of joints a little past their ranges otherwise select which gait phases a round
+  //! keeps (walker2d-medium refused 79% of round 1's bridges with a target,
+  //! docs/pte-locomotion.md).
+  bool clip_to_state_box = false;
+  //! Refuse a stitch whose source's last or target's first state fails the scene's check
+  //! (SceneAdapter::stateFits). Those are the data's own states, and the check can disagree with
+  //! the data: 42% of walker2d-medium's D0 segments start or end with a foot past its +-45 deg
+  //! stop by more than the check's tolerance (MuJoCo's soft limits let it pass by up to 0.69
+  //! rad), so they never serve as sources or targets and the rounds keep the other phases.
+  //! False: only the bridge's free states must fit; every step is still checked.
+  bool check_end_states = true;
   //! Jacobi passes of x_q <- (x_(q-1) + 2 x_q + x_(q+1)) / 4 over the bridge's free positions
   //! before the check: they remove the sampler's step-to-step jitter and keep the route and the
   //! pinned ends. Velocities are then rewritten as position differences over dt, so every bridge

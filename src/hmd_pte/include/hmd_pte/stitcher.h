@@ -108,9 +108,10 @@ class Stitcher {
   int obs_dim_;
   int action_dim_;
   double dt_;
-  //! The scene's observation bounds, read when config_.clip_to_observation_bounds is set.
-  std::vector<float> observation_low_;
-  std::vector<float> observation_high_;
+  //! Where free bridge states are clamped: the intersection of the scene's observation bounds
+  //! and state box, each when its option is set (empty when neither is).
+  std::vector<float> clamp_low_;
+  std::vector<float> clamp_high_;
 };
 
 }  // namespace hmd_pte

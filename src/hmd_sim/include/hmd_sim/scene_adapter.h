@@ -78,6 +78,12 @@ class SceneAdapter {
   virtual double planCost(const Eigen::MatrixXd& dense) const = 0;
   //! Whether one observation is a place the agent can be (a route keeper's subgoal).
   virtual bool stateFits(const Eigen::VectorXd& observation) const = 0;
+  //! The box of observations stateFits accepts, per dimension and without its tolerances: where
+  //! PTE may project a sampled bridge state, as MuJoCo's limit constraints hold a joint at its
+  //! range's end and the env clips its velocities (locomotion: joint angles within their ranges,
+  //! velocities within the clip; Kitchen: the joints' ranges; Maze2D: unbounded, its walls are no
+  //! box). An unbounded dimension is +-infinity.
+  virtual Bounds stateBox() const = 0;
   //! Whether an observation has reached a goal (Maze2D: within 0.5 of it); false without goals.
   virtual bool goalReached(const Eigen::VectorXd& observation,
                            const Eigen::VectorXd& goal) const = 0;

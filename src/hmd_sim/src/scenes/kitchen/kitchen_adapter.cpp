@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numeric>
 #include <opencv2/core.hpp>
 #include <sstream>
@@ -60,6 +61,16 @@ bool KitchenAdapter::stateFits(const Eigen::VectorXd& observation) const {
     }
   }
   return true;
+}
+
+Bounds KitchenAdapter::stateBox() const {
+  const double inf = std::numeric_limits<double>::infinity();
+  Bounds box{Eigen::VectorXd::Constant(obs_dim_, -inf), Eigen::VectorXd::Constant(obs_dim_, inf)};
+  for (const auto& [index, range] : limits_) {
+    box.low[index] = range.first;
+    box.high[index] = range.second;
+  }
+  return box;
 }
 
 double KitchenAdapter::planFeasibility(const Eigen::MatrixXd& dense) const {

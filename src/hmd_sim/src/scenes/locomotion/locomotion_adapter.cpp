@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <numeric>
 #include <opencv2/core.hpp>
 #include <stdexcept>
@@ -60,6 +61,19 @@ bool LocomotionAdapter::stateFits(const Eigen::VectorXd& observation) const {
     if (std::abs(observation[i]) > spec_.velocity_clip + 1e-9) return false;
   }
   return true;
+}
+
+Bounds LocomotionAdapter::stateBox() const {
+  const double inf = std::numeric_limits<double>::infinity();
+  Bounds box{Eigen::VectorXd::Constant(obs_dim_, -inf), Eigen::VectorXd::Constant(obs_dim_, inf)};
+  for (const auto& [index, range] : limits_) {
+    box.low[index] = range.first;
+    box.high[index] = range.second;
+  }
+  const Eigen::Index velocities = obs_dim_ - velocity_begin_;
+  box.low.tail(velocities).setConstant(-spec_.velocity_clip);
+  box.high.tail(velocities).setConstant(spec_.velocity_clip);
+  return box;
 }
 
 double LocomotionAdapter::planFeasibility(const Eigen::MatrixXd& dense) const {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numeric>
 #include <opencv2/core.hpp>
 #include <random>
@@ -77,6 +78,12 @@ double Maze2dAdapter::planCost(const Eigen::MatrixXd& dense) const {
 
 bool Maze2dAdapter::stateFits(const Eigen::VectorXd& observation) const {
   return fitsAt(spec_.layout, observation.head<2>());
+}
+
+Bounds Maze2dAdapter::stateBox() const {
+  const double inf = std::numeric_limits<double>::infinity();
+  return {Eigen::VectorXd::Constant(Maze2dEnv::kObsDim, -inf),
+          Eigen::VectorXd::Constant(Maze2dEnv::kObsDim, inf)};
 }
 
 bool Maze2dAdapter::goalReached(const Eigen::VectorXd& observation,

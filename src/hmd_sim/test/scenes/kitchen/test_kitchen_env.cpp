@@ -294,3 +294,23 @@ TEST(KitchenEnv, IsRegisteredAsItsOwnFamily) {
   const auto names = hmd_sim::knownSceneNames();
   EXPECT_EQ(names.back(), "kitchen");
 }
+
+TEST(KitchenAdapter, StateBoxHoldsTheJointsRangesAndLeavesTheGoalFree) {
+  const auto kitchen = hmd_sim::makeSceneAdapter("kitchen");
+  const hmd_sim::Bounds box = kitchen->stateBox();
+  ASSERT_EQ(box.low.size(), 60);
+  ASSERT_EQ(box.high.size(), 60);
+  for (int d = 0; d < 9; ++d) {  // the Panda's seven joints and two fingers are all limited
+    EXPECT_TRUE(std::isfinite(box.low[d]) && std::isfinite(box.high[d])) << "dim " << d;
+    EXPECT_LT(box.low[d], box.high[d]) << "dim " << d;
+  }
+  for (int d = 30; d < 60; ++d) {
+    EXPECT_TRUE(std::isinf(box.low[d]) && std::isinf(box.high[d])) << "goal dim " << d;
+  }
+  KitchenEnv env("kitchen");
+  Eigen::VectorXd wild = env.reset(ResetRequest{1, std::nullopt, std::nullopt});
+  ASSERT_TRUE(kitchen->stateFits(wild));
+  wild.head(9).array() += 10.0;
+  EXPECT_FALSE(kitchen->stateFits(wild));
+  EXPECT_TRUE(kitchen->stateFits(wild.cwiseMax(box.low).cwiseMin(box.high)));
+}

@@ -43,6 +43,7 @@ class KitchenAdapter : public SceneAdapter {
   double planFeasibility(const Eigen::MatrixXd& dense) const override;
   double planCost(const Eigen::MatrixXd& /*dense*/) const override { return 0.0; }
   bool stateFits(const Eigen::VectorXd& observation) const override;
+  Bounds stateBox() const override;
   bool goalReached(const Eigen::VectorXd& /*observation*/,
                    const Eigen::VectorXd& /*goal*/) const override {
     return false;

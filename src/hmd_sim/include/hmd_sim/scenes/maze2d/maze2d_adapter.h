@@ -31,6 +31,7 @@ class Maze2dAdapter : public SceneAdapter {
   double planFeasibility(const Eigen::MatrixXd& dense) const override;
   double planCost(const Eigen::MatrixXd& dense) const override;
   bool stateFits(const Eigen::VectorXd& observation) const override;
+  Bounds stateBox() const override;
   bool goalReached(const Eigen::VectorXd& observation, const Eigen::VectorXd& goal) const override;
 
   double controlPeriod() const override;

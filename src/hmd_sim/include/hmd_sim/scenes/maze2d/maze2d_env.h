@@ -36,12 +36,14 @@ std::string buildMaze2dMjcf(const Maze2dSpec& spec);
 //! ||xy - goal|| <= 0.5. Coordinates follow cellAt()/cellCenter().
 class Maze2dEnv : public MujocoEnv {
  public:
+  static constexpr int kObsDim = 4;  //!< x, y, vx, vy
+
   explicit Maze2dEnv(Maze2dSpec spec);
   //! Loads the shipped scene file of that name.
   explicit Maze2dEnv(const std::string& scene);
 
   const std::string& name() const override { return spec_.name; }
-  int obsDim() const override { return 4; }
+  int obsDim() const override { return kObsDim; }
   int actionDim() const override { return 2; }
   int stateDim() const override { return 4; }
   int episodeSteps() const override { return spec_.episode_steps; }
