@@ -142,12 +142,17 @@ TEST_F(PteSegmentsTest, FamilySettingsFitTenStepSegments) {
   EXPECT_FALSE(c.stitch.clip_to_observation_bounds);  // hopper's committed rounds: as sampled
   EXPECT_FALSE(c.stitch.clip_to_state_box);
   EXPECT_TRUE(c.stitch.check_end_states);
-  // Walker2d's own file: the family's settings, bridges projected onto the velocity clip.
+  // Walker2d's own file: the family's settings, bridges projected onto the velocity clip and
+  // the joints' ranges and judged between the data's own ends.
   const PteConfig walker = loadPteConfig(std::string(HMD_PTE_DIR) + "/config/walker2d-pte.yaml");
   EXPECT_TRUE(walker.stitch.clip_to_observation_bounds);
+  EXPECT_TRUE(walker.stitch.clip_to_state_box);
+  EXPECT_FALSE(walker.stitch.check_end_states);
   EXPECT_EQ(walker.rounds, 2);  // round 3 finds no reachable target for 92% of its sources
   PteConfig walker_unclipped = walker;
   walker_unclipped.stitch.clip_to_observation_bounds = false;
+  walker_unclipped.stitch.clip_to_state_box = false;
+  walker_unclipped.stitch.check_end_states = true;
   const auto emitted = [](const PteConfig& config) {
     YAML::Emitter out;
     emitConfig(out, config);

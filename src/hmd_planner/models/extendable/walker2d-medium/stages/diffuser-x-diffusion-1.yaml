@@ -1,9 +1,0 @@
-stage: diffuser-x-diffusion-1
-scene: walker2d-medium
-artifact: src/hmd_planner/models/extendable/walker2d-medium/diffuser-x/diffusion
-seconds: 6364
-threads: 1
-host_cpus: 2
-git_commit: c5aaa8b
-finished: 2026-12-20T23:38:52Z
-steps: 51000

@@ -1,9 +1,0 @@
-stage: diffuser-x-value-1
-scene: walker2d-medium
-artifact: src/hmd_planner/models/extendable/walker2d-medium/diffuser-x/value
-seconds: 1741
-threads: 1
-host_cpus: 2
-git_commit: b57c25b
-finished: 2026-12-21T01:56:41Z
-steps: 35500

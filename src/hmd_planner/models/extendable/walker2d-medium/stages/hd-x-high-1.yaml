@@ -1,9 +1,0 @@
-stage: hd-x-high-1
-scene: walker2d-medium
-artifact: src/hmd_planner/models/extendable/walker2d-medium/hd-x/high
-seconds: 2470
-threads: 1
-host_cpus: 2
-git_commit: 8d2f113
-finished: 2026-12-20T22:33:58Z
-steps: 31500

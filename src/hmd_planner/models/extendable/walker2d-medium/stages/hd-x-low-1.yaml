@@ -1,9 +1,0 @@
-stage: hd-x-low-1
-scene: walker2d-medium
-artifact: src/hmd_planner/models/extendable/walker2d-medium/hd-x/low
-seconds: 3169
-threads: 1
-host_cpus: 2
-git_commit: 9643e96
-finished: 2026-12-20T23:26:48Z
-steps: 42000

@@ -1,9 +1,0 @@
-stage: hd-x-value-1
-scene: walker2d-medium
-artifact: src/hmd_planner/models/extendable/walker2d-medium/hd-x/value
-seconds: 2847
-threads: 1
-host_cpus: 2
-git_commit: d970914
-finished: 2026-12-21T00:14:15Z
-steps: 67500

@@ -1,9 +1,0 @@
-stage: hmd-x-diffusion-1
-scene: walker2d-medium
-artifact: src/hmd_planner/models/extendable/walker2d-medium/hmd-x/diffusion
-seconds: 3085
-threads: 1
-host_cpus: 2
-git_commit: eb3b5eb
-finished: 2026-12-20T19:27:07Z
-steps: 79000

@@ -1,9 +1,0 @@
-stage: hmd-x-value-1
-scene: walker2d-medium
-artifact: src/hmd_planner/models/extendable/walker2d-medium/hmd-x/value
-seconds: 3344
-threads: 1
-host_cpus: 2
-git_commit: 021d5ef
-finished: 2026-12-20T20:22:51Z
-steps: 67500
