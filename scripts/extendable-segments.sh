@@ -5,8 +5,8 @@
 # pte_transitions, pte_models, models, docs, full_scale, bin.
 #
 # D0 is the dataset's 10-step segments (the parent episodes withheld); the -X rows train on the
-# union of the Exponential PTE rounds grown from them (src/hmd_pte/config/<scene>-pte.yaml where
-# the scene has one, else <family>-pte.yaml: minimum lengths 20 / 40 / 80, each round the
+# union of the Exponential PTE rounds grown from them (src/hmd_pte/config/<scene>-<kind>-pte.yaml,
+# else <scene>-pte.yaml, else <family>-pte.yaml: minimum lengths 20 / 40 / 80, each round the
 # standard dataset's size: 1M transitions for locomotion, 137k for Kitchen). Every row plans for
 # return, guided by a value head of its own windows:
 #   Diffuser (D0)   flat, 8 states + actions (the longest window a 10-step segment holds)
@@ -36,11 +36,14 @@ extendable_geometry() {
   esac
   env_scene="${1%%-*}"
   dataset_kind="${1#*-}"
-  # A scene's own PTE settings file (walker2d's, which extends its family's) is used in place
-  # of the family's; its top-level rounds are the scene's default ROUNDS (locomotion 3,
-  # walker2d 2: docs/pte-locomotion.md).
-  pte_config="$root/src/hmd_pte/config/$env_scene-pte.yaml"
-  [[ -f "$pte_config" ]] || pte_config="$root/src/hmd_pte/config/$segment_family-pte.yaml"
+  # The most specific PTE settings file there is: the dataset's (hopper-medium's, which pins
+  # the settings its committed rounds were made with), the scene's (hopper's, walker2d's, each
+  # extending the family's), else the family's. Its top-level rounds are the scene's default
+  # ROUNDS (locomotion 3, walker2d 2: docs/pte-locomotion.md).
+  local config_dir="$root/src/hmd_pte/config"
+  pte_config="$config_dir/$1-pte.yaml"
+  [[ -f "$pte_config" ]] || pte_config="$config_dir/$env_scene-pte.yaml"
+  [[ -f "$pte_config" ]] || pte_config="$config_dir/$segment_family-pte.yaml"
   default_rounds="$(sed -n 's/^rounds: *\([0-9][0-9]*\).*/\1/p' "$pte_config")"
   [[ -n "$default_rounds" ]] || { echo "$pte_config: no top-level 'rounds: <n>'" >&2; return 2; }
   # Locomotion episodes are scored on the return task; Kitchen on the dataset's task set.

@@ -160,6 +160,15 @@ TEST_F(PteSegmentsTest, FamilySettingsFitTenStepSegments) {
   };
   EXPECT_EQ(emitted(walker_unclipped), emitted(c));
   EXPECT_NE(emitted(walker), emitted(c));  // a resumed run notices the setting changed
+  // hopper's file judges bridges as walker2d's does; hopper-medium's pins the family's settings,
+  // with which its committed rounds were made.
+  const PteConfig hopper = loadPteConfig(std::string(HMD_PTE_DIR) + "/config/hopper-pte.yaml");
+  EXPECT_TRUE(hopper.stitch.clip_to_state_box);
+  EXPECT_FALSE(hopper.stitch.check_end_states);
+  EXPECT_EQ(hopper.rounds, c.rounds);
+  const PteConfig hopper_medium =
+      loadPteConfig(std::string(HMD_PTE_DIR) + "/config/hopper-medium-pte.yaml");
+  EXPECT_EQ(emitted(hopper_medium), emitted(c));
   // Kitchen's file: the same segment geometry, rounds the size of its 137k-transition pool.
   const PteConfig kitchen = loadPteConfig(std::string(HMD_PTE_DIR) + "/config/kitchen-pte.yaml");
   EXPECT_EQ(kitchen.strategy, Strategy::kExponential);
