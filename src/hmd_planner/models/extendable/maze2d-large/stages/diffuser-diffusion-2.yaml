@@ -1,0 +1,9 @@
+stage: diffuser-diffusion-2
+scene: maze2d-large
+artifact: src/hmd_planner/models/extendable/maze2d-large/diffuser/diffusion
+seconds: 4213
+threads: 1
+host_cpus: 2
+git_commit: cd2f566
+finished: 2026-12-21T06:38:55Z
+steps: 19600
