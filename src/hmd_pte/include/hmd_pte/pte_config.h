@@ -49,10 +49,9 @@ struct StitchConfig {
   bool clip_to_observation_bounds = false;
   //! Project each sampled bridge state onto the scene's state box (SceneAdapter::stateBox:
   //! locomotion's joint ranges and velocity clip) before the check, as MuJoCo's limit constraints
-  //! hold a joint at its range's end; with clip_to_observation_bounds, onto both. The check's
-  //! refusals of joints a little past their ranges otherwise select which gait phases a round
-  //! keeps (walker2d-medium refused 79% of round 1's bridges with a target,
-  //! docs/pte-locomotion.md).
+  //! hold a joint at its range's end; with clip_to_observation_bounds, onto both. Alone it took
+  //! walker2d-medium's round 1 from 13% to 35% of the stitches tried: most of the remaining
+  //! refusals were the ends, the data's own states (check_end_states; docs/pte-locomotion.md).
   bool clip_to_state_box = false;
   //! Refuse a stitch whose source's last or target's first state fails the scene's check
   //! (SceneAdapter::stateFits). Those are the data's own states, and the check can disagree with
