@@ -66,6 +66,12 @@ set_source_files_properties(src/diffusion/lean_products_avx512.cpp PROPERTIES
   COMPILE_OPTIONS "-mavx512f;-mf16c;-mfma")
 set_source_files_properties(src/diffusion/lean_products_avx2.cpp PROPERTIES
   COMPILE_OPTIONS "-mavx2;-mf16c;-mfma")
+# Without trapping math GCC may compute both sides of a select (Mish's large-input branch, the
+# exponential's clamps), so lean::affineMish vectorises; nothing here reads floating-point
+# exception flags, and the results are the same bits (the scalar and vector loops do the same
+# operations per value).
+set_source_files_properties(src/diffusion/lean_layers.cpp PROPERTIES
+  COMPILE_OPTIONS "-fno-trapping-math")
 # The lean U-Net splits its larger products over LibTorch's intra-op threads with
 # at::parallel_for, whose OpenMP backend (Debian's LibTorch uses libgomp) is a pragma in the
 # header: compiled without -fopenmp (OpenMP::OpenMP_CXX, below) every split runs on the calling

@@ -111,6 +111,34 @@ void forEachTap(const LeanUNet::Conv& c, int batch, int length, Visit visit) {
   }
 }
 
+// col[i * taps + j] = src[i * channel_stride + j] for i < channels, j < taps; the shipped
+// kernel sizes get a fixed trip count (as std::copy_n, every channel's few values were a call
+// to memmove: 7% of a replanning decision).
+template <int kTaps>
+void copyFixedTaps(const float* src, size_t channel_stride, int channels, float* col) {
+  for (int i = 0; i < channels; ++i) {
+    for (int j = 0; j < kTaps; ++j) col[i * kTaps + j] = src[i * channel_stride + j];
+  }
+}
+
+void copyTaps(const float* src, size_t channel_stride, int channels, int taps, float* col) {
+  switch (taps) {
+    case 5:
+      copyFixedTaps<5>(src, channel_stride, channels, col);
+      return;
+    case 3:
+      copyFixedTaps<3>(src, channel_stride, channels, col);
+      return;
+    case 1:
+      copyFixedTaps<1>(src, channel_stride, channels, col);
+      return;
+    default:
+      for (int i = 0; i < channels; ++i) {
+        for (int j = 0; j < taps; ++j) col[i * taps + j] = src[i * channel_stride + j];
+      }
+  }
+}
+
 }  // namespace
 
 Parameters parametersOf(torch::nn::Module& module) {
@@ -164,18 +192,42 @@ LeanUNet::Residual loadResidual(const Parameters& p, const std::string& name, in
   return r;
 }
 
-// v = mish(v * scale + shift) over n values, mish(x) = x tanh(softplus(x)) = x q / (q + 2)
-// with q = e^x (e^x + 2): one exponential instead of exp, log1p and tanh; above 20 the factor
-// is 1 to float precision (and q would overflow), below -87 the result is 0 to 1e-36. Cloned
-// per instruction set like streamProduct.
+// mish(x) = x tanh(softplus(x)) = x q / (q + 2) with q = e^x (e^x + 2): one exponential
+// instead of exp, log1p and tanh; above 20 the factor is 1 to float precision (and q would
+// overflow), below -87 the result is 0 to 1e-36.
+namespace {
+float mish(float x) {
+  const float e = exponential(std::max(std::min(x, 20.0f), -87.0f));
+  const float q = e * (e + 2.0f);
+  return x > 20.0f ? x : x * q / (q + 2.0f);
+}
+}  // namespace
+
+// Cloned per instruction set like streamProduct.
 __attribute__((target_clones("avx512f", "avx2", "default"))) void affineMish(float* v, int n,
                                                                              float scale,
                                                                              float shift) {
+  for (int i = 0; i < n; ++i) v[i] = mish(v[i] * scale + shift);
+}
+
+__attribute__((target_clones("avx512f", "avx2", "default"))) void affineMishEach(
+    float* v, int n, const float* scale, const float* shift) {
+  for (int i = 0; i < n; ++i) v[i] = mish(v[i] * scale[i] + shift[i]);
+}
+
+// d mish(u) / du = tanh(softplus(u)) + u sech^2(softplus(u)) sigmoid(u), with e = e^u:
+// tanh(softplus(u)) = q / (q + 2) for q = e (e + 2) and sigmoid(u) = e / (1 + e). Above 20 it
+// is 1 to float precision (and q would overflow), as for mish.
+__attribute__((target_clones("avx512f", "avx2", "default"))) void mishDerivatives(const float* u,
+                                                                                  float* d, int n) {
   for (int i = 0; i < n; ++i) {
-    const float x = v[i] * scale + shift;
+    const float x = u[i];
     const float e = exponential(std::max(std::min(x, 20.0f), -87.0f));
     const float q = e * (e + 2.0f);
-    v[i] = x > 20.0f ? x : x * q / (q + 2.0f);
+    const float tanh_softplus = q / (q + 2.0f);
+    const float derivative =
+        tanh_softplus + x * (1.0f - tanh_softplus * tanh_softplus) * e / (1.0f + e);
+    d[i] = x > 20.0f ? 1.0f : derivative;
   }
 }
 
@@ -265,12 +317,39 @@ void im2col(const LeanUNet::Conv& c, const LeanUNet::Activation& in, std::vector
   const int length = in.length;
   const int out_length = c.outputLength(length);
   const size_t channel_stride = static_cast<size_t>(in.batch) * length;
-  columns.assign(static_cast<size_t>(in.batch) * out_length * c.depth, 0.0f);
-  forEachTap(c, in.batch, length, [&](int b, int o, int j, int at) {
-    float* col = columns.data() + static_cast<size_t>(b * out_length + o) * c.depth;
-    const float* src = in.data.data() + static_cast<ptrdiff_t>(b) * length + at;
-    for (int i = 0; i < c.in; ++i) col[i * c.kernel + j] = src[i * channel_stride];
-  });
+  if (c.transposed) {
+    columns.assign(static_cast<size_t>(in.batch) * out_length * c.depth, 0.0f);
+    forEachTap(c, in.batch, length, [&](int b, int o, int j, int at) {
+      float* col = columns.data() + static_cast<size_t>(b * out_length + o) * c.depth;
+      const float* src = in.data.data() + static_cast<ptrdiff_t>(b) * length + at;
+      for (int i = 0; i < c.in; ++i) col[i * c.kernel + j] = src[i * channel_stride];
+    });
+    return;
+  }
+  // A forward convolution's taps at one output position are consecutive input positions, so
+  // each channel's entries are one contiguous copy (the gather above wrote them one strided
+  // value at a time: 15% of a replanning decision's time, perf). Only positions whose taps run
+  // past either end need the bounds checks.
+  columns.resize(static_cast<size_t>(in.batch) * out_length * c.depth);
+  const int taps = c.kernel;
+  for (int b = 0; b < in.batch; ++b) {
+    for (int o = 0; o < out_length; ++o) {
+      float* col = columns.data() + static_cast<size_t>(b * out_length + o) * c.depth;
+      const int first = o * c.stride - c.padding;
+      const float* sample = in.data.data() + static_cast<ptrdiff_t>(b) * length;
+      if (first >= 0 && first + taps <= length) {
+        copyTaps(sample + first, channel_stride, c.in, taps, col);
+      } else {
+        for (int i = 0; i < c.in; ++i) {
+          for (int j = 0; j < taps; ++j) {
+            const int at = first + j;
+            col[i * taps + j] = at >= 0 && at < length ? sample[i * channel_stride + at] : 0.0f;
+          }
+        }
+      }
+      std::fill(col + static_cast<ptrdiff_t>(c.in) * taps, col + c.depth, 0.0f);
+    }
+  }
 }
 
 void addColumnsBack(const LeanUNet::Conv& c, const std::vector<float>& columns,

@@ -169,20 +169,28 @@ void LeanUNet::conv(const Conv& c, const Activation& in, Activation& out, Worksp
 
 void LeanUNet::block(const Block& b, const Activation& in, Activation& out, Workspace& w) const {
   conv(b.conv, in, out, w);
-  // GroupNorm over (channels of the group x positions) of each sample, its affine, then
-  // Mish, in one pass over the data after the statistics.
+  // GroupNorm over (channels of the group x positions) of each sample, then its affine and
+  // Mish in one pass over the whole activation: per row of one sample the positions are too
+  // few (7-28 at batch 1) for the vector loop, whose scalar tails took most of its time.
   const int groups = kGroupNormGroups;
   const int per_group = out.channels / groups;
+  const int length = out.length;
+  w.norm_scale.resize(out.data.size());
+  w.norm_shift.resize(out.data.size());
   for (int s = 0; s < out.batch; ++s) {
     for (int g = 0; g < groups; ++g) {
       const lean::GroupStatistics stats = lean::groupStatistics(out, s, g * per_group, per_group);
       for (int c = g * per_group; c < (g + 1) * per_group; ++c) {
         const float scale = b.gamma[c] * stats.inv_std;
         const float shift = b.beta[c] - stats.mean * scale;
-        affineMish(out.sample(c, s), out.length, scale, shift);
+        const ptrdiff_t at = out.sample(c, s) - out.data.data();
+        std::fill_n(w.norm_scale.begin() + at, length, scale);
+        std::fill_n(w.norm_shift.begin() + at, length, shift);
       }
     }
   }
+  lean::affineMishEach(out.data.data(), static_cast<int>(out.data.size()), w.norm_scale.data(),
+                       w.norm_shift.data());
 }
 
 void LeanUNet::residual(const Residual& r, const Activation& in, Activation& out,

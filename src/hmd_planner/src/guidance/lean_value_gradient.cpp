@@ -20,17 +20,6 @@ using Activation = LeanUNet::Activation;
 // convolutions over longer windows are efficient enough to pay for its dispatch.
 constexpr int64_t kFasterUpToColumns = 256;
 
-// d mish(u) / du = tanh(softplus(u)) + u sech^2(softplus(u)) sigmoid(u), with e = e^u:
-// tanh(softplus(u)) = q / (q + 2) for q = e (e + 2) and sigmoid(u) = e / (1 + e). Above 20 it
-// is 1 to float precision (and q would overflow), as in lean::affineMish.
-float mishDerivative(float u) {
-  if (u > 20.0f) return 1.0f;
-  const float e = lean::exponential(std::max(u, -87.0f));
-  const float q = e * (e + 2.0f);
-  const float tanh_softplus = q / (q + 2.0f);
-  return tanh_softplus + u * (1.0f - tanh_softplus * tanh_softplus) * e / (1.0f + e);
-}
-
 // What a Conv1d -> GroupNorm -> Mish block's backward needs from its forward.
 struct BlockTape {
   Activation normalized;       // GroupNorm's output before its affine
@@ -89,10 +78,12 @@ void blockForward(const LeanUNet::Block& b, const Activation& in, Activation& ou
           pre[l] = b.gamma[c] * normalized[l] + b.beta[c];
           v[l] = pre[l];
         }
-        lean::affineMish(v, length, 1.0f, 0.0f);
       }
     }
   }
+  // One pass over the block: its rows of one sample (4-8 positions) are too short for the
+  // vector loop.
+  lean::affineMish(out.data.data(), static_cast<int>(out.data.size()), 1.0f, 0.0f);
 }
 
 // d_in += the block's input gradient for output gradient d_out. Per sample and group of N
@@ -106,17 +97,19 @@ void blockBackward(const LeanUNet::Block& b, const BlockTape& tape, const Activa
   const float count = static_cast<float>(per_group * length);
   Activation d_conv;
   d_conv.resize(d_out.channels, d_out.batch, length);
+  // Mish's derivative at every pre-activation in one vectorised pass (laid out as d_conv).
+  lean::mishDerivatives(tape.pre_activation.data.data(), d_conv.data.data(),
+                        static_cast<int>(d_conv.data.size()));
   for (int s = 0; s < d_out.batch; ++s) {
     for (int g = 0; g < groups; ++g) {
       float sum = 0.0f;
       float sum_normalized = 0.0f;
       for (int c = g * per_group; c < (g + 1) * per_group; ++c) {
         const float* dy = d_out.sample(c, s);
-        const float* pre = tape.pre_activation.sample(c, s);
         const float* normalized = tape.normalized.sample(c, s);
-        float* dn = d_conv.sample(c, s);
+        float* dn = d_conv.sample(c, s);  // holds mish'(pre) until this pass
         for (int l = 0; l < length; ++l) {
-          dn[l] = dy[l] * mishDerivative(pre[l]) * b.gamma[c];
+          dn[l] = dy[l] * dn[l] * b.gamma[c];
           sum += dn[l];
           sum_normalized += dn[l] * normalized[l];
         }
@@ -281,10 +274,10 @@ LeanValueGradient::Result LeanValueGradient::evaluate(const torch::Tensor& x,
   // Backward from dV/dV = 1 per sample: through the MLP to the features, then the down path
   // in reverse.
   std::vector<float> d_pre(pre.size());
+  lean::mishDerivatives(pre.data(), d_pre.data(), static_cast<int>(pre.size()));
   for (int s = 0; s < batch; ++s) {
     for (int j = 0; j < final1_.out; ++j) {
-      const size_t at = static_cast<size_t>(s) * final1_.out + j;
-      d_pre[at] = final2_.weight[j] * mishDerivative(pre[at]);
+      d_pre[static_cast<size_t>(s) * final1_.out + j] *= final2_.weight[j];
     }
   }
   std::vector<float> d_input(static_cast<size_t>(batch) * inputs);

@@ -63,6 +63,13 @@ GroupStatistics groupStatistics(const LeanUNet::Activation& a, int s, int first,
 //! v = mish(v * scale + shift) over n values.
 void affineMish(float* v, int n, float scale, float shift);
 
+//! v[i] = mish(v[i] * scale[i] + shift[i]) over n values: the same value as affineMish with
+//! that scale and shift, bit for bit.
+void affineMishEach(float* v, int n, const float* scale, const float* shift);
+
+//! d[i] = mish'(u[i]) over n values (the value head's lean gradient).
+void mishDerivatives(const float* u, float* d, int n);
+
 //! Below this many columns a product streams the weights once through our own dot-product
 //! kernel; above it, OpenBLAS's sgemm (which repacks the weights on every call) is faster.
 constexpr int kStreamingColumns = 48;

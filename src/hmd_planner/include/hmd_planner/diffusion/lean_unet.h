@@ -108,6 +108,8 @@ class LeanUNet {
     std::vector<float> embedding;  // mish(time [+ level] embedding), [B][dim]
     std::vector<float> hidden;
     std::vector<float> shift;  // one residual block's embedding projection, [B][out]
+    // One block's GroupNorm affine per value, laid out as its activation.
+    std::vector<float> norm_scale, norm_shift;
     Activation h, a, b, c, cat;
     std::vector<Activation> skips;
   };
