@@ -1,8 +1,12 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
+#include <tuple>
 #include <vector>
 
+#include "hmd_planner/diffusion/lean_layers.h"
 #include "hmd_planner/diffusion/lean_products.h"
 #include "hmd_planner/diffusion/lean_unet.h"
 #include "hmd_planner/diffusion/precision.h"
@@ -141,5 +145,83 @@ TEST(LeanUNet, RefusesWhatTheEagerPathRefusesWithTheSameMessage) {
     const std::string eager = message([&] { net->forward(x, t, l); });
     EXPECT_NE(eager, "no error");
     EXPECT_EQ(message([&] { lean.forward(x, t, l); }), eager);
+  }
+}
+
+TEST(LeanLayers, MishPassesMatchLibTorchsMishAndItsGradient) {
+  torch::manual_seed(3);
+  torch::Tensor u = torch::randn({1000}) * 8.0;
+  // Both clamps and the large-input branch, and a length off every vector width.
+  u.index_put_({torch::indexing::Slice(0, 6)},
+               torch::tensor({25.0, 20.0, 19.99, -87.0, -100.0, 0.0}));
+  std::vector<float> values(u.data_ptr<float>(), u.data_ptr<float>() + u.numel());
+  const int n = static_cast<int>(values.size()) - 3;
+
+  std::vector<float> activated = values;
+  lean::affineMish(activated.data(), n, 1.0F, 0.0F);
+  torch::Tensor input = u.clone().requires_grad_(true);
+  const torch::Tensor reference = torch::mish(input);
+  reference.sum().backward();
+  std::vector<float> derivative(values.size(), -1.0F);
+  lean::mishDerivatives(values.data(), derivative.data(), n);
+  for (int i = 0; i < n; ++i) {
+    const float want = reference[i].item<float>();
+    EXPECT_NEAR(activated[i], want, 1e-6 * std::max(1.0F, std::abs(want))) << "u = " << values[i];
+    EXPECT_NEAR(derivative[i], input.grad()[i].item<float>(), 1e-5) << "u = " << values[i];
+  }
+  EXPECT_EQ(activated[n], values[n]) << "past n nothing is written";
+  EXPECT_EQ(derivative[n], -1.0F);
+
+  // Per-value scale and shift give affineMish's value with that scale and shift, bit for bit.
+  std::vector<float> scale(values.size());
+  std::vector<float> shift(values.size());
+  std::vector<float> each = values;
+  for (size_t i = 0; i < values.size(); ++i) {
+    scale[i] = 0.5F + 0.01F * static_cast<float>(i % 7);
+    shift[i] = -0.3F + 0.1F * static_cast<float>(i % 5);
+  }
+  lean::affineMishEach(each.data(), n, scale.data(), shift.data());
+  for (int i = 0; i < n; ++i) {
+    float one = values[i];
+    lean::affineMish(&one, 1, scale[i], shift[i]);
+    EXPECT_EQ(each[i], one) << "value " << i;
+  }
+}
+
+TEST(LeanLayers, Im2colHoldsEveryTapWithZerosOutsideTheSequenceAndPastTheDepth) {
+  // A block's convolution (kernel 5, padding 2) and the down path's (kernel 3, stride 2,
+  // padding 1), over two samples of 6 positions: the interior copies and the edge checks.
+  for (const auto& [kernel, stride, padding] :
+       std::vector<std::tuple<int, int, int>>{{5, 1, 2}, {3, 2, 1}, {1, 1, 0}}) {
+    LeanUNet::Conv c;
+    c.in = 3;
+    c.out = 2;
+    c.kernel = kernel;
+    c.stride = stride;
+    c.padding = padding;
+    c.depth =
+        (c.in * kernel + lean::kDepthAlignment - 1) / lean::kDepthAlignment * lean::kDepthAlignment;
+    LeanUNet::Activation in;
+    in.resize(c.in, 2, 6);
+    for (size_t i = 0; i < in.data.size(); ++i) in.data[i] = 1.0F + static_cast<float>(i);
+    std::vector<float> columns(7, 123.0F);  // stale contents must not survive
+    lean::im2col(c, in, columns);
+    const int out_length = c.outputLength(in.length);
+    ASSERT_EQ(columns.size(), static_cast<size_t>(2 * out_length * c.depth));
+    for (int b = 0; b < 2; ++b) {
+      for (int o = 0; o < out_length; ++o) {
+        const float* col = columns.data() + static_cast<size_t>(b * out_length + o) * c.depth;
+        for (int i = 0; i < c.in; ++i) {
+          for (int j = 0; j < kernel; ++j) {
+            const int at = o * stride + j - padding;
+            const float want = at >= 0 && at < in.length ? in.sample(i, b)[at] : 0.0F;
+            EXPECT_EQ(col[i * kernel + j], want)
+                << "kernel " << kernel << " sample " << b << " position " << o << " channel " << i
+                << " tap " << j;
+          }
+        }
+        for (int k = c.in * kernel; k < c.depth; ++k) EXPECT_EQ(col[k], 0.0F);
+      }
+    }
   }
 }
