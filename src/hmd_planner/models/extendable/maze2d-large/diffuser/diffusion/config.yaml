@@ -32,7 +32,7 @@ network:
       conditions:
         - [0, 127]
 trainer:
-  steps: 19600
+  steps: 29400
   batch: 64
   learning_rate: 0.00050000000000000001
   ema_decay: 0.995
@@ -47,10 +47,10 @@ trainer:
 provenance:
   datasets:
     - /work/main/data/reproduce-maze2d-large/d0.bag
-  steps: 19600
+  steps: 29400
   seed: 0
-  git_commit: 2eda448
-  train_seconds: 8550.0214232940016
-  written: 2026-12-21T06:38:54Z
+  git_commit: 0152fb3
+  train_seconds: 15016.607102112004
+  written: 2026-12-21T10:12:28Z
 weights_dtype: fp16
 parameters: 997574

@@ -1,0 +1,9 @@
+stage: diffuser-diffusion-3
+scene: maze2d-large
+artifact: src/hmd_planner/models/extendable/maze2d-large/diffuser/diffusion
+seconds: 6482
+threads: 1
+host_cpus: 2
+git_commit: 21bcfbc
+finished: 2026-12-21T10:12:30Z
+steps: 29400
