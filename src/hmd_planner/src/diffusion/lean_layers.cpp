@@ -111,31 +111,26 @@ void forEachTap(const LeanUNet::Conv& c, int batch, int length, Visit visit) {
   }
 }
 
-// col[i * taps + j] = src[i * channel_stride + j] for i < channels, j < taps; the shipped
-// kernel sizes get a fixed trip count (as std::copy_n, every channel's few values were a call
-// to memmove: 7% of a replanning decision).
-template <int kTaps>
-void copyFixedTaps(const float* src, size_t channel_stride, int channels, float* col) {
+// col[i * taps + j] = src[i * channel_stride + j] for i < channels, j < taps. Inlined into
+// copyTaps' cases, the shipped kernel sizes get a fixed trip count (as std::copy_n, every
+// channel's few values were a call to memmove: 7% of a replanning decision).
+__attribute__((always_inline)) inline void copyTapRuns(const float* src, size_t channel_stride,
+                                                       int channels, int taps, float* col) {
   for (int i = 0; i < channels; ++i) {
-    for (int j = 0; j < kTaps; ++j) col[i * kTaps + j] = src[i * channel_stride + j];
+    for (int j = 0; j < taps; ++j) col[i * taps + j] = src[i * channel_stride + j];
   }
 }
 
 void copyTaps(const float* src, size_t channel_stride, int channels, int taps, float* col) {
   switch (taps) {
     case 5:
-      copyFixedTaps<5>(src, channel_stride, channels, col);
-      return;
+      return copyTapRuns(src, channel_stride, channels, 5, col);
     case 3:
-      copyFixedTaps<3>(src, channel_stride, channels, col);
-      return;
+      return copyTapRuns(src, channel_stride, channels, 3, col);
     case 1:
-      copyFixedTaps<1>(src, channel_stride, channels, col);
-      return;
+      return copyTapRuns(src, channel_stride, channels, 1, col);
     default:
-      for (int i = 0; i < channels; ++i) {
-        for (int j = 0; j < taps; ++j) col[i * taps + j] = src[i * channel_stride + j];
-      }
+      return copyTapRuns(src, channel_stride, channels, taps, col);
   }
 }
 
