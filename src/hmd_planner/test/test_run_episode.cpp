@@ -11,6 +11,7 @@
 #include <tf2_ros/transform_listener.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <atomic>
 #include <cmath>
 #include <functional>
 #include <mutex>
@@ -43,11 +44,17 @@ class RunEpisodeTest : public ::testing::Test {
       last_feedback_ = *f;
     });
     EXPECT_TRUE(waitUntil([this] { return client_.getState().isDone(); }, 180.0));
+    // Feedback and result travel on separate topics, so the result can arrive before the last
+    // step's feedback has been handled (one full suite run saw 69 of 70).
+    if (client_.getState() == actionlib::SimpleClientGoalState::SUCCEEDED) {
+      const int steps = static_cast<int>(client_.getResult()->steps);
+      waitUntil([this, steps] { return feedback_steps_ >= steps; }, 5.0);
+    }
     return client_.getState();
   }
 
   Client client_{"run_episode", true};
-  int feedback_steps_ = 0;
+  std::atomic<int> feedback_steps_{0};
   hmd_msgs::RunEpisodeFeedback last_feedback_;
 };
 
@@ -76,7 +83,7 @@ TEST_F(RunEpisodeTest, RunsTheEpisodeHmdEvalRunsForTheSameSeed) {
     EXPECT_NEAR(result->normalized_score, expected.score, 1e-2) << controller;
     EXPECT_GT(result->mean_decision_seconds, 0.0F);
     EXPECT_NE(result->message.find("normalized score: "), std::string::npos) << result->message;
-    EXPECT_EQ(feedback_steps_, static_cast<int>(result->steps));
+    EXPECT_EQ(feedback_steps_.load(), static_cast<int>(result->steps));
     EXPECT_EQ(last_feedback_.step, result->steps);
     EXPECT_NEAR(last_feedback_.return_so_far, result->total_reward, 1e-3);
   }
