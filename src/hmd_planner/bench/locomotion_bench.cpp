@@ -6,7 +6,8 @@
 // 2 guide steps. The table rows' lighter protocol (16 candidates, DDIM 5) runs for every planner
 // at the shapes scripts/extendable-segments.sh trains. Networks are untrained with those shapes,
 // their U-Net weights rounded to float16 as the committed models are packed (the lean path reads
-// such weights as halves; otherwise speed does not depend on the weights). Prints
+// such weights as halves; otherwise speed does not depend on the weights), on the inference path
+// a loaded model takes by default (auto: the lean path where it is faster). Prints
 // `locomotion_decision_hz: <x>` (HM-Diffuser-X), `locomotion_speedup_vs_diffuser: <y>` and
 // `locomotion_decision_hz_warm: <z>` (HM-Diffuser-X warm-started from its previous decision one
 // step on, 0.4 of the schedule: DDIM 2 of 5) and `locomotion_lean_value_gradient_speedup: <w>`
@@ -50,6 +51,9 @@ DiffusionModel untrainedDiffusion(const UNetConfig& unet, std::vector<LevelWindo
   const bool actions = model.levels.front().window.include_actions;
   model.diffusion = std::make_unique<GaussianDiffusion>(
       net, DiffusionConfig{20, false, false, actions ? kActionDim : 0, actions ? 10.0 : 1.0});
+  // As a loaded model's (planner.yaml's `inference: auto`): the diffusion's own default is
+  // LibTorch's, for training, and measured that instead of the evaluation's path until now.
+  model.diffusion->setInferencePath(InferencePath::kAuto);
   return model;
 }
 

@@ -188,21 +188,34 @@ TEST(LeanLayers, MishPassesMatchLibTorchsMishAndItsGradient) {
   }
 }
 
+namespace {
+
+// A forward convolution with `in` channels, its depth padded as LeanUNet pads it.
+LeanUNet::Conv forwardConv(int in, int kernel, int stride, int padding) {
+  LeanUNet::Conv c;
+  c.in = in;
+  c.out = 2;
+  c.kernel = kernel;
+  c.stride = stride;
+  c.padding = padding;
+  c.depth =
+      (in * kernel + lean::kDepthAlignment - 1) / lean::kDepthAlignment * lean::kDepthAlignment;
+  return c;
+}
+
+// (kernel, stride, padding, length): a block's convolution (kernel 5, padding 2) and the down
+// path's (kernel 3, stride 2, padding 1) over 6 positions, where interior positions copy whole
+// runs, and over 2, shorter than the kernel, where every position's taps run past both ends.
+const std::vector<std::tuple<int, int, int, int>> kConvShapes{
+    {5, 1, 2, 6}, {3, 2, 1, 6}, {1, 1, 0, 6}, {5, 1, 2, 2}, {3, 2, 1, 2}};
+
+}  // namespace
+
 TEST(LeanLayers, Im2colHoldsEveryTapWithZerosOutsideTheSequenceAndPastTheDepth) {
-  // A block's convolution (kernel 5, padding 2) and the down path's (kernel 3, stride 2,
-  // padding 1), over two samples of 6 positions: the interior copies and the edge checks.
-  for (const auto& [kernel, stride, padding] :
-       std::vector<std::tuple<int, int, int>>{{5, 1, 2}, {3, 2, 1}, {1, 1, 0}}) {
-    LeanUNet::Conv c;
-    c.in = 3;
-    c.out = 2;
-    c.kernel = kernel;
-    c.stride = stride;
-    c.padding = padding;
-    c.depth =
-        (c.in * kernel + lean::kDepthAlignment - 1) / lean::kDepthAlignment * lean::kDepthAlignment;
+  for (const auto& [kernel, stride, padding, length] : kConvShapes) {
+    const LeanUNet::Conv c = forwardConv(3, kernel, stride, padding);
     LeanUNet::Activation in;
-    in.resize(c.in, 2, 6);
+    in.resize(c.in, 2, length);
     for (size_t i = 0; i < in.data.size(); ++i) in.data[i] = 1.0F + static_cast<float>(i);
     std::vector<float> columns(7, 123.0F);  // stale contents must not survive
     lean::im2col(c, in, columns);
@@ -221,6 +234,40 @@ TEST(LeanLayers, Im2colHoldsEveryTapWithZerosOutsideTheSequenceAndPastTheDepth) 
           }
         }
         for (int k = c.in * kernel; k < c.depth; ++k) EXPECT_EQ(col[k], 0.0F);
+      }
+    }
+  }
+}
+
+TEST(LeanLayers, AddColumnsBackSumsEveryTapIntoItsInputInOutputOrder) {
+  // The value gradient's step back through a convolution: each input value gathers the column
+  // entries of every tap that read it, in ascending output position (so bit for bit).
+  for (const auto& [kernel, stride, padding, length] : kConvShapes) {
+    const LeanUNet::Conv c = forwardConv(3, kernel, stride, padding);
+    const int out_length = c.outputLength(length);
+    std::vector<float> columns(static_cast<size_t>(2 * out_length * c.depth));
+    for (size_t k = 0; k < columns.size(); ++k) {
+      columns[k] = 0.1F * static_cast<float>(k % 13) - 0.45F;
+    }
+    LeanUNet::Activation in;
+    in.resize(c.in, 2, length);
+    for (size_t k = 0; k < in.data.size(); ++k) in.data[k] = 0.01F * static_cast<float>(k);
+    const std::vector<float> before = in.data;
+    lean::addColumnsBack(c, columns, in);
+    for (int b = 0; b < 2; ++b) {
+      for (int i = 0; i < c.in; ++i) {
+        for (int at = 0; at < length; ++at) {
+          float want = before[(static_cast<size_t>(i) * 2 + b) * length + at];
+          for (int o = 0; o < out_length; ++o) {
+            const int j = at + padding - o * stride;
+            if (j < 0 || j >= kernel) continue;
+            want += columns[static_cast<size_t>(b * out_length + o) * c.depth +
+                            static_cast<size_t>(i) * kernel + j];
+          }
+          EXPECT_EQ(in.sample(i, b)[at], want)
+              << "kernel " << kernel << " length " << length << " sample " << b << " channel " << i
+              << " position " << at;
+        }
       }
     }
   }

@@ -323,8 +323,9 @@ void im2col(const LeanUNet::Conv& c, const LeanUNet::Activation& in, std::vector
   }
   // A forward convolution's taps at one output position are consecutive input positions, so
   // each channel's entries are one contiguous copy (the gather above wrote them one strided
-  // value at a time: 15% of a replanning decision's time, perf). Only positions whose taps run
-  // past either end need the bounds checks.
+  // value at a time: 15% of a replanning decision's time, perf). At a position whose taps run
+  // past an end the in-range taps are still one run, after zeros: in locomotion's 8-state
+  // windows half the positions are such edges, and every one at the 4- and 2-state depths.
   columns.resize(static_cast<size_t>(in.batch) * out_length * c.depth);
   const int taps = c.kernel;
   for (int b = 0; b < in.batch; ++b) {
@@ -332,17 +333,18 @@ void im2col(const LeanUNet::Conv& c, const LeanUNet::Activation& in, std::vector
       float* col = columns.data() + static_cast<size_t>(b * out_length + o) * c.depth;
       const int first = o * c.stride - c.padding;
       const float* sample = in.data.data() + static_cast<ptrdiff_t>(b) * length;
-      if (first >= 0 && first + taps <= length) {
+      const int lo = std::max(0, -first);
+      const int hi = std::min(taps, length - first);
+      if (lo == 0 && hi == taps) {
         copyTaps(sample + first, channel_stride, c.in, taps, col);
-      } else {
-        for (int i = 0; i < c.in; ++i) {
-          for (int j = 0; j < taps; ++j) {
-            const int at = first + j;
-            col[i * taps + j] = at >= 0 && at < length ? sample[i * channel_stride + at] : 0.0f;
-          }
-        }
+        std::fill(col + static_cast<ptrdiff_t>(c.in) * taps, col + c.depth, 0.0f);
+        continue;
       }
-      std::fill(col + static_cast<ptrdiff_t>(c.in) * taps, col + c.depth, 0.0f);
+      std::fill(col, col + c.depth, 0.0f);
+      for (int i = 0; i < c.in; ++i) {
+        const float* channel = sample + i * channel_stride;
+        for (int j = lo; j < hi; ++j) col[i * taps + j] = channel[first + j];
+      }
     }
   }
 }
@@ -352,6 +354,26 @@ void addColumnsBack(const LeanUNet::Conv& c, const std::vector<float>& columns,
   const int length = in.length;
   const int out_length = c.outputLength(length);
   const size_t channel_stride = static_cast<size_t>(in.batch) * length;
+  if (!c.transposed) {
+    // The value gradient's convolutions are all forward: as in im2col, a position's in-range
+    // taps are one run per channel. Each input value still gathers its terms in ascending
+    // output position, so the sums are the same bits as the tap-by-tap scatter below.
+    for (int b = 0; b < in.batch; ++b) {
+      for (int o = 0; o < out_length; ++o) {
+        const float* col = columns.data() + static_cast<size_t>(b * out_length + o) * c.depth;
+        const int first = o * c.stride - c.padding;
+        const int lo = std::max(0, -first);
+        const int hi = std::min(c.kernel, length - first);
+        float* sample = in.data.data() + static_cast<ptrdiff_t>(b) * length;
+        for (int i = 0; i < c.in; ++i) {
+          float* channel = sample + i * channel_stride;
+          const float* row = col + static_cast<ptrdiff_t>(i) * c.kernel;
+          for (int j = lo; j < hi; ++j) channel[first + j] += row[j];
+        }
+      }
+    }
+    return;
+  }
   forEachTap(c, in.batch, length, [&](int b, int o, int j, int at) {
     const float* col = columns.data() + static_cast<size_t>(b * out_length + o) * c.depth;
     float* dst = in.data.data() + static_cast<ptrdiff_t>(b) * length + at;
