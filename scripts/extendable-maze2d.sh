@@ -41,14 +41,16 @@ extendable_geometry() {
   hd_low_steps=$(budget_steps "(1 - $hd_high_share)" "$rate_hd_low")
   diffuser_x_steps=$(budget_steps 1 "$rate_diffuser_x")
   diffuser_steps=$(budget_steps 1 "$rate_diffuser")
-  stitcher_steps=60000; stitcher_hours=2.2  # the shipped stitchers' recipe, 7.5 steps/s
+  # The shipped stitchers' recipe: 7.5 steps/s where they trained, 2.6-3.7 on the AVX2 machine
+  # beside another training (Giant, 2026-12-21), so three stages of 20,000 keep each under 2 h.
+  stitcher_steps=60000; stitcher_hours=2.2; stitcher_stages=3
   eval_hours=0.3
 }
 
 # The stage list: a network's stages share one recipe and split its steps, so that no stage takes
 # much over an hour on one core.
 define_stages() {
-  add_data_stages 2 0.1
+  add_data_stages "$stitcher_stages" 0.1
   add_network_stages diffuser diffusion "$diffuser_steps" "$budget" 3
   add_stage diffuser-heads diffuser heads 0 0
   add_stage diffuser-eval diffuser eval 0 "$eval_hours"
