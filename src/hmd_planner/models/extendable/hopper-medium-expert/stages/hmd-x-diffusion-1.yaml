@@ -1,0 +1,9 @@
+stage: hmd-x-diffusion-1
+scene: hopper-medium-expert
+artifact: src/hmd_planner/models/extendable/hopper-medium-expert/hmd-x/diffusion
+seconds: 4161
+threads: 1
+host_cpus: 2
+git_commit: 7e284a6
+finished: 2026-12-21T13:31:19Z
+steps: 79000
