@@ -314,6 +314,13 @@ eval_row() {  # eval_row ROW: the row's evaluations on the committed planner, JS
   local row="$1" task out protocol
   for task in $(eval_tasks "$row"); do
     out=$(eval_work_json "$row" "$task")
+    # A stage killed during its second evaluation keeps the first: this machine wrote it after
+    # every file of the planner it scored (a retrained row's files are newer, so it reruns).
+    if [[ -f "$out" && -z "$(find "$models/$row" -type f -newer "$out" -print -quit)" ]]; then
+      echo "== $out: kept, newer than every file of $models/$row"
+      if (( full_scale )); then cp "$out" "$(eval_doc_json "$row" "$task")"; fi
+      continue
+    fi
     protocol=(--seeds "$seeds")
     [[ "$task" == *-full ]] && protocol=(--seeds "$full_seeds" --candidates "$full_candidates" --sampler ddpm --steps 20)
     "$bin/hmd_planner/hmd_eval" --planner "$models/$row" --task "$eval_task" "${protocol[@]}" \

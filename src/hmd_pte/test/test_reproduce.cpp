@@ -186,6 +186,20 @@ TEST_F(ReproduceScript, RunsEveryLocomotionStageAndEveryRowPlansForReturn) {
             0)
       << log;
   EXPECT_NE(log.find("budget left: 0 core-hours"), std::string::npos) << log;
+  // Killed during Diffuser's own protocol, the eval stage keeps the lighter evaluation it had
+  // finished and runs only the other.
+  fs::remove(models / "stages" / "diffuser-eval.yaml");
+  fs::remove(root_ / "hopper-work" / "eval-diffuser-return-full-1.json");
+  ASSERT_EQ(
+      reproduce("ROUNDS=2 FULL_PROTOCOL_SEEDS=1 FULL_PROTOCOL_CANDIDATES=4 ROW=diffuser WORK=" +
+                    (root_ / "hopper-work").string() +
+                    " MODELS=" + (root_ / "hopper-models").string(),
+                "hopper-medium", &log),
+      0)
+      << log;
+  EXPECT_NE(log.find("eval-diffuser-return-2.json: kept"), std::string::npos) << log;
+  EXPECT_TRUE(fs::exists(root_ / "hopper-work" / "eval-diffuser-return-full-1.json")) << log;
+  EXPECT_TRUE(fs::exists(models / "stages" / "diffuser-eval.yaml")) << log;
 }
 
 TEST_F(ReproduceScript, BadArgumentsNameWhatIsWrong) {
