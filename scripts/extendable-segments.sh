@@ -318,14 +318,13 @@ eval_row() {  # eval_row ROW: the row's evaluations on the committed planner, JS
     # every file of the planner it scored (a retrained row's files are newer, so it reruns).
     if [[ -f "$out" && -z "$(find "$models/$row" -type f -newer "$out" -print -quit)" ]]; then
       echo "== $out: kept, newer than every file of $models/$row"
-      if (( full_scale )); then cp "$out" "$(eval_doc_json "$row" "$task")"; fi
-      continue
+    else
+      protocol=(--seeds "$seeds")
+      [[ "$task" == *-full ]] && protocol=(--seeds "$full_seeds" --candidates "$full_candidates" --sampler ddpm --steps 20)
+      "$bin/hmd_planner/hmd_eval" --planner "$models/$row" --task "$eval_task" "${protocol[@]}" \
+        --threads "$threads" --out "$out.tmp" | tee "$work/eval-$row-$task.log"
+      mv "$out.tmp" "$out"
     fi
-    protocol=(--seeds "$seeds")
-    [[ "$task" == *-full ]] && protocol=(--seeds "$full_seeds" --candidates "$full_candidates" --sampler ddpm --steps 20)
-    "$bin/hmd_planner/hmd_eval" --planner "$models/$row" --task "$eval_task" "${protocol[@]}" \
-      --threads "$threads" --out "$out.tmp" | tee "$work/eval-$row-$task.log"
-    mv "$out.tmp" "$out"
     if (( full_scale )); then cp "$out" "$(eval_doc_json "$row" "$task")"; fi
   done
 }

@@ -51,8 +51,8 @@ DiffusionModel untrainedDiffusion(const UNetConfig& unet, std::vector<LevelWindo
   const bool actions = model.levels.front().window.include_actions;
   model.diffusion = std::make_unique<GaussianDiffusion>(
       net, DiffusionConfig{20, false, false, actions ? kActionDim : 0, actions ? 10.0 : 1.0});
-  // As a loaded model's (planner.yaml's `inference: auto`): the diffusion's own default is
-  // LibTorch's, for training, and measured that instead of the evaluation's path until now.
+  // As a loaded model's (planner.yaml's `inference: auto`); the diffusion's own default,
+  // LibTorch's forward, is the one training needs, not the one evaluation runs.
   model.diffusion->setInferencePath(InferencePath::kAuto);
   return model;
 }

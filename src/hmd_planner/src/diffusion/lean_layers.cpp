@@ -111,6 +111,19 @@ void forEachTap(const LeanUNet::Conv& c, int batch, int length, Visit visit) {
   }
 }
 
+// The taps of a forward convolution's output position o that read inside a sequence of `length`:
+// they read input positions first + j for j in [lo, hi).
+struct TapRun {
+  int first;
+  int lo;
+  int hi;
+};
+
+TapRun tapRun(const LeanUNet::Conv& c, int length, int o) {
+  const int first = o * c.stride - c.padding;
+  return {first, std::max(0, -first), std::min(c.kernel, length - first)};
+}
+
 // col[i * taps + j] = src[i * channel_stride + j] for i < channels, j < taps. Inlined into
 // copyTaps' cases, the shipped kernel sizes get a fixed trip count (as std::copy_n, every
 // channel's few values were a call to memmove: 7% of a replanning decision).
@@ -331,10 +344,8 @@ void im2col(const LeanUNet::Conv& c, const LeanUNet::Activation& in, std::vector
   for (int b = 0; b < in.batch; ++b) {
     for (int o = 0; o < out_length; ++o) {
       float* col = columns.data() + static_cast<size_t>(b * out_length + o) * c.depth;
-      const int first = o * c.stride - c.padding;
+      const auto [first, lo, hi] = tapRun(c, length, o);
       const float* sample = in.data.data() + static_cast<ptrdiff_t>(b) * length;
-      const int lo = std::max(0, -first);
-      const int hi = std::min(taps, length - first);
       if (lo == 0 && hi == taps) {
         copyTaps(sample + first, channel_stride, c.in, taps, col);
         std::fill(col + static_cast<ptrdiff_t>(c.in) * taps, col + c.depth, 0.0f);
@@ -361,9 +372,7 @@ void addColumnsBack(const LeanUNet::Conv& c, const std::vector<float>& columns,
     for (int b = 0; b < in.batch; ++b) {
       for (int o = 0; o < out_length; ++o) {
         const float* col = columns.data() + static_cast<size_t>(b * out_length + o) * c.depth;
-        const int first = o * c.stride - c.padding;
-        const int lo = std::max(0, -first);
-        const int hi = std::min(c.kernel, length - first);
+        const auto [first, lo, hi] = tapRun(c, length, o);
         float* sample = in.data.data() + static_cast<ptrdiff_t>(b) * length;
         for (int i = 0; i < c.in; ++i) {
           float* channel = sample + i * channel_stride;
