@@ -1,5 +1,6 @@
 // Drives a sim_node with no controller: answers every observation with a zero or uniform random
-// action, and resets (next seed) when the episode ends, so that rviz shows a scene moving.
+// action, starting from a reset to ~seed and resetting (next seed) when an episode ends, so that
+// rviz shows a scene moving.
 // Private parameters: ~kind (random | zero), ~seed (0).
 #include <hmd_msgs/Action.h>
 #include <hmd_msgs/GetInfo.h>
@@ -41,6 +42,23 @@ class ActionDriver {
     action_pub_ = nh_.advertise<hmd_msgs::Action>("action", 10);
     observation_sub_ = nh_.subscribe("observation", 10, &ActionDriver::onObservation, this,
                                      ros::TransportHints().tcpNoDelay());
+    // ROS drops messages sent before a link is up, and in lockstep the scene moves only when an
+    // observation is answered: wait for both links, then start an episode so that its first
+    // observation reaches this node.
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(30.0);
+    while (action_pub_.getNumSubscribers() == 0 || observation_sub_.getNumPublishers() == 0) {
+      if (!ros::ok() || ros::WallTime::now() > deadline) {
+        ROS_FATAL("action_driver: no link with sim_node's 'action' and 'observation' after 30 s");
+        return false;
+      }
+      ros::WallDuration(0.005).sleep();
+    }
+    hmd_msgs::Reset reset;
+    reset.request.seed = seed_;
+    if (!reset_.call(reset) || !reset.response.success) {
+      ROS_FATAL("action_driver: reset failed: %s", reset.response.message.c_str());
+      return false;
+    }
     ROS_INFO("action_driver: %s actions of %zu dims", kind_.c_str(), low_.size());
     return true;
   }
