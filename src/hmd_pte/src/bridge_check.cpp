@@ -20,6 +20,17 @@ float scaledReachDistance(const float* a, const float* b, const std::vector<int>
   return static_cast<float>(std::sqrt(squared));
 }
 
+void holdAgreeingColumns(float* states, int obs_dim, int rows) {
+  if (rows < 3) return;
+  const auto columns = static_cast<size_t>(obs_dim);
+  const float* first = states;
+  const float* last = states + static_cast<size_t>(rows - 1) * columns;
+  for (size_t d = 0; d < columns; ++d) {
+    if (first[d] != last[d]) continue;
+    for (int t = 1; t + 1 < rows; ++t) states[static_cast<size_t>(t) * columns + d] = first[d];
+  }
+}
+
 void clampToBounds(float* states, int obs_dim, int first, int last, const std::vector<float>& low,
                    const std::vector<float>& high) {
   const auto columns = static_cast<size_t>(obs_dim);

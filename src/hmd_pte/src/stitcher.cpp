@@ -289,6 +289,7 @@ std::vector<StitchedTrajectory> Stitcher::stitchBatch(
     path.insert(path.end(), r + std::ptrdiff_t{first} * obs_dim_,
                 r + std::ptrdiff_t{first + interior} * obs_dim_);
     path.insert(path.end(), t.observationAt(0), t.observationAt(0) + obs_dim_);
+    holdAgreeingColumns(path.data(), obs_dim_, interior + 2);
     if (config_.smooth_iterations > 0) smoothPath(path);
     if (!clamp_low_.empty()) {
       clampToBounds(path.data(), obs_dim_, 1, interior + 1, clamp_low_, clamp_high_);

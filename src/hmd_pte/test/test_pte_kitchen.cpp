@@ -1,7 +1,7 @@
 // PTE on Kitchen's 10-step segments: a few scripted demonstrations relabelled as `partial` and cut
 // into segments, the committed kitchen-partial stitcher, the family's settings file
 // (config/kitchen-pte.yaml) with a test-sized budget. Kitchen has no reward head: stitched rewards
-// are counted from the stitched states.
+// are counted from the stitched states, and the goal half of every state stays the task set's.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -60,6 +60,13 @@ TEST(PteKitchen, StitchedTrajectoriesAreLabelledFromTheirStates) {
     ASSERT_EQ(t.observations.size(), static_cast<size_t>(t.length()) * kObsDim) << t.id;
     EXPECT_GE(t.length(), 2 * kSegment);
     // Every step's reward is the partial set's subtasks satisfied in the state after it.
+    // The goal part of every stitched state is the task set's, exactly: a bridge holds the
+    // columns its two data ends agree on.
+    for (int step = 0; step < t.length(); ++step) {
+      for (int d = kObsDim / 2; d < kObsDim; ++d) {
+        ASSERT_EQ(t.observationAt(step)[d], t.observationAt(0)[d]) << t.id << " step " << step;
+      }
+    }
     TrajectoryRecord recount = t;
     ASSERT_TRUE(hmd_sim::labelKitchenRewards(recount, spec)) << t.id;
     EXPECT_EQ(recount.rewards, t.rewards) << t.id;

@@ -316,6 +316,26 @@ TEST(BridgeCheck, ClampingToTheObservationBoundsTurnsAnOvershootIntoAStateTheSce
                std::invalid_argument);
 }
 
+TEST(BridgeCheck, ColumnsBothEndsAgreeOnAreHeldThroughTheBridgeAndOthersLeftAsSampled) {
+  // Three columns, four rows: column 0 moves, column 1 (a goal) agrees at both ends, column 2
+  // agrees only to within a float's last bit, which is a different value.
+  std::vector<float> path = {0.0F, -0.69F,    1.0F,  //
+                             0.2F, -0.69001F, 1.1F,  //
+                             0.4F, -0.68998F, 0.9F,  //
+                             0.6F, -0.69F,    std::nextafter(1.0F, 2.0F)};
+  const std::vector<float> sampled = path;
+  hmd_pte::holdAgreeingColumns(path.data(), 3, 4);
+  for (int t = 0; t < 4; ++t) {
+    EXPECT_EQ(path[static_cast<size_t>(t) * 3], sampled[static_cast<size_t>(t) * 3]) << t;
+    EXPECT_EQ(path[static_cast<size_t>(t) * 3 + 1], -0.69F) << t;
+    EXPECT_EQ(path[static_cast<size_t>(t) * 3 + 2], sampled[static_cast<size_t>(t) * 3 + 2]) << t;
+  }
+  // Two rows have no interior; nothing changes.
+  std::vector<float> ends = {0.0F, 1.0F, 0.0F, 1.0F};
+  hmd_pte::holdAgreeingColumns(ends.data(), 2, 2);
+  EXPECT_EQ(ends, (std::vector<float>{0.0F, 1.0F, 0.0F, 1.0F}));
+}
+
 // Walker2d's data shows feet past their stops by more than the check's tolerance (MuJoCo's soft
 // limits); between two data states only the free bridge states must fit.
 TEST(BridgeCheck, BetweenDataStatesOnlyTheFreeStatesMustFitButEveryStepIsChecked) {

@@ -60,6 +60,14 @@ class BridgeCheck {
 float scaledReachDistance(const float* a, const float* b, const std::vector<int>& dims,
                           const std::vector<double>& scale);
 
+//! Sets rows 1 .. rows - 2 of a rows x obs_dim array to row 0's value in every column where row 0
+//! and row rows - 1 hold exactly the same value. A bridge's two ends are data states, and data
+//! states that agree exactly in a column do so because the column does not move (Kitchen's goal,
+//! an object no demonstration touches when the observation has no noise): the sampled interior
+//! would otherwise carry the stitcher's small errors there, which the planners' normalisers then
+//! blow up to unit variance in a column that is constant everywhere else.
+void holdAgreeingColumns(float* states, int obs_dim, int rows);
+
 //! Clamps rows [first, last) of a rows x obs_dim array to [low[d], high[d]] in each column d
 //! (infinite bounds leave a column as it is; a NaN stays NaN, which BridgeCheck refuses).
 //! Throws std::invalid_argument unless low and high have obs_dim entries with low <= high.
