@@ -1,9 +1,0 @@
-stage: hmd-x-diffusion-1
-scene: kitchen-partial
-artifact: src/hmd_planner/models/extendable/kitchen-partial/hmd-x/diffusion
-seconds: 3528
-threads: 1
-host_cpus: 2
-git_commit: 5819adc
-finished: 2026-12-18T17:21:38Z
-steps: 79000

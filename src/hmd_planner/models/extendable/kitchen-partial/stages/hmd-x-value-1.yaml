@@ -1,9 +1,0 @@
-stage: hmd-x-value-1
-scene: kitchen-partial
-artifact: src/hmd_planner/models/extendable/kitchen-partial/hmd-x/value
-seconds: 1449
-threads: 1
-host_cpus: 2
-git_commit: e67d030
-finished: 2026-12-18T17:45:47Z
-steps: 67500
