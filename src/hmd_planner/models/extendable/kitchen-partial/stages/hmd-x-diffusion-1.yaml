@@ -1,0 +1,9 @@
+stage: hmd-x-diffusion-1
+scene: kitchen-partial
+artifact: src/hmd_planner/models/extendable/kitchen-partial/hmd-x/diffusion
+seconds: 3523
+threads: 1
+host_cpus: 2
+git_commit: f1555db
+finished: 2026-12-21T16:37:49Z
+steps: 79000
