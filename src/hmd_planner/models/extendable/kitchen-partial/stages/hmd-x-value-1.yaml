@@ -1,0 +1,9 @@
+stage: hmd-x-value-1
+scene: kitchen-partial
+artifact: src/hmd_planner/models/extendable/kitchen-partial/hmd-x/value
+seconds: 1907
+threads: 1
+host_cpus: 2
+git_commit: 467f4f0
+finished: 2026-12-21T17:09:36Z
+steps: 67500
