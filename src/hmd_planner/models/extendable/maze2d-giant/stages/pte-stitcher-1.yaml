@@ -1,0 +1,9 @@
+stage: pte-stitcher-1
+scene: maze2d-giant
+artifact: src/hmd_pte/models/maze2d-giant-pte/stitcher
+seconds: 1495
+threads: 1
+host_cpus: 2
+git_commit: f090f9e
+finished: 2026-12-21T17:47:19Z
+steps: 20000
