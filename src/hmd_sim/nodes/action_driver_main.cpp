@@ -12,6 +12,8 @@
 #include <random>
 #include <string>
 
+#include "hmd_sim/ros/topic_links.h"
+
 namespace {
 
 class ActionDriver {
@@ -42,16 +44,15 @@ class ActionDriver {
     action_pub_ = nh_.advertise<hmd_msgs::Action>("action", 10);
     observation_sub_ = nh_.subscribe("observation", 10, &ActionDriver::onObservation, this,
                                      ros::TransportHints().tcpNoDelay());
-    // ROS drops messages sent before a link is up, and in lockstep the scene moves only when an
-    // observation is answered: wait for both links, then start an episode so that its first
-    // observation reaches this node.
-    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(30.0);
-    while (action_pub_.getNumSubscribers() == 0 || observation_sub_.getNumPublishers() == 0) {
-      if (!ros::ok() || ros::WallTime::now() > deadline) {
-        ROS_FATAL("action_driver: no link with sim_node's 'action' and 'observation' after 30 s");
-        return false;
-      }
-      ros::WallDuration(0.005).sleep();
+    // In lockstep the scene moves only when an observation is answered: with both links up, start
+    // an episode so that its first observation reaches this node.
+    if (!hmd_sim::waitForTopicLinks(
+            [this] {
+              return action_pub_.getNumSubscribers() > 0 && observation_sub_.getNumPublishers() > 0;
+            },
+            30.0)) {
+      ROS_FATAL("action_driver: no link with sim_node's 'action' and 'observation' after 30 s");
+      return false;
     }
     hmd_msgs::Reset reset;
     reset.request.seed = seed_;

@@ -14,8 +14,9 @@
 #include <cstdio>
 #include <mutex>
 #include <numeric>
-#include <thread>
 #include <vector>
+
+#include "hmd_sim/ros/topic_links.h"
 
 namespace {
 
@@ -78,14 +79,11 @@ int main(int argc, char** argv) {
               static_cast<long long>(kConnectTimeout.count()));
     return 1;
   }
-  // An action published before the connection exists would be lost and the loop would stall.
-  const Clock::time_point connect_deadline = Clock::now() + kConnectTimeout;
-  while (ros::ok() && (pub.getNumSubscribers() == 0 || sub.getNumPublishers() == 0)) {
-    if (Clock::now() > connect_deadline) {
-      ROS_FATAL("sim_loop_bench: sim_node never connected to action/observation");
-      return 1;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  if (!hmd_sim::waitForTopicLinks(
+          [&] { return pub.getNumSubscribers() > 0 && sub.getNumPublishers() > 0; },
+          static_cast<double>(kConnectTimeout.count()))) {
+    ROS_FATAL("sim_loop_bench: sim_node never connected to action/observation");
+    return 1;
   }
   hmd_msgs::Reset reset;
   if (!ros::service::call("reset", reset) || !reset.response.success) {

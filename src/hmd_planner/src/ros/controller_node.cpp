@@ -5,11 +5,11 @@
 #include <hmd_msgs/Reset.h>
 
 #include <chrono>
-#include <thread>
 
 #include "hmd_planner/control/action_controllers.h"
 #include "hmd_planner/control/closed_loop.h"
 #include "hmd_planner/ros/plan_messages.h"
+#include "hmd_sim/ros/topic_links.h"
 #include "hmd_sim/scene_registry.h"
 
 namespace hmd_planner {
@@ -101,25 +101,13 @@ std::optional<hmd_msgs::Observation> ControllerNode::waitForObservation(
   return latest_;
 }
 
-bool ControllerNode::waitForActionSubscriber() const {
-  const auto deadline = std::chrono::steady_clock::now() +
-                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                            std::chrono::duration<double>(observation_timeout_));
-  while (action_pub_.getNumSubscribers() == 0) {
-    if (!ros::ok() || std::chrono::steady_clock::now() >= deadline) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return true;
-}
-
 std::optional<hmd_msgs::Observation> ControllerNode::actAndObserve(
     const Eigen::VectorXd& command, const hmd_msgs::Observation& current, const std::string& run,
     std::string& why) {
-  // ROS drops a message published before the subscriber's connection is up, and the simulator
-  // connects to this node's `action` topic on its own schedule after this node starts: a goal sent
-  // right after launch would otherwise lose its first action and wait for an answer that never
-  // comes. Wait for the link (wall time, the same bound as for an observation).
-  if (!waitForActionSubscriber()) {
+  // A goal sent right after launch would otherwise lose its first action to a link not yet up and
+  // wait for an answer that never comes; the bound is the observation's.
+  if (!hmd_sim::waitForTopicLinks([this] { return action_pub_.getNumSubscribers() > 0; },
+                                  observation_timeout_)) {
     why = "no simulator subscribes to 'action' (is hmd_sim's sim_node running?)";
     return std::nullopt;
   }

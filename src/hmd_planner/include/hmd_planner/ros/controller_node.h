@@ -48,8 +48,6 @@ class ControllerNode {
   //! Waits (wall time) until the latest observation is `usable`; empty on timeout.
   std::optional<hmd_msgs::Observation> waitForObservation(
       const std::function<bool(const hmd_msgs::Observation&)>& usable);
-  //! Waits (wall time, up to ~observation_timeout) until a subscriber is connected to `action`.
-  bool waitForActionSubscriber() const;
   //! Publishes `command` for the state in `current` and waits for the observation it produced.
   //! Empty, with `why` saying so, when the simulator stops answering or starts another episode
   //! (`run` names what was running: "goal", "episode").
