@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <numeric>
 
 #include "hmd_planner/control/action_controllers.h"
@@ -196,6 +197,33 @@ TEST(DiscountedReturns, AFixedHorizonSumsItsStepsAndLeavesShortStartsWithoutATar
   EXPECT_FLOAT_EQ(returns[1][2], 4.0F + 0.5F * (8.0F - 100.0F));
 }
 
+// Kitchen's reward counts the subtasks done so far: its increase is +1 where one completes, and
+// the return of increases counts the completions ahead, not the steps left.
+TEST(DiscountedReturns, RewardIncreasesSumTheCompletionsAheadAndNotTheStepsLeft) {
+  auto records = toyRecords(2, 0);
+  for (auto& r : records) {
+    r.observations.resize(10);
+    r.actions.resize(5);
+  }
+  records[0].rewards = {1.0F, 1.0F, 2.0F, 2.0F, 2.0F};
+  records[1].rewards = {2.0F, 2.0F, 2.0F, 2.0F, 3.0F};
+  const TrajectoryDataset dataset(records, Normalizer::Kind::kLimits);
+  ValueTargetConfig targets{0.5, 0.0};
+  targets.reward = RewardTarget::kIncrease;
+  const auto returns = discountedReturns(dataset, targets);
+  EXPECT_FLOAT_EQ(returns[0][0], 0.25F);  // the completion at step 2, two steps ahead
+  EXPECT_FLOAT_EQ(returns[0][1], 0.5F);
+  EXPECT_FLOAT_EQ(returns[0][2], 1.0F);
+  EXPECT_FLOAT_EQ(returns[0][3], 0.0F);     // nothing completes after: the steps left add nothing
+  EXPECT_FLOAT_EQ(returns[1][0], 0.0625F);  // a first step has no increase (0), then 0.5^4
+  EXPECT_FLOAT_EQ(returns[1][4], 1.0F);
+  targets.return_horizon = 2;
+  EXPECT_FLOAT_EQ(discountedReturns(dataset, targets)[0][1], 0.5F);
+  EXPECT_EQ(parseRewardTarget("recorded"), RewardTarget::kRecorded);
+  EXPECT_EQ(rewardTargetName(parseRewardTarget("increase")), "increase");
+  EXPECT_THROW(parseRewardTarget("delta"), std::invalid_argument);
+}
+
 TEST(ValueObjective, RefusesAReturnHorizonNoWindowHas) {
   const TrajectoryDataset dataset(toyRecords(4, 0), Normalizer::Kind::kLimits);
   ValueTargetConfig targets;
@@ -338,8 +366,42 @@ TEST_F(ValueGuidanceTest, ValueRecipeFieldsAreCheckedByName) {
     EXPECT_NE(std::string(e.what()).find("no trajectory spans 40 steps"), std::string::npos)
         << e.what();
   }
+  recipe.network =
+      YAML::Load("{value: {horizon: 8, base_dim: 16, dim_mults: [1, 2]}, reward: increment}");
+  try {
+    makeObjective(recipe, dataset, "recipe.yaml");
+    FAIL();
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("field 'reward' is 'increment': expected recorded"),
+              std::string::npos)
+        << e.what();
+  }
   recipe.network = YAML::Load("{value: {horizon: 8, base_dim: 16, dim_mults: [1, 2]}}");
   EXPECT_EQ(makeObjective(recipe, dataset, "recipe.yaml")->kind(), "value");
+}
+
+TEST_F(ValueGuidanceTest, AHeadRecordsTheRewardItSummedAndALoaderRefusesAnUnknownOne) {
+  const TrajectoryDataset dataset(toyRecords(20, 1), Normalizer::Kind::kLimits);
+  ValueTargetConfig targets{0.9, 0.0};
+  targets.reward = RewardTarget::kIncrease;
+  ValueObjective objective(dataset, toyValueConfig(dataset.actionDim() + dataset.obsDim()), 20,
+                           targets, 3);
+  Trainer trainer(objective, dataset.normalizer(), toyTrainer(10),
+                  {"toy", dataset.obsDim(), dataset.actionDim(), {}, "test"},
+                  (dir_ / "value").string());
+  trainer.run(false);
+  EXPECT_EQ(loadValueModel((dir_ / "value").string()).targets.reward, RewardTarget::kIncrease);
+  const fs::path config = dir_ / "value" / "config.yaml";
+  YAML::Node root = YAML::LoadFile(config.string());
+  root["network"]["reward"] = "delta";
+  std::ofstream(config) << root;
+  try {
+    loadValueModel((dir_ / "value").string());
+    FAIL() << "a head whose reward is 'delta' was loaded";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("field 'reward' is 'delta'"), std::string::npos)
+        << e.what();
+  }
 }
 
 // Diffuser's locomotion planning through the Planner interface: objective "return" samples the

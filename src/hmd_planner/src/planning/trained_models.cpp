@@ -155,6 +155,13 @@ ValueModel loadValueModel(const std::string& dir, InferencePath inference) {
   model.targets.termination_penalty = requireField<double>(network, "termination_penalty", file);
   // Written since fixed-horizon targets exist; older heads were trained to the trajectory's end.
   model.targets.return_horizon = optionalField<int>(network, "return_horizon", 0, file);
+  try {
+    // Written since reward increases exist; older heads summed the reward as recorded.
+    model.targets.reward =
+        parseRewardTarget(optionalField<std::string>(network, "reward", "recorded", file));
+  } catch (const std::invalid_argument& e) {
+    throw ModelError(file + ": network: " + e.what());
+  }
   model.target_mean = requireField<double>(network, "target_mean", file);
   model.target_std = requireField<double>(network, "target_std", file);
   if (!(model.target_std > 0.0)) throw ModelError(file + ": field 'target_std' must be > 0");

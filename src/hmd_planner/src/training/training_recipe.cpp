@@ -86,6 +86,12 @@ std::unique_ptr<TrainingObjective> makeObjective(const TrainingRecipe& recipe,
         optionalField<double>(network, "termination_penalty", targets.termination_penalty, where);
     targets.return_horizon =
         optionalField<int>(network, "return_horizon", targets.return_horizon, where);
+    try {
+      targets.reward = parseRewardTarget(
+          optionalField<std::string>(network, "reward", rewardTargetName(targets.reward), where));
+    } catch (const std::invalid_argument& e) {
+      throw ModelError(where + ": network: " + e.what());
+    }
     const YAML::Node diffusion = network["diffusion"];
     const int n_steps =
         diffusion ? optionalField<int>(diffusion, "n_steps", 20, where + ": network.diffusion")

@@ -9,6 +9,18 @@
 
 namespace hmd_planner {
 
+RewardTarget parseRewardTarget(const std::string& text) {
+  if (text == "recorded") return RewardTarget::kRecorded;
+  if (text == "increase") return RewardTarget::kIncrease;
+  throw std::invalid_argument("field 'reward' is '" + text +
+                              "': expected recorded (the data's reward) or increase (its increase "
+                              "over the previous step)");
+}
+
+std::string rewardTargetName(RewardTarget reward) {
+  return reward == RewardTarget::kIncrease ? "increase" : "recorded";
+}
+
 std::vector<std::vector<float>> discountedReturns(const TrajectoryDataset& dataset,
                                                   const ValueTargetConfig& targets) {
   std::vector<std::vector<float>> returns(static_cast<size_t>(dataset.trajectories()));
@@ -20,6 +32,12 @@ std::vector<std::vector<float>> discountedReturns(const TrajectoryDataset& datas
     std::vector<double> rewards(static_cast<size_t>(length));
     for (int t = 0; t < length; ++t) {
       rewards[static_cast<size_t>(t)] = dataset.row(i, t)[reward_column];
+    }
+    if (targets.reward == RewardTarget::kIncrease) {
+      for (int t = length - 1; t > 0; --t) {
+        rewards[static_cast<size_t>(t)] -= rewards[static_cast<size_t>(t - 1)];
+      }
+      if (length > 0) rewards.front() = 0.0;
     }
     if (terminated) rewards.back() += targets.termination_penalty;
     auto& out = returns[static_cast<size_t>(i)];
@@ -142,6 +160,7 @@ void ValueObjective::describe(YAML::Emitter& out) const {
   out << YAML::Key << "discount" << YAML::Value << targets_.discount;
   out << YAML::Key << "termination_penalty" << YAML::Value << targets_.termination_penalty;
   out << YAML::Key << "return_horizon" << YAML::Value << targets_.return_horizon;
+  out << YAML::Key << "reward" << YAML::Value << rewardTargetName(targets_.reward);
   out << YAML::Key << "target_mean" << YAML::Value << mean_;
   out << YAML::Key << "target_std" << YAML::Value << std_;
   out << YAML::EndMap;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "hmd_planner/diffusion/diffusion_schedule.h"
@@ -18,11 +19,24 @@ namespace hmd_planner {
 //! stitched PTE trajectory ends where its last target happened to end, so a return to its end
 //! mostly measures how much of it is left; K steps ahead do not depend on that. Starts with
 //! fewer than K steps left in a trajectory that did not terminate have no target.
+//!
+//! `reward` picks what the return sums: the data's reward as recorded, or its increase over the
+//! previous step (0 at a trajectory's first step). Where the reward counts what is done so far,
+//! as Kitchen's counts the subtasks done, the increase is the completions: the return to a
+//! stitched trajectory's end then counts the completions ahead of the window instead of growing
+//! with how much of the trajectory is left.
+enum class RewardTarget { kRecorded, kIncrease };
+
 struct ValueTargetConfig {
   double discount = 0.997;
   double termination_penalty = -100.0;
   int return_horizon = 0;  // 0: to the trajectory's end
+  RewardTarget reward = RewardTarget::kRecorded;
 };
+
+//! "recorded" or "increase"; anything else throws std::invalid_argument naming field 'reward'.
+RewardTarget parseRewardTarget(const std::string& text);
+std::string rewardTargetName(RewardTarget reward);
 
 //! The target at every step of every trajectory, returns[trajectory][t]; NaN where a
 //! fixed-horizon return has fewer than `return_horizon` steps to sum.
