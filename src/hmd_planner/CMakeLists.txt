@@ -56,6 +56,7 @@ add_library(hmd_diffusion
   src/control/controller.cpp
   src/control/closed_loop.cpp
   src/evaluation/evaluation.cpp
+  src/evaluation/episode_journal.cpp
   src/rl/replay_buffer.cpp
   src/rl/sac_agent.cpp
   src/rl/sac_trainer.cpp

@@ -2,11 +2,13 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "hmd_planner/control/action_controllers.h"
+#include "hmd_planner/evaluation/episode_journal.h"
 #include "hmd_planner/evaluation/evaluation.h"
 #include "hmd_planner/planning/recursive_planner.h"
 #include "hmd_planner/rl/policy_collector.h"
@@ -245,6 +247,85 @@ TEST_F(LocomotionControlTest, ReturnEvaluationReplansEveryStepUntilTheEpisodeEnd
     EpisodeResult mismatched = first;
     mismatched.planned.conservativeResize(2, Eigen::NoChange);
     EXPECT_THROW(toTrajectoryCsv(mismatched), std::invalid_argument);
+  }
+}
+
+// A killed evaluation resumes: the journal holds each finished episode as it ends, a run with
+// it skips those seeds and gives the summary one uninterrupted run gives, a torn last line
+// reruns its episode, and another protocol's journal is moved aside, not read or deleted.
+TEST_F(LocomotionControlTest, AnEvaluationResumesFromItsJournalAtTheSeedsItHadNotFinished) {
+  const auto guided = planner(true, true);
+  EvalConfig config;
+  config.seeds = 3;
+  config.threads = 1;
+  const fs::path path = dir_ / "eval.json.episodes";
+  fs::remove(path);
+  fs::remove(fs::path(path.string() + ".stale"));
+  EvalSummary whole;
+  {
+    EpisodeJournal journal(path.string(), "protocol A");
+    whole = evaluate(*guided, config, {}, &journal);
+    EXPECT_EQ(journal.finished().size(), 3U);
+  }
+  std::vector<std::string> lines;
+  {
+    std::ifstream in(path);
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+  }
+  ASSERT_EQ(lines.size(), 4U);  // the identity, then one line per episode
+  EXPECT_EQ(lines[0], "hmd_eval episodes/1 protocol A");
+  {
+    // Killed while writing the third episode's line.
+    std::ofstream out(path, std::ios::trunc);
+    out << lines[0] << "\n"
+        << lines[1] << "\n"
+        << lines[2] << "\n"
+        << lines[3].substr(0, lines[3].size() / 2);
+  }
+  EpisodeJournal journal(path.string(), "protocol A");
+  EXPECT_FALSE(journal.setAside());
+  ASSERT_EQ(journal.finished().size(), 2U);
+  std::vector<int> progress;
+  const EvalSummary resumed = evaluate(
+      *guided, config, [&](int done) { progress.push_back(done); }, &journal);
+  EXPECT_EQ(progress, (std::vector<int>{2, 3}));
+  ASSERT_EQ(resumed.episodes.size(), 3U);
+  for (size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(resumed.episodes[i].seed, whole.episodes[i].seed);
+    EXPECT_EQ(resumed.episodes[i].score, whole.episodes[i].score) << i;
+    EXPECT_EQ(resumed.episodes[i].episode_return, whole.episodes[i].episode_return) << i;
+    EXPECT_EQ(resumed.episodes[i].steps, whole.episodes[i].steps) << i;
+    EXPECT_EQ(resumed.episodes[i].terminated, whole.episodes[i].terminated) << i;
+    EXPECT_EQ(resumed.episodes[i].replans, whole.episodes[i].replans) << i;
+  }
+  // Seeds 0 and 1 came from the journal (no states kept), seed 2 ran again.
+  EXPECT_EQ(resumed.episodes[0].executed.rows(), 0);
+  EXPECT_EQ(resumed.episodes[1].executed.rows(), 0);
+  EXPECT_EQ(resumed.episodes[2].executed.rows(), resumed.episodes[2].steps + 1);
+  EXPECT_EQ(resumed.mean, whole.mean);
+  EXPECT_EQ(resumed.stderr_, whole.stderr_);
+  EXPECT_EQ(resumed.survival_rate, whole.survival_rate);
+  EXPECT_EQ(resumed.mean_steps, whole.mean_steps);
+
+  EpisodeJournal other(path.string(), "protocol B");
+  EXPECT_TRUE(other.setAside());
+  EXPECT_TRUE(other.finished().empty());
+  EXPECT_TRUE(fs::exists(path.string() + ".stale"));
+  std::ifstream stale(path.string() + ".stale");
+  std::string stale_header;
+  std::getline(stale, stale_header);
+  EXPECT_EQ(stale_header, "hmd_eval episodes/1 protocol A");
+
+  {
+    std::ofstream out(path, std::ios::trunc);
+    out << "hmd_eval episodes/1 protocol B\n" << lines[1] << "\nnot an episode\n";
+  }
+  try {
+    EpisodeJournal broken(path.string(), "protocol B");
+    FAIL() << "a malformed line was read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("line 3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
   }
 }
 

@@ -11,14 +11,75 @@
 // `--trajectory FILE.csv` writes the first episode's states per step: the executed state and,
 // for return tasks, the one the decision before planned for that step (to see whether the
 // controller follows the plan, or the plan goes anywhere).
+// With --out FILE.json, every finished episode is journaled in FILE.json.episodes until FILE.json
+// is written: run again with the same planner files and flags, a killed evaluation resumes at the
+// seeds it had not finished (episode_journal.h).
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <optional>
+#include <sstream>
+#include <vector>
 
+#include "hmd_planner/evaluation/episode_journal.h"
 #include "hmd_planner/evaluation/evaluation.h"
 #include "hmd_planner/planning/model_files.h"
 #include "hmd_sim/cli_args.h"
 #include "hmd_sim/progress.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// FNV-1a over every file of the planner directory (relative path and bytes, in path order): a
+// retrained planner's episodes never resume from the old one's journal.
+std::string plannerFilesHash(const std::string& dir) {
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+    if (entry.is_regular_file()) files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  uint64_t hash = 14695981039346656037ULL;
+  auto mix = [&hash](const char* data, std::streamsize size) {
+    for (std::streamsize i = 0; i < size; ++i) {
+      hash = (hash ^ static_cast<unsigned char>(data[i])) * 1099511628211ULL;
+    }
+  };
+  std::vector<char> buffer(1 << 16);
+  for (const fs::path& file : files) {
+    const std::string name = fs::relative(file, dir).string();
+    mix(name.c_str(), static_cast<std::streamsize>(name.size() + 1));
+    std::ifstream in(file, std::ios::binary);
+    while (in.read(buffer.data(), static_cast<std::streamsize>(buffer.size())) || in.gcount() > 0) {
+      mix(buffer.data(), in.gcount());
+    }
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(hash));
+  return hex;
+}
+
+// Everything an episode's result depends on besides its seed: the planner's files, the flags
+// that set the protocol and LibTorch's threads per episode (evaluate() gives each episode one
+// thread when episodes run side by side).
+std::string journalIdentity(const std::string& planner_dir, const std::string& inference,
+                            const hmd_planner::EvalConfig& c) {
+  std::ostringstream id;
+  id.precision(17);
+  const int episode_threads = std::min(c.threads, c.seeds) > 1 ? 1 : c.threads;
+  id << "planner=" << fs::canonical(planner_dir).string()
+     << " files=" << plannerFilesHash(planner_dir) << " inference=" << inference
+     << " task=" << c.task << " controller=" << c.controller << " candidates=" << c.candidates
+     << " sampler=" << c.sampler << " steps=" << c.steps << " eta=" << c.eta
+     << " free_radius=" << c.free_radius << " replan_every=" << c.replan_every
+     << " replan_steps=" << c.replan_steps << " replan_lookahead=" << c.replan_lookahead
+     << " warm_start_noise=" << c.warm_start_noise << " episode_threads=" << episode_threads;
+  return id.str();
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace hmd_planner;
@@ -49,9 +110,32 @@ int main(int argc, char** argv) {
     config.replan_lookahead =
         static_cast<int>(args.integer("replan-lookahead", config.replan_lookahead, 1, 100000));
     config.warm_start_noise = args.real("warm-start-noise", 0.0, 0.0, 1.0);
-    hmd_sim::ProgressLine line(std::cout, "episodes", config.seeds, "episodes");
-    const EvalSummary summary = evaluate(*planner, config, [&](int done) { line.update(done); });
-    line.finish(config.seeds);
+    std::optional<EpisodeJournal> journal;
+    int resumed = 0;  // episodes read back from the journal: the progress line counts the rest
+    if (args.has("out")) {
+      journal.emplace(
+          args.text("out", "") + ".episodes",
+          journalIdentity(args.requiredText("planner"), args.text("inference", ""), config));
+      if (journal->setAside()) {
+        std::printf("%s was written for another planner or protocol: moved to %s.stale\n",
+                    journal->path().c_str(), journal->path().c_str());
+      }
+      // The first episode's states are drawn or written below, and a journal keeps none.
+      if (args.has("png") || args.has("trajectory")) journal->forget(config.first_seed);
+      for (int i = 0; i < config.seeds; ++i) {
+        resumed += static_cast<int>(
+            journal->finished().count(config.first_seed + static_cast<uint64_t>(i)));
+      }
+      if (resumed > 0) {
+        std::printf("resuming: %d of %d episodes from %s\n", resumed, config.seeds,
+                    journal->path().c_str());
+      }
+    }
+    hmd_sim::ProgressLine line(std::cout, "episodes", config.seeds - resumed, "episodes");
+    const EvalSummary summary = evaluate(
+        *planner, config, [&](int done) { line.update(done - resumed); },
+        journal ? &*journal : nullptr);
+    line.finish(config.seeds - resumed);
     const EvalConfig& protocol = summary.protocol;
     if (planner->scene().hasGoal()) {
       std::printf(
@@ -100,6 +184,7 @@ int main(int argc, char** argv) {
     if (args.has("out")) {
       const std::string path = args.text("out", "");
       writeTextAtomically(path, toJson(summary));
+      journal->remove();
       std::printf("wrote %s\n", path.c_str());
     }
     return 0;

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cmath>
 #include <exception>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <random>
@@ -14,6 +15,7 @@
 
 #include "hmd_planner/control/action_controllers.h"
 #include "hmd_planner/control/closed_loop.h"
+#include "hmd_planner/evaluation/episode_journal.h"
 
 namespace hmd_planner {
 
@@ -192,7 +194,7 @@ EpisodeResult runEpisode(Planner& planner, const EvalConfig& config, uint64_t se
 }  // namespace
 
 EvalSummary evaluate(Planner& planner, const EvalConfig& config,
-                     const std::function<void(int)>& progress) {
+                     const std::function<void(int)>& progress, EpisodeJournal* journal) {
   if (config.seeds < 1) throw std::invalid_argument("seeds: expected at least 1");
   if (config.replan_every < -1) {
     throw std::invalid_argument("replan_every: expected >= 0, or -1 for the task's default");
@@ -209,30 +211,50 @@ EvalSummary evaluate(Planner& planner, const EvalConfig& config,
   summary.task = summary.protocol.task;
   const EvalConfig& protocol = summary.protocol;
   summary.episodes.resize(static_cast<size_t>(config.seeds));
+  const std::map<uint64_t, EpisodeResult> no_journal;
+  const std::map<uint64_t, EpisodeResult>& finished =
+      journal != nullptr ? journal->finished() : no_journal;
+  std::vector<int> pending;  // indices of the seeds to run
+  for (int i = 0; i < config.seeds; ++i) {
+    const uint64_t seed = config.first_seed + static_cast<uint64_t>(i);
+    const auto kept = finished.find(seed);
+    if (kept != finished.end()) {
+      summary.episodes[static_cast<size_t>(i)] = kept->second;
+    } else {
+      pending.push_back(i);
+    }
+  }
   // Episodes run in parallel; each keeps LibTorch to one thread so they do not oversubscribe.
   const int previous_threads = torch::get_num_threads();
-  const int workers = std::max(1, std::min(config.threads, config.seeds));
-  torch::set_num_threads(workers > 1 ? 1 : std::max(1, config.threads));
+  // LibTorch's thread count follows the whole run's workers, so an episode resumed alone runs
+  // with the threads it would have had in one uninterrupted run (its bits depend on them).
+  const int run_workers = std::max(1, std::min(config.threads, config.seeds));
+  torch::set_num_threads(run_workers > 1 ? 1 : std::max(1, config.threads));
+  const int pending_count = static_cast<int>(pending.size());
+  const int workers = std::max(1, std::min(run_workers, pending_count));
   std::atomic<int> next{0};
-  std::atomic<int> done{0};
+  std::atomic<int> done{config.seeds - pending_count};
   std::mutex mutex;
+  if (progress && pending_count < config.seeds) progress(done);
   std::exception_ptr failure;
   std::vector<std::thread> threads;
   threads.reserve(static_cast<size_t>(workers));
   for (int w = 0; w < workers; ++w) {
     threads.emplace_back([&] {
       try {
-        for (int i = next++; i < config.seeds; i = next++) {
-          summary.episodes[static_cast<size_t>(i)] =
+        for (int k = next++; k < pending_count; k = next++) {
+          const auto i = static_cast<size_t>(pending[static_cast<size_t>(k)]);
+          summary.episodes[i] =
               runEpisode(planner, protocol, config.first_seed + static_cast<uint64_t>(i));
-          const int finished = ++done;
+          const int done_count = ++done;
           std::lock_guard<std::mutex> lock(mutex);
-          if (progress) progress(finished);
+          if (journal != nullptr) journal->record(summary.episodes[i]);
+          if (progress) progress(done_count);
         }
       } catch (...) {
         std::lock_guard<std::mutex> lock(mutex);
         if (!failure) failure = std::current_exception();
-        next = config.seeds;
+        next = pending_count;
       }
     });
   }

@@ -91,9 +91,14 @@ struct EvalSummary {
 //! (SceneAdapter::evaluationEpisode).
 using hmd_sim::EpisodeSetup;
 
-//! Runs every seed across `threads` worker threads in this process (no ROS).
+class EpisodeJournal;
+
+//! Runs every seed across `threads` worker threads in this process (no ROS). With a journal
+//! (episode_journal.h), seeds it holds are taken from it instead of run, and every episode that
+//! runs is recorded in it as it ends; `progress` counts both.
 EvalSummary evaluate(Planner& planner, const EvalConfig& config,
-                     const std::function<void(int done)>& progress = {});
+                     const std::function<void(int done)>& progress = {},
+                     EpisodeJournal* journal = nullptr);
 
 //! {"scene", "planner", "task", "seeds", "mean", "stderr", "scores", ...} as JSON text.
 std::string toJson(const EvalSummary& summary);
