@@ -567,6 +567,111 @@ TEST_F(ValueGuidanceTest, HmdReturnObjectiveGuidesTheTopLevelAndRefinesItDensely
   EXPECT_THROW(goal_only.plan(request), std::invalid_argument);
 }
 
+// HM-Diffuser planning actions beside states (windows with actions at both levels, as Diffuser
+// plans them): the top level is guided by a value of its windows with actions, refinement pins
+// only the parent's states, and the plan's actions are the dense level's own, so a planner with
+// an inverse-dynamics head returns the same actions as one without.
+TEST_F(ValueGuidanceTest, HmdPlanningActionsActsThroughItsDenseLevelsOwnActions) {
+  const auto records = expertHopper(5);
+  const TrajectoryDataset dataset(records, Normalizer::Kind::kGaussian);
+  const Provenance provenance{"hopper", dataset.obsDim(), dataset.actionDim(), {}, "test", {}};
+  DiffusionObjective diffusion_objective(
+      dataset, UNetConfig{14, 16, {1, 2}, 5, 2}, DiffusionConfig{20, false, false, 3, 10.0},
+      {{1, WindowSpec{8, 1, true}, {{0, 4}}}, {2, WindowSpec{8, 4, true}, {{0}}}},
+      ConditionMode::kStart, 4);
+  Trainer(diffusion_objective, dataset.normalizer(), toyTrainer(30), provenance,
+          (dir_ / "diffusion").string())
+      .run(false);
+  HeadObjective idm(dataset, HeadObjective::Head::kInverseDynamics, {32}, 1);
+  Trainer(idm, dataset.normalizer(), toyTrainer(20), provenance,
+          (dir_ / "inverse_dynamics").string())
+      .run(false);
+  ValueConfig top = jumpyHopperValue();
+  top.transition_dim = 14;
+  top.include_actions = true;
+  ValueObjective value_objective(dataset, top, 20, ValueTargetConfig{}, 3);
+  Trainer(value_objective, dataset.normalizer(), toyTrainer(30), provenance,
+          (dir_ / "value").string())
+      .run(false);
+  ValueConfig states_only = jumpyHopperValue();
+  ValueObjective states_objective(dataset, states_only, 20, ValueTargetConfig{}, 3);
+  Trainer(states_objective, dataset.normalizer(), toyTrainer(2), provenance,
+          (dir_ / "states_value").string())
+      .run(false);
+
+  const auto scene = hmd_sim::makeSceneAdapter("hopper");
+  const LevelLayout layout{{1, 4}, 7, 8};
+  auto planner = [&](const std::string& value_dir, bool with_idm) {
+    std::optional<HeadModel> head;
+    if (with_idm) head = loadHeadModel((dir_ / "inverse_dynamics").string(), "inverse_dynamics");
+    return RecursivePlanner(scene, loadDiffusionModel((dir_ / "diffusion").string()), std::nullopt,
+                            std::move(head), layout, SamplerSettings{"ddpm", 20, 0.0}, 4,
+                            loadValueModel((dir_ / value_dir).string()), GuideSettings{});
+  };
+  RecursivePlanner hmd = planner("value", false);
+  PlanRequest request;
+  request.objective = "return";
+  request.seed = 3;
+  request.start =
+      Eigen::Map<const Eigen::VectorXf>(records.front().observationAt(0), 11).cast<double>();
+  const PlanResult plan = hmd.plan(request);
+  ASSERT_EQ(plan.candidate_value.size(), 4U);
+  ASSERT_EQ(plan.levels.size(), 2U);
+  ASSERT_EQ(plan.levels[0].states.cols(), 11);
+  ASSERT_EQ(plan.dense.rows(), 29);
+  ASSERT_EQ(plan.dense.cols(), 11);
+  EXPECT_LT((plan.dense.row(0).transpose() - request.start).norm(), 1e-4);
+  for (int k = 0; k < 8; ++k) {
+    EXPECT_LT((plan.dense.row(Eigen::Index{4} * k) - plan.levels[0].states.row(k)).norm(), 1e-4)
+        << k;
+  }
+  // Actions without an inverse-dynamics head: the dense level's, one per step between states.
+  ASSERT_EQ(plan.actions.rows(), 28);
+  ASSERT_EQ(plan.actions.cols(), 3);
+  EXPECT_TRUE(plan.actions.allFinite());
+  EXPECT_GT(plan.actions.cwiseAbs().maxCoeff(), 0.0);
+  const PlanResult with_idm = planner("value", true).plan(request);
+  EXPECT_EQ(with_idm.actions, plan.actions);
+  EXPECT_EQ(with_idm.dense, plan.dense);
+
+  // The closed loop acts through the plan's actions, replanning every step.
+  const auto env = scene->makeEnv();
+  env->reset(hmd_sim::ResetRequest{0, std::nullopt, std::nullopt});
+  ClosedLoop loop([&](const PlanRequest& r) { return hmd.plan(r); }, scene,
+                  ReplanSchedule{1, 2, 26},
+                  std::make_unique<PlanActionController>(env->actionBounds()));
+  PlanRequest first = request;
+  first.start = env->observation();
+  loop.begin(first);
+  for (int t = 0; t < 3; ++t) {
+    const Eigen::VectorXd action = loop.act(env->observation());
+    ASSERT_EQ(action.size(), 3);
+    EXPECT_TRUE(action.allFinite());
+    env->step(action);
+  }
+  EXPECT_EQ(loop.replans(), 2);
+
+  // A states-only value head cannot score windows with actions; the message says so.
+  try {
+    planner("states_value", false);
+    FAIL() << "expected the states-only value head to be refused";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("stride 4, with actions"), std::string::npos) << e.what();
+  }
+  // A warm start cannot rebuild the jumpy level's actions: refused, naming the field.
+  PlanRequest warm = request;
+  warm.warm_start.levels = plan.levels;
+  warm.warm_start.actions = plan.actions;
+  warm.warm_start.steps_executed = 1;
+  warm.warm_start.noise = 0.5;
+  try {
+    hmd.plan(warm);
+    FAIL() << "expected the warm start to be refused";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("warm_start"), std::string::npos) << e.what();
+  }
+}
+
 // Hierarchical Diffuser's return planning: a value head of the high model's windows (8 states
 // 4 steps apart) guides the high level over its whole window; the low model fills each segment.
 TEST_F(ValueGuidanceTest, HdReturnObjectiveGuidesTheHighLevelOverItsWholeWindow) {

@@ -20,6 +20,18 @@ torch::Tensor unnormalizeObs(const DiffusionModel& model, const torch::Tensor& o
   return model.header.normalizer.unnormalizeColumns(obs, model.header.action_dim);
 }
 
+// The action channels the model plans before the observation in every window: the dataset's
+// action_dim when its windows include actions (every level's alike, as training requires), else 0.
+int64_t plannedActionDim(const DiffusionModel& model) {
+  return model.levels.front().window.include_actions ? model.header.action_dim : 0;
+}
+
+// The observation columns of normalised windows [..., da + obs_dim], unnormalised.
+torch::Tensor unnormalizeStates(const DiffusionModel& model, const torch::Tensor& x) {
+  const int64_t da = plannedActionDim(model);
+  return unnormalizeObs(model, x.slice(-1, da, da + model.header.obs_dim));
+}
+
 // Actions between consecutive dense states from the inverse-dynamics head (empty without one).
 Eigen::MatrixXd inferDenseActions(const std::optional<HeadModel>& head,
                                   const Eigen::MatrixXd& dense) {
@@ -134,10 +146,17 @@ RecursivePlanner::RecursivePlanner(std::shared_ptr<const hmd_sim::SceneAdapter> 
                                 std::to_string(depth_->mlp->config().output_dim) +
                                 " levels, the planner has " + std::to_string(layout_.levels()));
   }
+  for (const LevelWindow& level : model_.levels) {
+    if (level.window.include_actions != model_.levels.front().window.include_actions) {
+      throw std::invalid_argument(
+          "hmd: the diffusion model's levels must all plan actions or all plan states only");
+    }
+  }
   guide_.validate();
   if (value_) {
-    requireValueFits(*value_, model_, WindowSpec{layout_.window, layout_.strides.back(), false},
-                     obs_dim_, "the top level");
+    const bool actions = plannedActionDim(model_) > 0;
+    requireValueFits(*value_, model_, WindowSpec{layout_.window, layout_.strides.back(), actions},
+                     static_cast<int>(plannedActionDim(model_)) + obs_dim_, "the top level");
   }
 }
 
@@ -161,13 +180,19 @@ torch::Tensor RecursivePlanner::refine(const torch::Tensor& parent, int level,
   const int g = layout_.segmentsPerWindow(level);
   const int64_t windows = first_only ? 1 : (segments + g - 1) / g;
   const int64_t dim = parent.size(2);
+  // Only the parent's states pin the windows: a model that plans actions chooses them at each
+  // level for its own steps (a jumpy level's action at a subgoal says little about the dense
+  // step that follows it).
+  const int64_t da = plannedActionDim(model_);
   Inpainting condition(candidates * windows, layout_.window, dim);
   for (int64_t c = 0; c < candidates; ++c) {
     for (int64_t w = 0; w < windows; ++w) {
       const int64_t row = c * windows + w;
       const int64_t first = w * g;
       const int64_t count = std::min<int64_t>(g, segments - first);
-      for (int64_t k = 0; k <= count; ++k) condition.setSample(row, k * m, 0, parent[c][first + k]);
+      for (int64_t k = 0; k <= count; ++k) {
+        condition.setSample(row, k * m, da, parent[c][first + k].slice(0, da, dim));
+      }
     }
   }
   const torch::Tensor levels = torch::full({candidates * windows}, level, torch::kLong);
@@ -192,6 +217,13 @@ torch::Tensor RecursivePlanner::refine(const torch::Tensor& parent, int level,
 }
 
 PlanResult RecursivePlanner::sample(const ValidatedRequest& validated, at::Generator& generator) {
+  if (plannedActionDim(model_) > 0 && validated.request.warm_start.active()) {
+    // The warm prior rebuilds windows from the followed plan's states and dense actions, and a
+    // jumpy level's actions are not kept in a plan.
+    throw std::invalid_argument(
+        "warm_start: this hmd planner plans actions, which a warm start cannot rebuild for its "
+        "jumpy levels; send the request without one");
+  }
   if (validated.request.objective == "return") return sampleForReturn(validated, generator);
   const PlanRequest& request = validated.request;
   const Eigen::VectorXd& goal = validated.goal;
@@ -203,10 +235,10 @@ PlanResult RecursivePlanner::sample(const ValidatedRequest& validated, at::Gener
     top = budget > 0 ? layout_.levelFor(budget) : ponder(request.start.head<2>(), goal.head<2>());
   }
   const int intervals = budget > 0 ? layout_.intervalsFor(top, budget) : layout_.top_intervals;
-  const int64_t dim = obs_dim_;
-  Inpainting condition(candidates, layout_.window, dim);
-  condition.set(0, 0, normalizeObs(model_, request.start));
-  condition.set(intervals, 0, normalizeObs(model_, goal));
+  const int64_t da = plannedActionDim(model_);
+  Inpainting condition(candidates, layout_.window, da + obs_dim_);
+  condition.set(0, da, normalizeObs(model_, request.start));
+  condition.set(intervals, da, normalizeObs(model_, goal));
   const torch::Tensor top_levels = torch::full({candidates}, top, torch::kLong);
   const torch::Tensor prior =
       warmPrior(validated, model_, layout_.strides[static_cast<size_t>(top - 1)], {0},
@@ -222,7 +254,7 @@ PlanResult RecursivePlanner::sample(const ValidatedRequest& validated, at::Gener
   std::vector<Eigen::MatrixXd> dense;
   dense.reserve(static_cast<size_t>(candidates));
   for (int64_t c = 0; c < candidates; ++c) {
-    dense.push_back(toEigen(unnormalizeObs(model_, states[c])));
+    dense.push_back(toEigen(unnormalizeStates(model_, states[c])));
   }
   PlanResult result;
   const int best = pickCandidate(dense, result);
@@ -235,10 +267,18 @@ PlanResult RecursivePlanner::assemble(const std::vector<torch::Tensor>& per_leve
   for (size_t i = 0; i < per_level.size(); ++i) {
     const int level = top - static_cast<int>(i);
     result.levels.push_back({level, layout_.strides[static_cast<size_t>(level - 1)],
-                             toEigen(unnormalizeObs(model_, per_level[i][best]))});
+                             toEigen(unnormalizeStates(model_, per_level[i][best]))});
   }
-  result.dense = toEigen(unnormalizeObs(model_, per_level.back()[best]));
-  result.actions = inferDenseActions(inverse_dynamics_, result.dense);
+  result.dense = toEigen(unnormalizeStates(model_, per_level.back()[best]));
+  const int64_t da = plannedActionDim(model_);
+  if (da > 0) {
+    // The dense level's own actions: row t leads from dense state t to t + 1, as Diffuser's.
+    const torch::Tensor dense = per_level.back()[best];
+    result.actions = toEigen(model_.header.normalizer.unnormalizeColumns(
+        dense.slice(0, 0, dense.size(0) - 1).slice(1, 0, da), 0));
+  } else {
+    result.actions = inferDenseActions(inverse_dynamics_, result.dense);
+  }
   return result;
 }
 
@@ -246,8 +286,9 @@ PlanResult RecursivePlanner::sampleForReturn(const ValidatedRequest& validated,
                                              at::Generator& generator) {
   const int candidates = validated.candidates;
   const int top = layout_.levels();
-  Inpainting condition(candidates, layout_.window, obs_dim_);
-  condition.set(0, 0, normalizeObs(model_, validated.request.start));
+  const int64_t da = plannedActionDim(model_);
+  Inpainting condition(candidates, layout_.window, da + obs_dim_);
+  condition.set(0, da, normalizeObs(model_, validated.request.start));
   const torch::Tensor top_levels = torch::full({candidates}, top, torch::kLong);
   const torch::Tensor prior =
       warmPrior(validated, model_, layout_.strides.back(), {0}, layout_.window, candidates);

@@ -40,7 +40,10 @@ class RecursivePlanner : public Planner {
   //! guidance, refines every candidate down to the dense level by inpainting as for goals, and
   //! keeps the candidate whose top-level window the value ranks highest. The value must score
   //! the top level's windows: `window` observations `strides.back()` steps apart, on the model's
-  //! schedule (std::invalid_argument otherwise).
+  //! schedule (std::invalid_argument otherwise). A model whose windows hold actions beside the
+  //! observations (every level's alike; its value head's windows hold them too) plans them: the
+  //! plan's actions are the dense level's own, not the inverse-dynamics head's, and a warm start
+  //! is refused (a plan keeps no jumpy level's actions to rebuild).
   RecursivePlanner(std::shared_ptr<const hmd_sim::SceneAdapter> scene, DiffusionModel diffusion,
                    std::optional<HeadModel> depth, std::optional<HeadModel> inverse_dynamics,
                    LevelLayout layout, SamplerSettings defaults, int candidates,
