@@ -113,6 +113,31 @@ class ValueGuidanceTest : public ::testing::Test {
     return loadValueModel((dir_ / "value").string());
   }
 
+  // A tiny HM-Diffuser on hopper windows (levels j = (1, 4), 8 states; with_actions: actions
+  // beside the states at both levels, Diffuser's action weight), an inverse-dynamics head and the
+  // top level's value head (`top`), trained briefly into dir_/{diffusion, inverse_dynamics, value}.
+  void trainTinyHmd(const TrajectoryDataset& dataset, bool with_actions,
+                    const ValueConfig& top) const {
+    const Provenance provenance{"hopper", dataset.obsDim(), dataset.actionDim(), {}, "test", {}};
+    const int da = with_actions ? dataset.actionDim() : 0;
+    DiffusionObjective diffusion_objective(
+        dataset, UNetConfig{da + dataset.obsDim(), 16, {1, 2}, 5, 2},
+        DiffusionConfig{20, false, false, da, with_actions ? 10.0 : 1.0},
+        {{1, WindowSpec{8, 1, with_actions}, {{0, 4}}}, {2, WindowSpec{8, 4, with_actions}, {{0}}}},
+        ConditionMode::kStart, 4);
+    Trainer(diffusion_objective, dataset.normalizer(), toyTrainer(30), provenance,
+            (dir_ / "diffusion").string())
+        .run(false);
+    HeadObjective idm(dataset, HeadObjective::Head::kInverseDynamics, {32}, 1);
+    Trainer(idm, dataset.normalizer(), toyTrainer(20), provenance,
+            (dir_ / "inverse_dynamics").string())
+        .run(false);
+    ValueObjective value_objective(dataset, top, 20, ValueTargetConfig{}, 3);
+    Trainer(value_objective, dataset.normalizer(), toyTrainer(30), provenance,
+            (dir_ / "value").string())
+        .run(false);
+  }
+
   fs::path dir_;
 };
 
@@ -480,22 +505,8 @@ TEST_F(ValueGuidanceTest, HmdReturnObjectiveGuidesTheTopLevelAndRefinesItDensely
   const auto records = expertHopper(4);
   const TrajectoryDataset dataset(records, Normalizer::Kind::kGaussian);
   const Provenance provenance{"hopper", dataset.obsDim(), dataset.actionDim(), {}, "test", {}};
-  DiffusionObjective diffusion_objective(
-      dataset, UNetConfig{11, 16, {1, 2}, 5, 2}, DiffusionConfig{20, false, false, 0, 1.0},
-      {{1, WindowSpec{8, 1, false}, {{0, 4}}}, {2, WindowSpec{8, 4, false}, {{0}}}},
-      ConditionMode::kStart, 4);
-  Trainer(diffusion_objective, dataset.normalizer(), toyTrainer(30), provenance,
-          (dir_ / "diffusion").string())
-      .run(false);
-  HeadObjective idm(dataset, HeadObjective::Head::kInverseDynamics, {32}, 1);
-  Trainer(idm, dataset.normalizer(), toyTrainer(20), provenance,
-          (dir_ / "inverse_dynamics").string())
-      .run(false);
   const ValueConfig top = jumpyHopperValue();
-  ValueObjective value_objective(dataset, top, 20, ValueTargetConfig{}, 3);
-  Trainer(value_objective, dataset.normalizer(), toyTrainer(30), provenance,
-          (dir_ / "value").string())
-      .run(false);
+  trainTinyHmd(dataset, false, top);
 
   const auto scene = hmd_sim::makeSceneAdapter("hopper");
   const LevelLayout layout{{1, 4}, 7, 8};
@@ -575,26 +586,11 @@ TEST_F(ValueGuidanceTest, HmdPlanningActionsActsThroughItsDenseLevelsOwnActions)
   const auto records = expertHopper(5);
   const TrajectoryDataset dataset(records, Normalizer::Kind::kGaussian);
   const Provenance provenance{"hopper", dataset.obsDim(), dataset.actionDim(), {}, "test", {}};
-  DiffusionObjective diffusion_objective(
-      dataset, UNetConfig{14, 16, {1, 2}, 5, 2}, DiffusionConfig{20, false, false, 3, 10.0},
-      {{1, WindowSpec{8, 1, true}, {{0, 4}}}, {2, WindowSpec{8, 4, true}, {{0}}}},
-      ConditionMode::kStart, 4);
-  Trainer(diffusion_objective, dataset.normalizer(), toyTrainer(30), provenance,
-          (dir_ / "diffusion").string())
-      .run(false);
-  HeadObjective idm(dataset, HeadObjective::Head::kInverseDynamics, {32}, 1);
-  Trainer(idm, dataset.normalizer(), toyTrainer(20), provenance,
-          (dir_ / "inverse_dynamics").string())
-      .run(false);
   ValueConfig top = jumpyHopperValue();
   top.transition_dim = 14;
   top.include_actions = true;
-  ValueObjective value_objective(dataset, top, 20, ValueTargetConfig{}, 3);
-  Trainer(value_objective, dataset.normalizer(), toyTrainer(30), provenance,
-          (dir_ / "value").string())
-      .run(false);
-  ValueConfig states_only = jumpyHopperValue();
-  ValueObjective states_objective(dataset, states_only, 20, ValueTargetConfig{}, 3);
+  trainTinyHmd(dataset, true, top);
+  ValueObjective states_objective(dataset, jumpyHopperValue(), 20, ValueTargetConfig{}, 3);
   Trainer(states_objective, dataset.normalizer(), toyTrainer(2), provenance,
           (dir_ / "states_value").string())
       .run(false);

@@ -62,20 +62,19 @@ std::string plannerFilesHash(const std::string& dir) {
 }
 
 // Everything an episode's result depends on besides its seed: the planner's files, the flags
-// that set the protocol and LibTorch's threads per episode (evaluate() gives each episode one
-// thread when episodes run side by side).
+// that set the protocol and LibTorch's threads per episode.
 std::string journalIdentity(const std::string& planner_dir, const std::string& inference,
                             const hmd_planner::EvalConfig& c) {
   std::ostringstream id;
   id.precision(17);
-  const int episode_threads = std::min(c.threads, c.seeds) > 1 ? 1 : c.threads;
   id << "planner=" << fs::canonical(planner_dir).string()
      << " files=" << plannerFilesHash(planner_dir) << " inference=" << inference
      << " task=" << c.task << " controller=" << c.controller << " candidates=" << c.candidates
      << " sampler=" << c.sampler << " steps=" << c.steps << " eta=" << c.eta
      << " free_radius=" << c.free_radius << " replan_every=" << c.replan_every
      << " replan_steps=" << c.replan_steps << " replan_lookahead=" << c.replan_lookahead
-     << " warm_start_noise=" << c.warm_start_noise << " episode_threads=" << episode_threads;
+     << " warm_start_noise=" << c.warm_start_noise
+     << " episode_threads=" << hmd_planner::episodeThreads(c);
   return id.str();
 }
 

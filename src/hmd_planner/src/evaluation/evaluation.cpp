@@ -1,5 +1,6 @@
 #include "hmd_planner/evaluation/evaluation.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <exception>
@@ -193,6 +194,10 @@ EpisodeResult runEpisode(Planner& planner, const EvalConfig& config, uint64_t se
 
 }  // namespace
 
+int episodeThreads(const EvalConfig& config) {
+  return std::min(config.threads, config.seeds) > 1 ? 1 : std::max(1, config.threads);
+}
+
 EvalSummary evaluate(Planner& planner, const EvalConfig& config,
                      const std::function<void(int)>& progress, EpisodeJournal* journal) {
   if (config.seeds < 1) throw std::invalid_argument("seeds: expected at least 1");
@@ -226,12 +231,11 @@ EvalSummary evaluate(Planner& planner, const EvalConfig& config,
   }
   // Episodes run in parallel; each keeps LibTorch to one thread so they do not oversubscribe.
   const int previous_threads = torch::get_num_threads();
-  // LibTorch's thread count follows the whole run's workers, so an episode resumed alone runs
-  // with the threads it would have had in one uninterrupted run (its bits depend on them).
-  const int run_workers = std::max(1, std::min(config.threads, config.seeds));
-  torch::set_num_threads(run_workers > 1 ? 1 : std::max(1, config.threads));
+  // LibTorch's thread count follows the whole run, so an episode resumed alone runs with the
+  // threads it would have had in one uninterrupted run.
+  torch::set_num_threads(episodeThreads(config));
   const int pending_count = static_cast<int>(pending.size());
-  const int workers = std::max(1, std::min(run_workers, pending_count));
+  const int workers = std::max(1, std::min({config.threads, config.seeds, pending_count}));
   std::atomic<int> next{0};
   std::atomic<int> done{config.seeds - pending_count};
   std::mutex mutex;

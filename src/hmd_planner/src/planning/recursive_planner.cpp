@@ -146,17 +146,13 @@ RecursivePlanner::RecursivePlanner(std::shared_ptr<const hmd_sim::SceneAdapter> 
                                 std::to_string(depth_->mlp->config().output_dim) +
                                 " levels, the planner has " + std::to_string(layout_.levels()));
   }
-  for (const LevelWindow& level : model_.levels) {
-    if (level.window.include_actions != model_.levels.front().window.include_actions) {
-      throw std::invalid_argument(
-          "hmd: the diffusion model's levels must all plan actions or all plan states only");
-    }
-  }
   guide_.validate();
   if (value_) {
-    const bool actions = plannedActionDim(model_) > 0;
-    requireValueFits(*value_, model_, WindowSpec{layout_.window, layout_.strides.back(), actions},
-                     static_cast<int>(plannedActionDim(model_)) + obs_dim_, "the top level");
+    // Every level plans actions or none does: loadDiffusionModel holds each level's channels to
+    // the U-Net's.
+    const int da = static_cast<int>(plannedActionDim(model_));
+    requireValueFits(*value_, model_, WindowSpec{layout_.window, layout_.strides.back(), da > 0},
+                     da + obs_dim_, "the top level");
   }
 }
 

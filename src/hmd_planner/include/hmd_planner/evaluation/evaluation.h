@@ -93,6 +93,10 @@ using hmd_sim::EpisodeSetup;
 
 class EpisodeJournal;
 
+//! LibTorch's threads for each episode of `config`: one when episodes run side by side, else
+//! `threads`. An episode's bits depend on it, so a journal (episode_journal.h) names it.
+int episodeThreads(const EvalConfig& config);
+
 //! Runs every seed across `threads` worker threads in this process (no ROS). With a journal
 //! (episode_journal.h), seeds it holds are taken from it instead of run, and every episode that
 //! runs is recorded in it as it ends; `progress` counts both.
