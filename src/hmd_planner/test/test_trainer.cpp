@@ -10,6 +10,7 @@
 #include "hmd_planner/training/plan_validity.h"
 #include "hmd_planner/training/trainer.h"
 #include "hmd_planner/training/training_recipe.h"
+#include "hmd_sim/dataset_bag.h"
 #include "hmd_sim/scene_registry.h"
 
 namespace fs = std::filesystem;
@@ -359,6 +360,74 @@ TEST_F(TrainerTest, RecipeFieldsForTrajectoriesAndLevelBatchesAreCheckedByName) 
     EXPECT_NE(std::string(e.what()).find("field 'network.level_batches' is 'alternate'"),
               std::string::npos)
         << e.what();
+  }
+}
+
+// A level's `datasets` replace the recipe's for that level alone (the dense level on recorded
+// segments, the jumpy ones on stitched rounds), normalised with the recipe's normaliser.
+TEST_F(TrainerTest, ALevelDrawsFromItsOwnDatasetsAndABadOneIsNamed) {
+  fs::create_directories(dir_);
+  const std::string own_bag = (dir_ / "own.bag").string();
+  hmd_sim::writeDatasetBag(own_bag, {records_.front()});
+  const std::string other_scene_bag = (dir_ / "medium.bag").string();
+  hmd_sim::writeDatasetBag(
+      other_scene_bag,
+      hmd_sim::makeSceneAdapter("maze2d-medium")->collectDemonstrations(400, 0, 1));
+  auto write = [&](const std::string& level_one_datasets) {
+    std::string path = (dir_ / "recipe.yaml").string();
+    std::ofstream(path) << "kind: diffusion\nout: " << (dir_ / "out").string()
+                        << "\ndatasets: [data.bag]\nnetwork:\n"
+                           "  unet: {base_dim: 16, dim_mults: [1, 2], num_levels: 2}\n"
+                           "  levels:\n"
+                           "    - {level: 1, window: {horizon: 8, stride: 1, include_actions: "
+                           "false}, conditions: [[0, 7]]"
+                        << level_one_datasets
+                        << "}\n"
+                           "    - {level: 2, window: {horizon: 8, stride: 2, include_actions: "
+                           "false}, conditions: [[0, 7]]}\n"
+                           "trainer: {steps: 1}\n";
+    return path;
+  };
+  const TrajectoryDataset dataset(records_, Normalizer::Kind::kLimits);
+  int64_t recipe_windows = 0;
+  for (int64_t i = 0; i < dataset.trajectories(); ++i) {
+    recipe_windows += std::max(0, dataset.length(i) - 7);
+  }
+  const std::string own = write(", datasets: [" + own_bag + "]");
+  auto objective = makeObjective(loadTrainingRecipe(own), dataset, own);
+  auto* diffusion = dynamic_cast<DiffusionObjective*>(objective.get());
+  ASSERT_NE(diffusion, nullptr);
+  EXPECT_EQ(diffusion->validWindows(0), records_.front().length() - 7);
+  EXPECT_EQ(diffusion->validWindows(1), [&] {
+    int64_t windows = 0;
+    for (int64_t i = 0; i < dataset.trajectories(); ++i) {
+      windows += std::max(0, dataset.length(i) - 14);
+    }
+    return windows;
+  }());
+  EXPECT_LT(diffusion->validWindows(0), recipe_windows);
+  auto generator = makeGenerator(5);
+  EXPECT_TRUE(std::isfinite(objective->loss(4, generator).item<double>()));
+  YAML::Emitter described;
+  objective->describe(described);
+  const YAML::Node levels = YAML::Load(described.c_str())["levels"];
+  EXPECT_EQ(levels[0]["datasets"].as<std::vector<std::string>>(),
+            std::vector<std::string>{own_bag});
+  EXPECT_FALSE(levels[1]["datasets"]);
+
+  const std::vector<std::pair<std::string, std::string>> refused{
+      {", datasets: []", "network.levels[0]: field 'datasets' is empty"},
+      {", datasets: [" + (dir_ / "missing.bag").string() + "]",
+       "network.levels[0]: field 'datasets': "},
+      {", datasets: [" + other_scene_bag + "]", "expected the recipe's maze2d-umaze"}};
+  for (const auto& [field, message] : refused) {
+    const std::string path = write(field);
+    try {
+      makeObjective(loadTrainingRecipe(path), dataset, path);
+      ADD_FAILURE() << "accepted" << field;
+    } catch (const ModelError& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
   }
 }
 

@@ -92,6 +92,16 @@ DiffusionObjective::DiffusionObjective(const TrajectoryDataset& dataset, const U
   if (levels_.empty()) throw std::invalid_argument("diffusion objective: no level windows");
   for (size_t i = 0; i < levels_.size(); ++i) {
     const WindowSpec& w = levels_[i].window;
+    const TrajectoryDataset& data = levels_[i].data ? *levels_[i].data : dataset;
+    if (data.scene() != dataset.scene() || data.obsDim() != dataset.obsDim() ||
+        data.actionDim() != dataset.actionDim()) {
+      throw std::invalid_argument(
+          "diffusion objective: level " + std::to_string(i) + "'s own data is " + data.scene() +
+          " (obs_dim " + std::to_string(data.obsDim()) + ", action_dim " +
+          std::to_string(data.actionDim()) + "), expected the recipe's " + dataset.scene() +
+          " (obs_dim " + std::to_string(dataset.obsDim()) + ", action_dim " +
+          std::to_string(dataset.actionDim()) + ")");
+    }
     const int channels = w.channels(dataset.actionDim(), dataset.obsDim());
     if (channels != unet.transition_dim) {
       throw std::invalid_argument("diffusion objective: level " + std::to_string(i) +
@@ -112,7 +122,7 @@ DiffusionObjective::DiffusionObjective(const TrajectoryDataset& dataset, const U
     }
     diffusion_.model()->requireLength(w.horizon);
     requireConditionIndices(levels_[i]);
-    samplers_.emplace_back(dataset, w, seed + 7919 * (i + 1));
+    samplers_.emplace_back(data, w, seed + 7919 * (i + 1));
   }
 }
 
@@ -169,7 +179,11 @@ void DiffusionObjective::describe(YAML::Emitter& out) const {
     emitConfig(out, level.window);
     out << YAML::Key << "conditions" << YAML::Value << YAML::BeginSeq;
     for (const auto& pattern : level.conditions) out << YAML::Flow << pattern;
-    out << YAML::EndSeq << YAML::EndMap;
+    out << YAML::EndSeq;
+    if (!level.data_bags.empty()) {
+      out << YAML::Key << "datasets" << YAML::Value << YAML::Flow << level.data_bags;
+    }
+    out << YAML::EndMap;
   }
   out << YAML::EndSeq << YAML::EndMap;
 }

@@ -5,6 +5,22 @@
 
 namespace hmd_planner {
 
+namespace {
+
+// A level's own bags, normalised as the recipe's dataset is: the planner keeps one normaliser.
+std::shared_ptr<const TrajectoryDataset> levelData(const LevelWindow& level,
+                                                   const TrajectoryDataset& dataset,
+                                                   const std::string& at) {
+  try {
+    return std::make_shared<const TrajectoryDataset>(TrajectoryDataset::readBags(level.data_bags),
+                                                     dataset.normalizer());
+  } catch (const std::exception& e) {
+    throw ModelError(at + ": field 'datasets': " + e.what());
+  }
+}
+
+}  // namespace
+
 TrainingRecipe loadTrainingRecipe(const std::string& path) {
   const YAML::Node root = loadYamlFile(path);
   TrainingRecipe recipe;
@@ -121,6 +137,16 @@ std::unique_ptr<TrainingObjective> makeObjective(const TrainingRecipe& recipe,
         {optionalField<int>(levels[i], "level", 0, at),
          parseWindowSpec(levels[i]["window"], at + ".window"),
          optionalField<std::vector<std::vector<int>>>(levels[i], "conditions", {}, at)});
+    windows.back().data_bags =
+        optionalField<std::vector<std::string>>(levels[i], "datasets", {}, at);
+    if (levels[i]["datasets"] && windows.back().data_bags.empty()) {
+      throw ModelError(at +
+                       ": field 'datasets' is empty: list the level's bags, or leave it out "
+                       "to draw from the recipe's datasets");
+    }
+    if (!windows.back().data_bags.empty()) {
+      windows.back().data = levelData(windows.back(), dataset, at);
+    }
   }
   const WindowSpec& first = windows.front().window;
   YAML::Node unet_node = network["unet"] ? YAML::Clone(network["unet"]) : YAML::Node();

@@ -48,6 +48,13 @@ struct LevelWindow {
   int level = 0;
   WindowSpec window;
   std::vector<std::vector<int>> conditions;
+  //! The level's own trajectories (a recipe's `levels[i].datasets`), normalised with the
+  //! objective's dataset's normaliser: e.g. the dense level on the recorded segments, whose
+  //! actions are the data's own, while the jumpy levels learn from stitched rounds. Null: the
+  //! objective's dataset.
+  std::shared_ptr<const TrajectoryDataset> data{};
+  //! The bags `data` was read from, recorded in the model's config.yaml.
+  std::vector<std::string> data_bags{};
 };
 
 //! The observation-column conditioning a planner applies for a window's first (and last) state.
@@ -77,6 +84,10 @@ class DiffusionObjective : public TrainingObjective {
   void setPrecision(Precision precision) override { diffusion_.model()->setPrecision(precision); }
 
   GaussianDiffusion& diffusion() { return diffusion_; }
+  //! Windows level `level_index` draws from (its own data's, when it has any).
+  int64_t validWindows(size_t level_index) const {
+    return samplers_.at(level_index).validWindows();
+  }
 
  private:
   torch::Tensor levelLoss(size_t level_index, int64_t batch, at::Generator& generator);
