@@ -1,0 +1,9 @@
+stage: pte-stitcher-1
+scene: kitchen-mixed
+artifact: src/hmd_pte/models/kitchen-mixed-segments-pte/stitcher
+seconds: 306
+threads: 1
+host_cpus: 2
+git_commit: 440c517
+finished: 2026-12-22T08:14:01Z
+steps: 20000
