@@ -1,0 +1,9 @@
+stage: hmd-x-diffusion-1
+scene: kitchen-mixed
+artifact: src/hmd_planner/models/extendable/kitchen-mixed/hmd-x/diffusion
+seconds: 1562
+threads: 1
+host_cpus: 2
+git_commit: 4e0476a
+finished: 2026-12-22T08:41:04Z
+steps: 79000
