@@ -1,0 +1,9 @@
+stage: hmd-x-value-1
+scene: kitchen-mixed
+artifact: src/hmd_planner/models/extendable/kitchen-mixed/hmd-x/value
+seconds: 786
+threads: 1
+host_cpus: 2
+git_commit: 8f476c0
+finished: 2026-12-22T08:54:10Z
+steps: 67500
