@@ -104,6 +104,9 @@ TEST_F(RunEpisodeTest, DrawsThePlanAsTheTorsoPath) {
       });
   tf2_ros::Buffer tf;
   tf2_ros::TransformListener listener(tf);
+  // A 30-step episode of the tiny model can end before a fresh subscription is connected, and
+  // the arrays published meanwhile are lost: connect first.
+  ASSERT_TRUE(waitUntil([&] { return sub.getNumPublishers() > 0; }, 10.0));
   hmd_msgs::RunEpisodeGoal goal;
   goal.seed = 2;
   goal.max_steps = 30;
