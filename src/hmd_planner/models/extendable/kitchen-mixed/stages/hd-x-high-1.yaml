@@ -1,0 +1,9 @@
+stage: hd-x-high-1
+scene: kitchen-mixed
+artifact: src/hmd_planner/models/extendable/kitchen-mixed/hd-x/high
+seconds: 609
+threads: 1
+host_cpus: 2
+git_commit: 5c05014
+finished: 2026-12-22T10:06:54Z
+steps: 31500
