@@ -1,0 +1,9 @@
+stage: hd-x-low-1
+scene: kitchen-mixed
+artifact: src/hmd_planner/models/extendable/kitchen-mixed/hd-x/low
+seconds: 851
+threads: 1
+host_cpus: 2
+git_commit: 3f51030
+finished: 2026-12-22T10:21:05Z
+steps: 42000
