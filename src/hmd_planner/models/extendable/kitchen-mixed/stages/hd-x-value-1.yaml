@@ -1,0 +1,9 @@
+stage: hd-x-value-1
+scene: kitchen-mixed
+artifact: src/hmd_planner/models/extendable/kitchen-mixed/hd-x/value
+seconds: 812
+threads: 1
+host_cpus: 2
+git_commit: 1a0f605
+finished: 2026-12-22T10:34:37Z
+steps: 67500
