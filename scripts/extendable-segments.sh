@@ -318,7 +318,7 @@ eval_row() {  # eval_row ROW: the row's evaluations on the committed planner, JS
     # every file of the planner it scored (a retrained row's files are newer, so it reruns).
     # One killed during an evaluation keeps its finished episodes in "$out.tmp.episodes", which
     # hmd_eval resumes from (a retrained planner's files hash differently, so it starts over).
-    if [[ -f "$out" && -z "$(find "$models/$row" -type f -newer "$out" -print -quit)" ]]; then
+    if [[ -f "$out" && -z "$(find -L "$models/$row" -type f -newer "$out" -print -quit)" ]]; then
       echo "== $out: kept, newer than every file of $models/$row"
     else
       protocol=(--seeds "$seeds")

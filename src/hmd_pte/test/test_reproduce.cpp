@@ -176,6 +176,12 @@ TEST_F(ReproduceScript, RunsEveryLocomotionStageAndEveryRowPlansForReturn) {
         << row;
   }
   EXPECT_TRUE(fs::exists(root_ / "hopper-work" / "eval-diffuser-return-full-1.json"));
+  // HD-X and HM-Diffuser-X train the same value and inverse-dynamics recipes on the same rounds:
+  // one thread gives the same weights, kept once (the later row links to the earlier one's).
+  for (const char* net : {"value", "inverse_dynamics"}) {
+    EXPECT_TRUE(fs::is_symlink(models / "hmd-x" / net)) << net << "\n" << log;
+    EXPECT_EQ(fs::canonical(models / "hmd-x" / net), fs::canonical(models / "hd-x" / net)) << net;
+  }
   // Diffuser plans the 8 states a segment holds, Diffuser-X Diffuser's 32.
   const YAML::Node flat_x =
       YAML::LoadFile((models / "diffuser-x" / "diffusion" / "config.yaml").string());
