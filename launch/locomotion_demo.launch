@@ -1,7 +1,7 @@
 <!-- Return-guided planning demo: sim + planner + controller, one return-maximising episode.
      roslaunch launch/locomotion_demo.launch [scene:=hopper|walker2d|kitchen] [task:=partial|mixed]
        [model:=DIR] [seed:=0] [controller:=actions|idm] [max_steps:=0] [rviz:=true]
-       [record:=true] [bag:=episode.bag] [hold:=seconds] [idm:=false]
+       [record:=true] [bag:=episode.bag] [hold:=seconds] [idm:=true|false]
      kitchen: the Panda through its URDF (robot_state_publisher), the hand's plan per level, the
      task set's subtasks as text; task is the sim node's task set (its default: partial).
      The planner replans every step (Diffuser's locomotion protocol); controller idm acts through
@@ -9,7 +9,11 @@
      long after the episode (rviz screenshots). -->
 <launch>
   <arg name="scene" default="hopper"/>
-  <arg name="model" default="$(dirname)/../src/hmd_planner/models/$(arg scene)-medium-segments-diffuser"/>
+  <arg name="task" default=""/>
+  <!-- The scene's shipped planner (README): hopper-medium-expert's and walker2d-medium's
+       Diffuser, the task set's HM-Diffuser-X on kitchen. -->
+  <arg name="shipped" default="$(eval {'hopper': 'hopper-medium-expert/diffuser', 'walker2d': 'walker2d-medium/diffuser', 'kitchen': 'kitchen-' + (task or 'partial') + '/hmd-x'}[scene])"/>
+  <arg name="model" default="$(dirname)/../src/hmd_planner/models/extendable/$(arg shipped)"/>
   <arg name="seed" default="0"/>
   <arg name="controller" default="actions"/>
   <arg name="max_steps" default="0"/>
@@ -17,9 +21,10 @@
   <arg name="record" default="false"/>
   <arg name="bag" default="$(dirname)/../data/$(arg scene)-demo-episode.bag"/>
   <arg name="hold" default="0"/>
-  <arg name="task" default=""/>
-  <!-- idm:=false for a model without an inverse-dynamics head (the actions controller only). -->
-  <arg name="idm" default="true"/>
+  <!-- The controller node loads model/inverse_dynamics when idm is true (it refuses a missing
+       one): the shipped kitchen planners have the head, the shipped hopper and walker2d Diffusers
+       act on their planned actions and have none. -->
+  <arg name="idm" default="$(eval scene == 'kitchen' or controller == 'idm')"/>
   <arg name="kitchen" value="$(eval scene == 'kitchen')"/>
   <param name="/use_sim_time" value="true"/>
   <node pkg="hmd_sim" type="sim_node" name="sim_node" output="log">
