@@ -1,12 +1,8 @@
 format: hmd_planner/1
-kind: hd
-scene: hopper
-high: high
-low: low
+kind: diffuser
+scene: kitchen
+diffusion: diffusion
 value: value
-inverse_dynamics: inverse_dynamics
-jump: 4
-top_intervals: 7
 guide: {scale: 0.1, n_guide_steps: 2, t_stopgrad: 2, scale_grad_by_std: true}
 sampler: ddim
 steps: 5

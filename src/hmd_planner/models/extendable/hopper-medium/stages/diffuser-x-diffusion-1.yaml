@@ -1,9 +1,0 @@
-stage: diffuser-x-diffusion-1
-scene: hopper-medium
-artifact: src/hmd_planner/models/extendable/hopper-medium/diffuser-x/diffusion
-seconds: 3823
-threads: 1
-host_cpus: 2
-git_commit: 32112da
-finished: 2026-12-18T17:46:44Z
-steps: 51000

@@ -1,9 +1,0 @@
-stage: diffuser-x-value-1
-scene: hopper-medium
-artifact: src/hmd_planner/models/extendable/hopper-medium/diffuser-x/value
-seconds: 824
-threads: 1
-host_cpus: 2
-git_commit: 9e1b599
-finished: 2026-12-18T18:00:28Z
-steps: 35500

@@ -1,9 +1,0 @@
-stage: hd-x-high-1
-scene: hopper-medium
-artifact: src/hmd_planner/models/extendable/hopper-medium/hd-x/high
-seconds: 2034
-threads: 1
-host_cpus: 2
-git_commit: cbd7093
-finished: 2026-12-18T01:55:28Z
-steps: 31500

@@ -1,9 +1,0 @@
-stage: hd-x-low-1
-scene: hopper-medium
-artifact: src/hmd_planner/models/extendable/hopper-medium/hd-x/low
-seconds: 3225
-threads: 1
-host_cpus: 2
-git_commit: 92338ed
-finished: 2026-12-18T02:49:14Z
-steps: 42000

@@ -1,9 +1,0 @@
-stage: hd-x-value-1
-scene: hopper-medium
-artifact: src/hmd_planner/models/extendable/hopper-medium/hd-x/value
-seconds: 1750
-threads: 1
-host_cpus: 2
-git_commit: e6c7ab1
-finished: 2026-12-18T17:09:45Z
-steps: 67500
