@@ -206,6 +206,24 @@ TEST_F(ReproduceScript, RunsEveryLocomotionStageAndEveryRowPlansForReturn) {
   EXPECT_NE(log.find("eval-diffuser-return-2.json: kept"), std::string::npos) << log;
   EXPECT_TRUE(fs::exists(root_ / "hopper-work" / "eval-diffuser-return-full-1.json")) << log;
   EXPECT_TRUE(fs::exists(models / "stages" / "diffuser-eval.yaml")) << log;
+  // A scored row whose weights leave the tree: the page, rewritten from what is committed, says
+  // so and how to get them back; a linked head says whose weights it shares.
+  fs::copy_file(root_ / "hopper-work" / "eval-diffuser-x-return-2.json",
+                root_ / "docs" / "eval-hopper-medium-extendable-diffuser-x-return-2.json",
+                fs::copy_options::overwrite_existing);
+  fs::remove_all(models / "diffuser-x");
+  ASSERT_EQ(reproduce("ROUNDS=2 WORK=" + (root_ / "hopper-work").string() +
+                          " MODELS=" + (root_ / "hopper-models").string(),
+                      "hopper-medium table", &log),
+            0)
+      << log;
+  std::ifstream page(root_ / "docs" / "pte-table-hopper-medium.md");
+  std::stringstream page_text;
+  page_text << page.rdbuf();
+  EXPECT_NE(page_text.str().find("(weights not kept in the tree"), std::string::npos)
+      << page_text.str();
+  EXPECT_NE(page_text.str().find("the same weights as hd-x's"), std::string::npos)
+      << page_text.str();
 }
 
 TEST_F(ReproduceScript, BadArgumentsNameWhatIsWrong) {
