@@ -1,9 +1,0 @@
-stage: diffuser-x-diffusion-1
-scene: hopper-medium-expert
-artifact: src/hmd_planner/models/extendable/hopper-medium-expert/diffuser-x/diffusion
-seconds: 5451
-threads: 1
-host_cpus: 2
-git_commit: 3a43c38
-finished: 2026-12-22T00:05:14Z
-steps: 51000

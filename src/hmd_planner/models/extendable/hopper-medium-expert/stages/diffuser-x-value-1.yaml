@@ -1,9 +1,0 @@
-stage: diffuser-x-value-1
-scene: hopper-medium-expert
-artifact: src/hmd_planner/models/extendable/hopper-medium-expert/diffuser-x/value
-seconds: 1389
-threads: 1
-host_cpus: 2
-git_commit: 88cbaa3
-finished: 2026-12-22T00:28:23Z
-steps: 35500

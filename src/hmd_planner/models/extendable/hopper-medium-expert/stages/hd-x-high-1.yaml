@@ -1,9 +1,0 @@
-stage: hd-x-high-1
-scene: hopper-medium-expert
-artifact: src/hmd_planner/models/extendable/hopper-medium-expert/hd-x/high
-seconds: 1439
-threads: 1
-host_cpus: 2
-git_commit: ff5e961
-finished: 2026-12-21T15:32:10Z
-steps: 31500

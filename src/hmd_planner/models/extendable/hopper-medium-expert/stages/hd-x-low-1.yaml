@@ -1,9 +1,0 @@
-stage: hd-x-low-1
-scene: hopper-medium-expert
-artifact: src/hmd_planner/models/extendable/hopper-medium-expert/hd-x/low
-seconds: 1906
-threads: 1
-host_cpus: 2
-git_commit: dd5b628
-finished: 2026-12-21T16:03:56Z
-steps: 42000

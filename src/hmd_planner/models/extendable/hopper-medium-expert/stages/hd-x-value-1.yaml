@@ -1,9 +1,0 @@
-stage: hd-x-value-1
-scene: hopper-medium-expert
-artifact: src/hmd_planner/models/extendable/hopper-medium-expert/hd-x/value
-seconds: 1851
-threads: 1
-host_cpus: 2
-git_commit: 76382ee
-finished: 2026-12-21T16:34:47Z
-steps: 67500

@@ -1,9 +1,0 @@
-stage: diffuser-x-diffusion-1
-scene: walker2d-medium
-artifact: src/hmd_planner/models/extendable/walker2d-medium/diffuser-x/diffusion
-seconds: 4727
-threads: 1
-host_cpus: 2
-git_commit: 32d3918
-finished: 2026-12-21T13:06:05Z
-steps: 51000

@@ -1,9 +1,0 @@
-stage: diffuser-x-value-1
-scene: walker2d-medium
-artifact: src/hmd_planner/models/extendable/walker2d-medium/diffuser-x/value
-seconds: 1900
-threads: 1
-host_cpus: 2
-git_commit: 44c5452
-finished: 2026-12-21T13:37:46Z
-steps: 35500

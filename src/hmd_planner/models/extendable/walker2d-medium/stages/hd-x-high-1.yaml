@@ -1,9 +1,0 @@
-stage: hd-x-high-1
-scene: walker2d-medium
-artifact: src/hmd_planner/models/extendable/walker2d-medium/hd-x/high
-seconds: 2941
-threads: 1
-host_cpus: 2
-git_commit: 0152fb3
-finished: 2026-12-21T09:13:29Z
-steps: 31500

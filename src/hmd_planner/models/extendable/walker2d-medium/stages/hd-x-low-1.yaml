@@ -1,9 +1,0 @@
-stage: hd-x-low-1
-scene: walker2d-medium
-artifact: src/hmd_planner/models/extendable/walker2d-medium/hd-x/low
-seconds: 2937
-threads: 1
-host_cpus: 2
-git_commit: f1e69b6
-finished: 2026-12-21T10:02:28Z
-steps: 42000

@@ -1,9 +1,0 @@
-stage: hd-x-value-1
-scene: walker2d-medium
-artifact: src/hmd_planner/models/extendable/walker2d-medium/hd-x/value
-seconds: 2437
-threads: 1
-host_cpus: 2
-git_commit: 3a871e3
-finished: 2026-12-21T10:43:05Z
-steps: 67500
