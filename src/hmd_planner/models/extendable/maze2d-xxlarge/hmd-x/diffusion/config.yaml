@@ -56,7 +56,7 @@ network:
       conditions:
         - [0, 26]
 trainer:
-  steps: 75600
+  steps: 113400
   batch: 64
   learning_rate: 0.00050000000000000001
   ema_decay: 0.995
@@ -75,10 +75,10 @@ provenance:
     - /work/main/data/reproduce-maze2d-xxlarge/pte-linear/round-03.bag
     - /work/main/data/reproduce-maze2d-xxlarge/pte-linear/round-04.bag
     - /work/main/data/reproduce-maze2d-xxlarge/pte-linear/round-05.bag
-  steps: 75600
+  steps: 113400
   seed: 0
-  git_commit: 049b845
-  train_seconds: 4695.0294145609987
-  written: 2026-12-22T12:09:27Z
+  git_commit: b4f3c0d
+  train_seconds: 6893.6912211259887
+  written: 2026-12-22T13:21:26Z
 weights_dtype: fp16
 parameters: 1001892
