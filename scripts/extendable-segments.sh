@@ -13,8 +13,9 @@
 #   Diffuser-X      flat, 32 states + actions (Diffuser's locomotion horizon)
 #   HD-X            high 8 states 4 steps apart (29 steps), low 8 states pinned at 0 and 4
 #   HM-Diffuser-X   one U-Net for the seed's Gym-MuJoCo levels j = (1, 4), 8-state windows
-# Diffuser rows act through their planned actions, HD-X and HM-Diffuser-X through inverse
-# dynamics on the plan. All replan every step with 16 guided candidates and DDIM 5 (the lighter
+# The dense level of locomotion's HM-Diffuser-X learns from D0 and the jumpy one from the rounds
+# (data per level). Diffuser rows and locomotion's HM-Diffuser-X act through their planned
+# actions, HD-X and Kitchen's HM-Diffuser-X through inverse dynamics on the plan. All replan every step with 16 guided candidates and DDIM 5 (the lighter
 # protocol); the Diffuser rows add a few seeds of Diffuser's own (64 candidates, DDPM 20).
 #
 # Budget: BUDGET_CORE_HOURS (default 1) of diffusion training per planner (HD's two U-Nets share
@@ -185,11 +186,26 @@ $(level_yaml 0 8 1 false "[[0, 4]]")" > "$r/low.yaml"
       locomotion_value "$out/value" "$data" "$value_jumpy_steps" 8 4 false "$jumpy_span" > "$r/value.yaml"
       locomotion_idm "$out/inverse_dynamics" "$data" > "$r/inverse_dynamics.yaml" ;;
     hmd-x)
-      locomotion_diffusion "$out/diffusion" "$data" "$hmd_steps" 2 "  levels:
+      if [[ "$segment_family" == locomotion ]]; then
+        # Data per level, planning actions: the dense level (j = 1) learns its states and actions
+        # from D0's segments, which hold the demonstrator's own actions, and the jumpy level
+        # (j = 4) the long-range structure from the rounds, which alone hold windows spanning 29
+        # steps; the rounds' actions are partly the stitcher's IDM labels, and every planner
+        # acting on what it learned from them fell within ~300 steps (hopper-medium-expert: 26.4
+        # planning actions, 29.8 through inverse dynamics, 69.1 so; docs/locomotion-planning.md).
+        locomotion_diffusion "$out/diffusion" "$data" "$hmd_steps" 2 "  levels:
+$(level_yaml 1 8 1 true "[[0], [0, 4]]")
+      datasets: [$work/d0.bag]
+$(level_yaml 2 8 4 true "[[0]]")" ", action_weight: 10" > "$r/diffusion.yaml"
+        locomotion_value "$out/value" "$data" "$value_jumpy_steps" 8 4 true "$jumpy_span" > "$r/value.yaml"
+      else
+        # Kitchen's rows keep the states-only recipe they were scored with (docs/kitchen.md).
+        locomotion_diffusion "$out/diffusion" "$data" "$hmd_steps" 2 "  levels:
 $(level_yaml 1 8 1 false "[[0], [0, 4]]")
 $(level_yaml 2 8 4 false "[[0]]")" > "$r/diffusion.yaml"
-      locomotion_value "$out/value" "$data" "$value_jumpy_steps" 8 4 false "$jumpy_span" > "$r/value.yaml"
-      locomotion_idm "$out/inverse_dynamics" "$data" > "$r/inverse_dynamics.yaml" ;;
+        locomotion_value "$out/value" "$data" "$value_jumpy_steps" 8 4 false "$jumpy_span" > "$r/value.yaml"
+        locomotion_idm "$out/inverse_dynamics" "$data" > "$r/inverse_dynamics.yaml"
+      fi ;;
     *) echo "row '$row' is unknown: expected diffuser, diffuser-x, hd-x or hmd-x" >&2; return 2 ;;
   esac
 }
@@ -207,7 +223,8 @@ YAML
 
 row_head_recipes() {  # row_head_recipes ROW OUT: the small heads trained after the networks
   case "$1" in
-    hd-x|hmd-x) echo "$2/recipes/inverse_dynamics.yaml" ;;
+    hd-x) echo "$2/recipes/inverse_dynamics.yaml" ;;
+    hmd-x) if [[ "$segment_family" == kitchen ]]; then echo "$2/recipes/inverse_dynamics.yaml"; fi ;;
   esac
 }
 
@@ -230,10 +247,14 @@ inverse_dynamics: inverse_dynamics
 jump: 4
 top_intervals: 7
 $guide" ;;
-    hmd-x) planner_yaml "$2" hmd "diffusion: diffusion
+    hmd-x)
+      local idm_line="inverse_dynamics: inverse_dynamics
+"
+      # Locomotion's HM-Diffuser-X acts on its dense level's own actions.
+      [[ "$segment_family" == locomotion ]] && idm_line=""
+      planner_yaml "$2" hmd "diffusion: diffusion
 value: value
-inverse_dynamics: inverse_dynamics
-strides: [1, 4]
+${idm_line}strides: [1, 4]
 top_intervals: 7
 window: 8
 $guide" ;;

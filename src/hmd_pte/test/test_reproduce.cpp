@@ -107,6 +107,12 @@ TEST_F(ReproduceScript, RunsEveryStageAndGoesOnFromTheCommittedModelsOnAFreshMac
     EXPECT_GT(planner->plan(request).dense.rows(), 1) << row;
     EXPECT_TRUE(fs::exists(root_ / "work" / ("eval-" + std::string(row) + "-single-2.json")));
   }
+  // HD-X and HM-Diffuser-X train the same inverse-dynamics recipe on the same rounds: one thread
+  // gives the same weights, kept once (the later row links to the earlier one's).
+  const fs::path hd_idm = root_ / "models" / "hd-x" / "inverse_dynamics";
+  const fs::path hmd_idm = root_ / "models" / "hmd-x" / "inverse_dynamics";
+  EXPECT_NE(fs::is_symlink(hd_idm), fs::is_symlink(hmd_idm)) << log;
+  EXPECT_EQ(fs::canonical(hd_idm), fs::canonical(hmd_idm));
   // Large's HM-Diffuser-X spans 38 x 15 = 570 steps, past its longest expert path (520).
   EXPECT_EQ(hmd_planner::loadPlanner((root_ / "models" / "hmd-x").string())->levels(), 3);
 
@@ -176,12 +182,20 @@ TEST_F(ReproduceScript, RunsEveryLocomotionStageAndEveryRowPlansForReturn) {
         << row;
   }
   EXPECT_TRUE(fs::exists(root_ / "hopper-work" / "eval-diffuser-return-full-1.json"));
-  // HD-X and HM-Diffuser-X train the same value and inverse-dynamics recipes on the same rounds:
-  // one thread gives the same weights, kept once (the later row links to the earlier one's).
-  for (const char* net : {"value", "inverse_dynamics"}) {
-    EXPECT_TRUE(fs::is_symlink(models / "hmd-x" / net)) << net << "\n" << log;
-    EXPECT_EQ(fs::canonical(models / "hmd-x" / net), fs::canonical(models / "hd-x" / net)) << net;
+  // HM-Diffuser-X's dense level learns from D0's segments, its jumpy level from the rounds, and
+  // both plan actions: it acts on them, with no inverse-dynamics head.
+  const YAML::Node hmd = YAML::LoadFile((models / "hmd-x" / "diffusion" / "config.yaml").string());
+  const YAML::Node hmd_levels = hmd["network"]["levels"];
+  ASSERT_EQ(hmd_levels.size(), 2U);
+  ASSERT_TRUE(hmd_levels[0]["datasets"]) << "the dense level has no datasets of its own";
+  EXPECT_EQ(hmd_levels[0]["datasets"][0].as<std::string>(),
+            (root_ / "hopper-work" / "d0.bag").string());
+  EXPECT_FALSE(hmd_levels[1]["datasets"]);
+  for (const YAML::Node& level : hmd_levels) {
+    EXPECT_TRUE(level["window"]["include_actions"].as<bool>());
   }
+  EXPECT_FALSE(fs::exists(models / "hmd-x" / "inverse_dynamics"));
+  EXPECT_FALSE(YAML::LoadFile((models / "hmd-x" / "planner.yaml").string())["inverse_dynamics"]);
   // Diffuser plans the 8 states a segment holds, Diffuser-X Diffuser's 32.
   const YAML::Node flat_x =
       YAML::LoadFile((models / "diffuser-x" / "diffusion" / "config.yaml").string());
@@ -212,6 +226,9 @@ TEST_F(ReproduceScript, RunsEveryLocomotionStageAndEveryRowPlansForReturn) {
                 root_ / "docs" / "eval-hopper-medium-extendable-diffuser-x-return-2.json",
                 fs::copy_options::overwrite_existing);
   fs::remove_all(models / "diffuser-x");
+  // A head kept once for two rows, as pack_network keeps Kitchen's identical value heads.
+  fs::remove_all(models / "hd-x" / "value");
+  fs::create_directory_symlink("../hmd-x/value", models / "hd-x" / "value");
   ASSERT_EQ(reproduce("ROUNDS=2 WORK=" + (root_ / "hopper-work").string() +
                           " MODELS=" + (root_ / "hopper-models").string(),
                       "hopper-medium table", &log),
@@ -222,7 +239,11 @@ TEST_F(ReproduceScript, RunsEveryLocomotionStageAndEveryRowPlansForReturn) {
   page_text << page.rdbuf();
   EXPECT_NE(page_text.str().find("(weights not kept in the tree"), std::string::npos)
       << page_text.str();
-  EXPECT_NE(page_text.str().find("the same weights as hd-x's"), std::string::npos)
+  EXPECT_NE(page_text.str().find("the same weights as hmd-x's"), std::string::npos)
+      << page_text.str();
+  EXPECT_NE(page_text.str().find("| HM-Diffuser-X | dense level D0 segments, jumpy level PTE "
+                                 "rounds 1-2 | levels j = (1, 4), 8 states + actions |"),
+            std::string::npos)
       << page_text.str();
 }
 
