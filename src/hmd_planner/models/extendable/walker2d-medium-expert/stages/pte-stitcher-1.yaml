@@ -1,0 +1,9 @@
+stage: pte-stitcher-1
+scene: walker2d-medium-expert
+artifact: src/hmd_pte/models/walker2d-medium-expert-segments-pte/stitcher
+seconds: 477
+threads: 1
+host_cpus: 2
+git_commit: d17d57d
+finished: 2026-12-22T13:39:15Z
+steps: 20000

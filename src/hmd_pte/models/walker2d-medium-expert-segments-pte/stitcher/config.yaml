@@ -1,0 +1,60 @@
+format: hmd_model/1
+kind: diffusion
+scene: walker2d
+obs_dim: 17
+action_dim: 6
+weights: weights.pt
+normalizer:
+  kind: gaussian
+  offset: [0.36403109324916533, 0.34674732203451436, 0.53586217892079224, 0.46280026733841961, 0.24325757411676091, 0.12694637325662975, 1.2266870099779588, 0.2360596332366886, -0.080972728662739038, -0.13353712356037492, 0.51763260807410139, -0.12098221197740378, -0.074654182603718186, 0.30847869329991801, 2.9540861081179202, -0.011747830171544774, -0.003627029866857083, -0.044710679321581966, -0.057658021779221233, 0.30956307751928797, -0.090602442440739478, -0.020105232892668305, -0.51305849258522696]
+  scale: [0.55966042853484432, 0.53857335129707729, 0.59787530011656298, 0.49217194465180386, 0.59971525074547816, 0.78405942412046159, 0.071726148177666357, 0.20397052591260292, 0.16346091463591306, 0.23534606066476299, 0.53913894619639102, 0.19640983554385533, 0.1723962100277095, 0.58641192015468491, 1.0123325154126843, 0.75172046567361683, 2.0747273939044808, 2.6816976385195188, 3.2004989880802497, 4.692741276859226, 2.756647394896298, 2.4083309929688133, 6.3686870346684517]
+network:
+  unet:
+    transition_dim: 17
+    base_dim: 32
+    dim_mults: [1, 2]
+    kernel_size: 5
+    num_levels: 0
+  diffusion:
+    n_steps: 20
+    predict_epsilon: false
+    clip_denoised: false
+    action_dim: 0
+    action_weight: 1
+  condition: start_goal
+  level_batches: single
+  levels:
+    - level: 0
+      window:
+        horizon: 10
+        stride: 1
+        include_actions: false
+      conditions:
+        - [0]
+        - [0, 9]
+        - [0, 8, 9]
+        - [0, 7, 8, 9]
+        - [0, 6, 7, 8, 9]
+trainer:
+  steps: 20000
+  batch: 64
+  learning_rate: 0.00050000000000000001
+  ema_decay: 0.995
+  ema_start: 1000
+  ema_every: 10
+  grad_clip: 1
+  log_every: 100
+  checkpoint_every: 2000
+  seed: 0
+  threads: 1
+  precision: fp32
+provenance:
+  datasets:
+    - /work/main/data/reproduce-walker2d-medium-expert/d0.bag
+  steps: 20000
+  seed: 0
+  git_commit: 6e42737
+  train_seconds: 470.182436881
+  written: 2026-12-22T13:39:14Z
+weights_dtype: fp16
+parameters: 250673
