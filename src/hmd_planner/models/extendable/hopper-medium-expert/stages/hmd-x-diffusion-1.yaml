@@ -1,9 +1,9 @@
 stage: hmd-x-diffusion-1
 scene: hopper-medium-expert
 artifact: src/hmd_planner/models/extendable/hopper-medium-expert/hmd-x/diffusion
-seconds: 4161
+seconds: 1660
 threads: 1
 host_cpus: 2
-git_commit: 7e284a6
-finished: 2026-12-21T13:31:19Z
+git_commit: b97016f
+finished: 2026-12-22T13:59:52Z
 steps: 79000
