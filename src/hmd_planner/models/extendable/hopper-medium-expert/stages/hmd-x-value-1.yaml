@@ -1,9 +1,9 @@
 stage: hmd-x-value-1
 scene: hopper-medium-expert
 artifact: src/hmd_planner/models/extendable/hopper-medium-expert/hmd-x/value
-seconds: 1834
+seconds: 762
 threads: 1
 host_cpus: 2
-git_commit: 1d002d5
-finished: 2026-12-21T14:01:53Z
+git_commit: 1b97a7d
+finished: 2026-12-22T14:12:34Z
 steps: 67500
