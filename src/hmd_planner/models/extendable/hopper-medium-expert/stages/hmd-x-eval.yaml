@@ -1,9 +1,9 @@
 stage: hmd-x-eval
 scene: hopper-medium-expert
 artifact: docs/eval-hopper-medium-expert-extendable-hmd-x-return-15.json
-seconds: 172
+seconds: 218
 threads: 1
 host_cpus: 2
-git_commit: df95c64
-finished: 2026-12-21T14:05:31Z
-return: 29.8 +- 0.5 over 15 seeds
+git_commit: 694783f
+finished: 2026-12-22T14:16:12Z
+return: 69.1 +- 8.7 over 15 seeds
