@@ -1,9 +1,9 @@
 stage: hmd-x-diffusion-1
 scene: walker2d-medium
 artifact: src/hmd_planner/models/extendable/walker2d-medium/hmd-x/diffusion
-seconds: 4153
+seconds: 1480
 threads: 1
 host_cpus: 2
-git_commit: f2dd1af
-finished: 2026-12-21T06:56:43Z
+git_commit: 0160ad0
+finished: 2026-12-22T14:17:54Z
 steps: 79000
