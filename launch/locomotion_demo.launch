@@ -10,9 +10,9 @@
 <launch>
   <arg name="scene" default="hopper"/>
   <arg name="task" default=""/>
-  <!-- The scene's shipped planner (README): hopper-medium-expert's and walker2d-medium's
+  <!-- The scene's shipped planner (README): hopper-medium-expert's HM-Diffuser-X, walker2d-medium's
        Diffuser, the task set's HM-Diffuser-X on kitchen. -->
-  <arg name="shipped" default="$(eval {'hopper': 'hopper-medium-expert/diffuser', 'walker2d': 'walker2d-medium/diffuser', 'kitchen': 'kitchen-' + (task or 'partial') + '/hmd-x'}[scene])"/>
+  <arg name="shipped" default="$(eval {'hopper': 'hopper-medium-expert/hmd-x', 'walker2d': 'walker2d-medium/diffuser', 'kitchen': 'kitchen-' + (task or 'partial') + '/hmd-x'}[scene])"/>
   <arg name="model" default="$(dirname)/../src/hmd_planner/models/extendable/$(arg shipped)"/>
   <arg name="seed" default="0"/>
   <arg name="controller" default="actions"/>
@@ -22,7 +22,7 @@
   <arg name="bag" default="$(dirname)/../data/$(arg scene)-demo-episode.bag"/>
   <arg name="hold" default="0"/>
   <!-- The controller node loads model/inverse_dynamics when idm is true (it refuses a missing
-       one): the shipped kitchen planners have the head, the shipped hopper and walker2d Diffusers
+       one): the shipped kitchen planners have the head, the shipped hopper and walker2d planners
        act on their planned actions and have none. -->
   <arg name="idm" default="$(eval scene == 'kitchen' or controller == 'idm')"/>
   <arg name="kitchen" value="$(eval scene == 'kitchen')"/>
