@@ -1,9 +1,9 @@
 stage: hmd-x-value-1
 scene: walker2d-medium
 artifact: src/hmd_planner/models/extendable/walker2d-medium/hmd-x/value
-seconds: 1866
+seconds: 895
 threads: 1
 host_cpus: 2
-git_commit: 5442d36
-finished: 2026-12-21T07:27:49Z
+git_commit: bccc4a2
+finished: 2026-12-22T14:32:50Z
 steps: 67500
