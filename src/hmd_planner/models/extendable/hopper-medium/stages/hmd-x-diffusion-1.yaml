@@ -1,9 +1,9 @@
 stage: hmd-x-diffusion-1
 scene: hopper-medium
 artifact: src/hmd_planner/models/extendable/hopper-medium/hmd-x/diffusion
-seconds: 4451
+seconds: 1487
 threads: 1
 host_cpus: 2
-git_commit: 1ab7f48
-finished: 2026-12-17T19:30:09Z
+git_commit: 6095057
+finished: 2026-12-22T14:51:00Z
 steps: 79000
