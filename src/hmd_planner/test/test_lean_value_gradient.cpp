@@ -15,30 +15,50 @@ namespace {
 
 struct Differences {
   double values = 0.0;    // largest |lean - eager| over the values
-  double gradient = 0.0;  // largest |lean - autograd| over the gradients, over their largest |.|
+  double gradient = 0.0;  // largest |lean - exact| over the gradients, over their largest |.|
+  double autograd = 0.0;  // the same for float32 autograd: how far float32 itself rounds here
 };
 
-// Lean against the eager forward and autograd over random windows at several batch sizes.
+// Lean against the eager forward, and both float32 gradients (lean, autograd) against float64
+// autograd, over random windows at several batch sizes. A head whose backward pass cancels much
+// (the jumpy value heads on actions) rounds further from the exact gradient in float32 whichever
+// way it is computed, so the lean path is held to the exact gradient and to float32's own error.
 Differences compare(ValueFunction& value, int n_steps) {
-  const LeanValueGradient lean(*value);
   const ValueConfig& c = value->config();
+  std::vector<torch::Tensor> windows, steps, lean_gradients, autograd_gradients;
   Differences worst;
-  for (int64_t batch : {1, 3, 16}) {
-    const torch::Tensor x = torch::randn({batch, c.horizon, c.transition_dim});
-    const torch::Tensor t = torch::randint(0, n_steps, {batch}, torch::kLong);
-    torch::Tensor input = x.clone().requires_grad_(true);
-    const torch::Tensor eager = value->forward(input, t);
-    const torch::Tensor autograd = torch::autograd::grad({eager.sum()}, {input})[0];
-    const LeanValueGradient::Result fast = lean.evaluate(x, t);
-    EXPECT_EQ(fast.values.sizes(), eager.sizes());
-    EXPECT_EQ(fast.gradient.sizes(), autograd.sizes());
-    worst.values =
-        std::max(worst.values, (fast.values - eager.detach()).abs().max().item<double>());
-    const double scale = autograd.abs().max().item<double>();
-    worst.gradient =
-        std::max(worst.gradient,
-                 (fast.gradient - autograd).abs().max().item<double>() / std::max(scale, 1e-12));
+  {
+    const LeanValueGradient lean(*value);
+    for (int64_t batch : {1, 3, 16}) {
+      const torch::Tensor x = torch::randn({batch, c.horizon, c.transition_dim});
+      const torch::Tensor t = torch::randint(0, n_steps, {batch}, torch::kLong);
+      torch::Tensor input = x.clone().requires_grad_(true);
+      const torch::Tensor eager = value->forward(input, t);
+      const torch::Tensor autograd = torch::autograd::grad({eager.sum()}, {input})[0];
+      const LeanValueGradient::Result fast = lean.evaluate(x, t);
+      EXPECT_EQ(fast.values.sizes(), eager.sizes());
+      EXPECT_EQ(fast.gradient.sizes(), autograd.sizes());
+      worst.values =
+          std::max(worst.values, (fast.values - eager.detach()).abs().max().item<double>());
+      windows.push_back(x);
+      steps.push_back(t);
+      lean_gradients.push_back(fast.gradient);
+      autograd_gradients.push_back(autograd);
+    }
   }
+  value->to(torch::kFloat64);
+  for (size_t i = 0; i < windows.size(); ++i) {
+    torch::Tensor input = windows[i].to(torch::kFloat64).requires_grad_(true);
+    const torch::Tensor exact =
+        torch::autograd::grad({value->forward(input, steps[i]).sum()}, {input})[0];
+    const double scale = std::max(exact.abs().max().item<double>(), 1e-12);
+    const auto error = [&](const torch::Tensor& gradient) {
+      return (gradient.to(torch::kFloat64) - exact).abs().max().item<double>() / scale;
+    };
+    worst.gradient = std::max(worst.gradient, error(lean_gradients[i]));
+    worst.autograd = std::max(worst.autograd, error(autograd_gradients[i]));
+  }
+  value->to(torch::kFloat32);
   return worst;
 }
 
@@ -52,9 +72,11 @@ TEST(LeanValueGradient, MatchesAutogradForEveryShippedValueHead) {
     ValueModel model = loadValueModel(dir.string(), InferencePath::kEager);
     const Differences d = compare(model.value, model.n_steps);
     EXPECT_LT(d.values, 1e-4) << dir;
-    EXPECT_LT(d.gradient, 1e-4) << dir;
-    std::printf("lean vs autograd, %s: values %.2e, gradient %.2e of its largest entry\n",
-                dir.string().c_str(), d.values, d.gradient);
+    EXPECT_LT(d.gradient, std::max(1e-4, 4.0 * d.autograd)) << dir;
+    std::printf(
+        "lean vs float64 autograd, %s: values %.2e, gradient %.2e of its largest entry (float32 "
+        "autograd %.2e)\n",
+        dir.string().c_str(), d.values, d.gradient, d.autograd);
   }
 }
 
@@ -73,7 +95,7 @@ TEST(LeanValueGradient, MatchesAutogradForOtherShapes) {
     value->eval();
     const Differences d = compare(value, 20);
     EXPECT_LT(d.values, 1e-4) << "horizon " << config.horizon;
-    EXPECT_LT(d.gradient, 1e-4) << "horizon " << config.horizon;
+    EXPECT_LT(d.gradient, std::max(1e-4, 4.0 * d.autograd)) << "horizon " << config.horizon;
   }
 }
 

@@ -77,7 +77,10 @@ void ValueFunctionImpl::checkInput(const torch::Tensor& x, const torch::Tensor& 
 
 torch::Tensor ValueFunctionImpl::forward(const torch::Tensor& x, const torch::Tensor& t) {
   checkInput(x, t);
-  const torch::Tensor embedding = time_mlp_->forward(sinusoidalStepEmbedding(t, config_.base_dim));
+  // In the window's precision: a float64 copy of the head is the exact reference its lean
+  // gradient is tested against.
+  const torch::Tensor embedding =
+      time_mlp_->forward(sinusoidalStepEmbedding(t, config_.base_dim).to(x.scalar_type()));
   torch::Tensor h = x.transpose(1, 2);
   for (const auto& module : *blocks_) {
     auto level = std::dynamic_pointer_cast<ValueLevelImpl>(module);
