@@ -10,9 +10,9 @@
 <launch>
   <arg name="scene" default="hopper"/>
   <arg name="task" default=""/>
-  <!-- The scene's shipped planner (README): hopper-medium-expert's HM-Diffuser-X, walker2d-medium's
-       Diffuser, the task set's HM-Diffuser-X on kitchen. -->
-  <arg name="shipped" default="$(eval {'hopper': 'hopper-medium-expert/hmd-x', 'walker2d': 'walker2d-medium/diffuser', 'kitchen': 'kitchen-' + (task or 'partial') + '/hmd-x'}[scene])"/>
+  <!-- The scene's shipped planner (README): hopper-medium-expert's and walker2d-medium's
+       HM-Diffuser-X, the task set's HM-Diffuser-X on kitchen. -->
+  <arg name="shipped" default="$(eval {'hopper': 'hopper-medium-expert/hmd-x', 'walker2d': 'walker2d-medium/hmd-x', 'kitchen': 'kitchen-' + (task or 'partial') + '/hmd-x'}[scene])"/>
   <arg name="model" default="$(dirname)/../src/hmd_planner/models/extendable/$(arg shipped)"/>
   <arg name="seed" default="0"/>
   <arg name="controller" default="actions"/>
@@ -40,8 +40,11 @@
     <param name="robot_description" textfile="$(dirname)/../src/hmd_sim/models/kitchen/panda.urdf"/>
     <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"/>
   </group>
+  <!-- One LibTorch thread, as make eval plans each episode: at these batch sizes a second thread
+       is slower, and it sums in another order, so a chaotic walk can part from make eval's. -->
   <node pkg="hmd_planner" type="planner_node" name="planner_node" output="log">
     <param name="model_dir" value="$(arg model)"/>
+    <param name="threads" value="1"/>
   </node>
   <node pkg="hmd_planner" type="controller_node" name="controller_node" output="log">
     <param if="$(arg idm)" name="inverse_dynamics" value="$(arg model)/inverse_dynamics"/>
