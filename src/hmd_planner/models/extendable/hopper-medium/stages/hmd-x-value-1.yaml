@@ -1,9 +1,9 @@
 stage: hmd-x-value-1
 scene: hopper-medium
 artifact: src/hmd_planner/models/extendable/hopper-medium/hmd-x/value
-seconds: 2180
+seconds: 817
 threads: 1
 host_cpus: 2
-git_commit: ce1fc7b
-finished: 2026-12-18T01:14:45Z
+git_commit: e95e16b
+finished: 2026-12-22T15:04:38Z
 steps: 67500
