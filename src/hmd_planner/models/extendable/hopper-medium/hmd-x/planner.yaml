@@ -3,7 +3,6 @@ kind: hmd
 scene: hopper
 diffusion: diffusion
 value: value
-inverse_dynamics: inverse_dynamics
 strides: [1, 4]
 top_intervals: 7
 window: 8
