@@ -15,8 +15,9 @@
 #   HM-Diffuser-X   one U-Net for the seed's Gym-MuJoCo levels j = (1, 4), 8-state windows
 # The dense level of locomotion's HM-Diffuser-X learns from D0 and the jumpy one from the rounds
 # (data per level). Diffuser rows and locomotion's HM-Diffuser-X act through their planned
-# actions, HD-X and Kitchen's HM-Diffuser-X through inverse dynamics on the plan. All replan every step with 16 guided candidates and DDIM 5 (the lighter
-# protocol); the Diffuser rows add a few seeds of Diffuser's own (64 candidates, DDPM 20).
+# actions, HD-X and Kitchen's HM-Diffuser-X through inverse dynamics on the plan. All replan
+# every step with 16 guided candidates and DDIM 5 (the lighter protocol); the Diffuser rows add a
+# few seeds of Diffuser's own (64 candidates, DDPM 20).
 #
 # Budget: BUDGET_CORE_HOURS (default 1) of diffusion training per planner (HD's two U-Nets share
 # it 50 / 50) and VALUE_CORE_HOURS (default 0.5) for each row's value head, converted to steps
@@ -28,10 +29,18 @@
 extendable_geometry() {
   case "$1" in
     hopper-medium|hopper-medium-replay|hopper-medium-expert|walker2d-medium|walker2d-medium-replay|walker2d-medium-expert)
-      segment_family=locomotion; default_transitions=1000000; termination_penalty=-100 ;;
+      segment_family=locomotion; default_transitions=1000000; termination_penalty=-100
+      # HM-Diffuser-X's data per level: its dense level learns states and actions from D0's
+      # segments (the demonstrator's own actions) and acts on them, its jumpy level learns the
+      # 29-step structure only the rounds hold. On the rounds alone (their actions partly the
+      # stitcher's IDM labels) every planner fell within ~300 steps: hopper-medium-expert 26.4
+      # planning actions, 29.8 through inverse dynamics, 69.1 so (docs/locomotion-planning.md).
+      hmd_dense_on_d0=1 ;;
     kitchen-partial|kitchen-mixed)
       # D4RL's pool size; a demonstration's last step is its end, not a failure: no penalty.
-      segment_family=kitchen; default_transitions=137000; termination_penalty=0 ;;
+      # Kitchen's HM-Diffuser-X keeps the states-only recipe and inverse dynamics its rows were
+      # scored with (docs/kitchen.md).
+      segment_family=kitchen; default_transitions=137000; termination_penalty=0; hmd_dense_on_d0=0 ;;
     *) echo "scene '$1' is not an extendable segments scene: expected hopper-<kind> or walker2d-<kind> with kind medium-replay, medium or medium-expert, or kitchen-partial or kitchen-mixed" >&2
        return 2 ;;
   esac
@@ -186,24 +195,16 @@ $(level_yaml 0 8 1 false "[[0, 4]]")" > "$r/low.yaml"
       locomotion_value "$out/value" "$data" "$value_jumpy_steps" 8 4 false "$jumpy_span" > "$r/value.yaml"
       locomotion_idm "$out/inverse_dynamics" "$data" > "$r/inverse_dynamics.yaml" ;;
     hmd-x)
-      if [[ "$segment_family" == locomotion ]]; then
-        # Data per level, planning actions: the dense level (j = 1) learns its states and actions
-        # from D0's segments, which hold the demonstrator's own actions, and the jumpy level
-        # (j = 4) the long-range structure from the rounds, which alone hold windows spanning 29
-        # steps; the rounds' actions are partly the stitcher's IDM labels, and every planner
-        # acting on what it learned from them fell within ~300 steps (hopper-medium-expert: 26.4
-        # planning actions, 29.8 through inverse dynamics, 69.1 so; docs/locomotion-planning.md).
-        locomotion_diffusion "$out/diffusion" "$data" "$hmd_steps" 2 "  levels:
-$(level_yaml 1 8 1 true "[[0], [0, 4]]")
-      datasets: [$work/d0.bag]
-$(level_yaml 2 8 4 true "[[0]]")" ", action_weight: 10" > "$r/diffusion.yaml"
-        locomotion_value "$out/value" "$data" "$value_jumpy_steps" 8 4 true "$jumpy_span" > "$r/value.yaml"
-      else
-        # Kitchen's rows keep the states-only recipe they were scored with (docs/kitchen.md).
-        locomotion_diffusion "$out/diffusion" "$data" "$hmd_steps" 2 "  levels:
-$(level_yaml 1 8 1 false "[[0], [0, 4]]")
-$(level_yaml 2 8 4 false "[[0]]")" > "$r/diffusion.yaml"
-        locomotion_value "$out/value" "$data" "$value_jumpy_steps" 8 4 false "$jumpy_span" > "$r/value.yaml"
+      local actions=false dense_data="" weight=""
+      if (( hmd_dense_on_d0 )); then
+        actions=true weight=", action_weight: 10" dense_data="
+      datasets: [$work/d0.bag]"
+      fi
+      locomotion_diffusion "$out/diffusion" "$data" "$hmd_steps" 2 "  levels:
+$(level_yaml 1 8 1 "$actions" "[[0], [0, 4]]")$dense_data
+$(level_yaml 2 8 4 "$actions" "[[0]]")" "$weight" > "$r/diffusion.yaml"
+      locomotion_value "$out/value" "$data" "$value_jumpy_steps" 8 4 "$actions" "$jumpy_span" > "$r/value.yaml"
+      if (( ! hmd_dense_on_d0 )); then
         locomotion_idm "$out/inverse_dynamics" "$data" > "$r/inverse_dynamics.yaml"
       fi ;;
     *) echo "row '$row' is unknown: expected diffuser, diffuser-x, hd-x or hmd-x" >&2; return 2 ;;
@@ -224,7 +225,7 @@ YAML
 row_head_recipes() {  # row_head_recipes ROW OUT: the small heads trained after the networks
   case "$1" in
     hd-x) echo "$2/recipes/inverse_dynamics.yaml" ;;
-    hmd-x) if [[ "$segment_family" == kitchen ]]; then echo "$2/recipes/inverse_dynamics.yaml"; fi ;;
+    hmd-x) if (( ! hmd_dense_on_d0 )); then echo "$2/recipes/inverse_dynamics.yaml"; fi ;;
   esac
 }
 
@@ -250,8 +251,7 @@ $guide" ;;
     hmd-x)
       local idm_line="inverse_dynamics: inverse_dynamics
 "
-      # Locomotion's HM-Diffuser-X acts on its dense level's own actions.
-      [[ "$segment_family" == locomotion ]] && idm_line=""
+      (( hmd_dense_on_d0 )) && idm_line=""  # it acts on its dense level's own actions
       planner_yaml "$2" hmd "diffusion: diffusion
 value: value
 ${idm_line}strides: [1, 4]
