@@ -124,10 +124,11 @@ pte: build
 # core whose models are committed (scripts/reproduce): make reproduce SCENE=maze2d-large|
 #   maze2d-giant|maze2d-xxlarge (Table 1) or SCENE=hopper|walker2d KIND=medium-replay|medium|
 #   medium-expert or SCENE=kitchen KIND=partial|mixed (Table 2) [ROW=diffuser|diffuser-x|hd-x|
-#   hmd-x] [STAGES=n] [COMMIT=1]; run two
+#   hmd-x] [STAGES=n] [COMMIT=1]; SCENE=maze2d-large KIND=standard is the standard-data table at
+#   Table 1's geometry and budget (ROW=diffuser|hd|hmd). Run two
 #   ROWs side by side to use both cores. make reproduce-status SCENE=... lists the stages and the
 #   budget left.
-REPRODUCE_SCENE = $(if $(filter hopper walker2d kitchen,$(SCENE)),$(SCENE)-$(KIND),$(SCENE))
+REPRODUCE_SCENE = $(if $(filter hopper walker2d kitchen,$(SCENE)),$(SCENE)-$(KIND),$(SCENE)$(if $(filter standard,$(KIND)),-standard))
 reproduce: build
 	@ROW=$(ROW) STAGES=$(STAGES) COMMIT=$(COMMIT) bash $(ROOT)/scripts/reproduce $(REPRODUCE_SCENE)
 

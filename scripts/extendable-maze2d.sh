@@ -1,7 +1,9 @@
 # Sourced by scripts/reproduce (after scripts/recipes.sh): the extendable Maze2D table's plan
-# geometry, training budget, stages and recipes per scene. Callers set: scene, work, threads,
-# seeds, step_scale, rounds, d0_transitions, pte_transitions, pte_models, models, docs,
-# full_scale, bin.
+# geometry, training budget, stages and recipes per scene, and the standard-data table of Large
+# (maze2d-large-standard: Diffuser, HD and HM-Diffuser on the standard dataset at the extendable
+# table's geometry and budget, so the two pages read side by side). Callers set: scene (the
+# table's tag), work, threads, seeds, step_scale, rounds, d0_transitions, pte_transitions,
+# pte_models, models, docs, full_scale, bin.
 default_rounds=5
 default_transitions=1000000
 
@@ -16,7 +18,11 @@ default_transitions=1000000
 # Large rounds; the Giant and XXLarge rates are scaled by window length until measured): HD's
 # high and low U-Nets share it (60 / 40), the heads are apart.
 extendable_geometry() {
-  case "$1" in
+  env_scene="$1"; table=extendable; table_rows="diffuser diffuser-x hd-x hmd-x"; d0_kind=base
+  if [[ "$1" == maze2d-large-standard ]]; then
+    env_scene=maze2d-large; table=standard; table_rows="diffuser hd hmd"; d0_kind=standard
+  fi
+  case "$env_scene" in
     maze2d-large)  # 38 x 15 = 570 >= 520
       strides=(1 5 15); top=38; hd_top=38; flat=528
       rate_hmd=7.9; rate_hd_high=7.1; rate_hd_low=12.0; rate_diffuser_x=0.70; rate_diffuser=2.7 ;;
@@ -26,11 +32,18 @@ extendable_geometry() {
     maze2d-xxlarge)  # 26 x 45 = 1170 >= 1065; HD 74 x 15 = 1110
       strides=(1 5 15 45); top=26; hd_top=74; flat=1068
       rate_hmd=10.5; rate_hd_high=3.9; rate_hd_low=12.0; rate_diffuser_x=0.35; rate_diffuser=2.7 ;;
-    *) echo "scene '$1' is not an extendable Maze2D scene: expected maze2d-large, maze2d-giant or maze2d-xxlarge" >&2
+    *) echo "scene '$1' is not an extendable Maze2D scene: expected maze2d-large, maze2d-giant or maze2d-xxlarge (or maze2d-large-standard, the standard-data table)" >&2
        return 2 ;;
   esac
   window=$((top + 2)); hd_window=$((hd_top + 2)); d0_flat=128
-  default_pte_models="$root/src/hmd_pte/models/$1-pte"
+  default_pte_models="$root/src/hmd_pte/models/$env_scene-pte"
+  if [[ "$table" == standard ]]; then
+    default_models="$root/src/hmd_planner/models/standard-table/$env_scene"
+    table_page="standard-table-$env_scene.md"; json_tag="$env_scene-standard-table"
+  else
+    default_models="$root/src/hmd_planner/models/extendable/$1"
+    table_page="pte-table-$1.md"; json_tag="$1-extendable"
+  fi
   budget="${BUDGET_CORE_HOURS:-3}"
   [[ "$budget" =~ ^[0-9]+(\.[0-9]+)?$ ]] || { echo "BUDGET_CORE_HOURS is '$budget': expected a number of core-hours" >&2; return 2; }
   hd_high_share=0.6
@@ -50,6 +63,7 @@ extendable_geometry() {
 # The stage list: a network's stages share one recipe and split its steps, so that no stage takes
 # much over an hour on one core.
 define_stages() {
+  if [[ "$table" == standard ]]; then define_standard_stages; return; fi
   add_data_stages "$stitcher_stages" 0.1
   add_network_stages diffuser diffusion "$diffuser_steps" "$budget" 3
   add_stage diffuser-heads diffuser heads 0 0
@@ -67,12 +81,29 @@ define_stages() {
   table_targets="diffuser:diffusion=$(steps "$diffuser_steps"),diffuser-x:diffusion=$(steps "$diffuser_x_steps"),hd-x:high=$(steps "$hd_high_steps"),hd-x:low=$(steps "$hd_low_steps"),hmd-x:diffusion=$(steps "$hmd_steps")"
 }
 
+# The standard table: the standard dataset (1M transitions, seed 0) is its only data; Diffuser
+# plans the flat horizon that covers the scene, as Diffuser-X does in the extendable table.
+define_standard_stages() {
+  add_stage d0 data d0 0 0
+  add_network_stages diffuser diffusion "$diffuser_x_steps" "$budget" 3
+  add_stage diffuser-heads diffuser heads 0 0
+  add_stage diffuser-eval diffuser eval 0 "$eval_hours"
+  add_network_stages hd high "$hd_high_steps" "$(python3 -c "print($budget * $hd_high_share)")" 2
+  add_network_stages hd low "$hd_low_steps" "$(python3 -c "print($budget * (1 - $hd_high_share))")" 1
+  add_stage hd-heads hd heads 0 0.1
+  add_stage hd-eval hd eval 0 "$eval_hours"
+  add_network_stages hmd diffusion "$hmd_steps" "$budget" 3
+  add_stage hmd-heads hmd heads 0 0.1
+  add_stage hmd-eval hmd eval 0 "$eval_hours"
+  table_targets="diffuser:diffusion=$(steps "$diffuser_x_steps"),hd:high=$(steps "$hd_high_steps"),hd:low=$(steps "$hd_low_steps"),hmd:diffusion=$(steps "$hmd_steps")"
+}
+
 pte_union() {  # the Linear rounds 1..R the -X planners train on
   echo "[$(seq -f "$work/pte-linear/round-%02g.bag" -s ', ' 1 "$rounds")]"
 }
 
 row_datasets() {  # row_datasets ROW: what a row trains on
-  if [[ "$1" == diffuser ]]; then echo "[$work/d0.bag]"; else pte_union; fi
+  if [[ "$1" == diffuser || "$table" == standard ]]; then echo "[$work/d0.bag]"; else pte_union; fi
 }
 
 # The table's rows are the standard planners on other data, with the row's geometry and budget:
@@ -80,9 +111,9 @@ row_datasets() {  # row_datasets ROW: what a row trains on
 row_planner() {  # row_planner ROW: the planner kind of a table row
   case "$1" in
     diffuser|diffuser-x) echo diffuser ;;
-    hd-x) echo hd ;;
-    hmd-x) echo hmd ;;
-    *) echo "row '$1' is unknown: expected diffuser, diffuser-x, hd-x or hmd-x" >&2; return 2 ;;
+    hd|hd-x) echo hd ;;
+    hmd|hmd-x) echo hmd ;;
+    *) echo "row '$1' is unknown: expected one of $table_rows" >&2; return 2 ;;
   esac
 }
 
@@ -92,21 +123,21 @@ write_row_recipes() {
   local planner flat=$flat diffuser_total=$diffuser_x_steps hd_high_total=$hd_high_steps
   local hd_low_total=$hd_low_steps hmd_total=$hmd_steps
   planner=$(row_planner "$1") || return 2
-  if [[ "$1" == diffuser ]]; then flat=$d0_flat; diffuser_total=$diffuser_steps; fi
+  if [[ "$1" == diffuser && "$table" == extendable ]]; then flat=$d0_flat; diffuser_total=$diffuser_steps; fi
   write_planner_recipes "$planner" "$2" "$3"
 }
 
 row_head_recipes() {  # row_head_recipes ROW OUT: the small heads trained after the diffusion stages
   case "$1" in
-    hd-x) echo "$2/recipes/inverse_dynamics.yaml" ;;
-    hmd-x) echo "$2/recipes/depth.yaml $2/recipes/inverse_dynamics.yaml" ;;
+    hd|hd-x) echo "$2/recipes/inverse_dynamics.yaml" ;;
+    hmd|hmd-x) echo "$2/recipes/depth.yaml $2/recipes/inverse_dynamics.yaml" ;;
   esac
 }
 
 # write_row_planner_yaml ROW DIR: what loads the committed networks (DDIM 10 with eta 1, the
 # sampler every shipped Maze2D planner uses).
 write_row_planner_yaml() {
-  local planner
+  local planner scene="$env_scene"  # planner.yaml names the simulator scene, not the table's tag
   planner=$(row_planner "$1") || return 2
   write_planner_yaml "$planner" "$2"
 }
@@ -133,11 +164,11 @@ run_data_stage() {  # run_data_stage NAME WHAT TO STARTED
   local name="$1" what="$2" to="$3" started="$4" recipe
   case "$what" in
     d0)
-      "$bin/hmd_sim/hmd_collect" --scene "$scene" --kind base --n "$d0_transitions" --seed 0 --out "$work/d0.bag"
+      "$bin/hmd_sim/hmd_collect" --scene "$env_scene" --kind "$d0_kind" --n "$d0_transitions" --seed 0 --out "$work/d0.bag"
       touch "$work/.done-d0" ;;
     pte)
       # Two threads always: the rounds' bits depend on the thread count (docs/reproduce.md).
-      "$bin/hmd_pte/hmd_pte" --scene "$scene" --strategy linear --rounds "$rounds" --base "$work/d0.bag" \
+      "$bin/hmd_pte/hmd_pte" --scene "$env_scene" --strategy linear --rounds "$rounds" --base "$work/d0.bag" \
         --models "$pte_models" --out "$work/pte-linear" --transitions "$pte_transitions" --threads 2
       touch "$work/.done-pte" ;;
     stitcher)
@@ -155,7 +186,7 @@ run_data_stage() {  # run_data_stage NAME WHAT TO STARTED
 }
 
 eval_tasks() { echo "single multi"; }  # eval_tasks ROW: every row is scored on both tasks
-eval_doc_json() { echo "$docs/eval-$scene-extendable-$1-$2-$seeds.json"; }  # eval_doc_json ROW TASK
+eval_doc_json() { echo "$docs/eval-$json_tag-$1-$2-$seeds.json"; }  # eval_doc_json ROW TASK
 eval_work_json() { echo "$work/eval-$1-$2-$seeds.json"; }  # eval_work_json ROW TASK
 
 eval_row() {  # eval_row ROW: both tasks on the committed planner, JSON and log into docs

@@ -60,6 +60,8 @@ extendable_geometry() {
   eval_task=return
   [[ "$segment_family" == kitchen ]] && eval_task="$dataset_kind"
   default_pte_models="$root/src/hmd_pte/models/$1-segments-pte"
+  default_models="$root/src/hmd_planner/models/extendable/$1"; table_page="pte-table-$1.md"
+  table_rows="diffuser diffuser-x hd-x hmd-x"
   budget="${BUDGET_CORE_HOURS:-1}"
   value_budget="${VALUE_CORE_HOURS:-0.5}"
   budget_note=", $value_budget for each value head"

@@ -122,6 +122,52 @@ TEST_F(ReproduceScript, RunsEveryStageAndGoesOnFromTheCommittedModelsOnAFreshMac
   EXPECT_NE(log.find("0 stage(s) run"), std::string::npos) << log;
 }
 
+// `make reproduce SCENE=maze2d-large KIND=standard` at the same tiny scale: the standard-data
+// table trains Diffuser, HD and HM-Diffuser on the standard dataset alone (no PTE stage), at the
+// extendable table's geometry, and each row's planner plans the simulator's scene.
+TEST_F(ReproduceScript, StandardTableTrainsEveryPlannerOnTheStandardDataset) {
+  std::string log;
+  const fs::path work = root_ / "standard-work";
+  const fs::path models = root_ / "standard-models";
+  ASSERT_EQ(reproduce("WORK=" + work.string() + " MODELS=" + models.string(),
+                      "maze2d-large-standard", &log),
+            0)
+      << log;
+  EXPECT_NE(log.find("collecting standard data on maze2d-large"), std::string::npos) << log;
+  EXPECT_EQ(log.find("stage pte"), std::string::npos) << log;
+  for (const char* stage : {"diffuser-diffusion-3", "diffuser-eval", "hd-high-2", "hd-low-1",
+                            "hd-heads", "hd-eval", "hmd-diffusion-3", "hmd-heads", "hmd-eval"}) {
+    EXPECT_TRUE(fs::exists(models / "stages" / (std::string(stage) + ".yaml"))) << stage << "\n"
+                                                                                << log;
+  }
+  const std::map<std::string, std::string> first_network = {
+      {"diffuser", "diffusion"}, {"hd", "high"}, {"hmd", "diffusion"}};
+  for (const auto& [row, net] : first_network) {
+    const YAML::Node config = YAML::LoadFile((models / row / net / "config.yaml").string());
+    EXPECT_EQ(config["provenance"]["datasets"][0].as<std::string>(), (work / "d0.bag").string())
+        << row;
+    EXPECT_EQ(YAML::LoadFile((models / row / "planner.yaml").string())["scene"].as<std::string>(),
+              "maze2d-large")
+        << row;
+    auto planner = hmd_planner::loadPlanner((models / row).string());
+    hmd_planner::PlanRequest request;
+    request.start = Eigen::Vector4d(1.0, 1.0, 0.0, 0.0);
+    request.goal = Eigen::Vector2d(7.0, 10.0);
+    EXPECT_GT(planner->plan(request).dense.rows(), 1) << row;
+    EXPECT_TRUE(fs::exists(work / ("eval-" + row + "-multi-2.json"))) << row;
+  }
+  // The extendable table's geometry: HM-Diffuser's three levels span 38 x 15 = 570 steps and
+  // Diffuser plans 528 states.
+  EXPECT_EQ(hmd_planner::loadPlanner((models / "hmd").string())->levels(), 3);
+  const YAML::Node diffuser = YAML::LoadFile((models / "diffuser/diffusion/config.yaml").string());
+  EXPECT_EQ(diffuser["network"]["levels"][0]["window"]["horizon"].as<int>(), 528);
+  ASSERT_EQ(reproduce("WORK=" + work.string() + " MODELS=" + models.string(),
+                      "maze2d-large-standard status", &log),
+            0)
+      << log;
+  EXPECT_NE(log.find("budget left: 0 core-hours"), std::string::npos) << log;
+}
+
 // `make reproduce SCENE=hopper KIND=medium` at a tiny scale: 20k transitions of the committed
 // medium actor cut into 10-step segments, two Exponential PTE rounds of 15k with the committed
 // hopper-medium stitcher, every step count x 0.0005, 2 seeds (1 of Diffuser's own protocol, its
@@ -254,6 +300,9 @@ TEST_F(ReproduceScript, BadArgumentsNameWhatIsWrong) {
       << log;
   EXPECT_EQ(reproduce("ROW=flat", "maze2d-large", &log), 2);
   EXPECT_NE(log.find("ROW is 'flat'"), std::string::npos) << log;
+  EXPECT_EQ(reproduce("ROW=hd-x", "maze2d-large-standard status", &log), 2);
+  EXPECT_NE(log.find("ROW is 'hd-x': expected one of diffuser hd hmd or data"), std::string::npos)
+      << log;
   EXPECT_EQ(reproduce("", "maze2d-large statuss", &log), 2);
   EXPECT_NE(log.find("expected status"), std::string::npos) << log;
   EXPECT_EQ(reproduce("BUDGET_CORE_HOURS=two", "maze2d-large status", &log), 2);
