@@ -19,7 +19,7 @@ PTE_MODELS ?= $(ROOT)/src/hmd_pte/models/$(SCENE)-pte
 OUT_GIVEN = $(filter command line,$(origin OUT))
 PTE_OUT = $(if $(OUT_GIVEN),$(OUT),$(ROOT)/data/$(SCENE)-pte-$(STRATEGY))
 
-.PHONY: deps build test demo train eval bench collect stats reference-scores docs clean pte reproduce reproduce-status \
+.PHONY: deps build test demo train eval bench collect stats reference-scores docs clean pte reproduce reproduce-status check-rows \
 	rviz-snapshot lint policy
 
 deps:
@@ -134,6 +134,13 @@ reproduce: build
 
 reproduce-status:
 	@bash $(ROOT)/scripts/reproduce $(REPRODUCE_SCENE) status
+
+# Whether the committed models still score what their committed JSONs say: each evaluated table
+# row's first CHECK_SEEDS seeds rerun with the JSON's protocol (scripts/check-rows; ROWS=hmd-x for
+# one row kind). About 10 s to 30 s per row and seed.
+CHECK_SEEDS ?= 1
+check-rows: build
+	@python3 $(ROOT)/scripts/check-rows --seeds $(CHECK_SEEDS) $(if $(ROWS),--rows $(ROWS))
 
 clean:
 	rm -rf $(ROOT)/catkin_ws/build $(ROOT)/catkin_ws/devel

@@ -57,6 +57,11 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_reproduce PRIVATE HMD_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   add_dependencies(test_reproduce hmd_pte_cli hmd_train hmd_pack_model hmd_eval hmd_collect)
 
+  catkin_add_gtest(test_committed_rows test/test_committed_rows.cpp)
+  target_link_libraries(test_committed_rows GTest::gtest_main)
+  target_compile_definitions(test_committed_rows PRIVATE HMD_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  add_dependencies(test_committed_rows hmd_eval)
+
   find_package(rostest REQUIRED)
   add_rostest_gtest(test_pte_node test/pte_node.test test/test_pte_node.cpp)
   target_link_libraries(test_pte_node hmd_pte ${catkin_LIBRARIES})
