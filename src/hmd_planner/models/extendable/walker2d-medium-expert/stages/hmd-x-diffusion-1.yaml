@@ -1,0 +1,9 @@
+stage: hmd-x-diffusion-1
+scene: walker2d-medium-expert
+artifact: src/hmd_planner/models/extendable/walker2d-medium-expert/hmd-x/diffusion
+seconds: 2400
+threads: 1
+host_cpus: 2
+git_commit: 3dbc4db
+finished: 2026-12-23T15:43:58Z
+steps: 79000
