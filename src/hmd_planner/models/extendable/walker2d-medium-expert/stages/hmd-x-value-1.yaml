@@ -1,0 +1,9 @@
+stage: hmd-x-value-1
+scene: walker2d-medium-expert
+artifact: src/hmd_planner/models/extendable/walker2d-medium-expert/hmd-x/value
+seconds: 1350
+threads: 1
+host_cpus: 2
+git_commit: 537b2ab
+finished: 2026-12-23T16:06:29Z
+steps: 67500
