@@ -61,41 +61,44 @@ extendable_geometry() {
 }
 
 # The stage list: a network's stages share one recipe and split its steps, so that no stage takes
-# much over an hour on one core.
-define_stages() {
-  if [[ "$table" == standard ]]; then define_standard_stages; return; fi
-  add_data_stages "$stitcher_stages" 0.1
-  add_network_stages diffuser diffusion "$diffuser_steps" "$budget" 3
-  add_stage diffuser-heads diffuser heads 0 0
-  add_stage diffuser-eval diffuser eval 0 "$eval_hours"
-  add_network_stages diffuser-x diffusion "$diffuser_x_steps" "$budget" 3
-  add_stage diffuser-x-heads diffuser-x heads 0 0
-  add_stage diffuser-x-eval diffuser-x eval 0 "$eval_hours"
-  add_network_stages hd-x high "$hd_high_steps" "$(python3 -c "print($budget * $hd_high_share)")" 2
-  add_network_stages hd-x low "$hd_low_steps" "$(python3 -c "print($budget * (1 - $hd_high_share))")" 1
-  add_stage hd-x-heads hd-x heads 0 0.1
-  add_stage hd-x-eval hd-x eval 0 "$eval_hours"
-  add_network_stages hmd-x diffusion "$hmd_steps" "$budget" 3
-  add_stage hmd-x-heads hmd-x heads 0 0.1
-  add_stage hmd-x-eval hmd-x eval 0 "$eval_hours"
-  table_targets="diffuser:diffusion=$(steps "$diffuser_steps"),diffuser-x:diffusion=$(steps "$diffuser_x_steps"),hd-x:high=$(steps "$hd_high_steps"),hd-x:low=$(steps "$hd_low_steps"),hmd-x:diffusion=$(steps "$hmd_steps")"
+# much over an hour on one core. Each add_*_row adds one row's stages and its networks' budgeted
+# steps to table_targets (what the page shows as "k of n steps").
+add_diffuser_row() {  # add_diffuser_row ROW STEPS
+  add_network_stages "$1" diffusion "$2" "$budget" 3
+  add_stage "$1-heads" "$1" heads 0 0
+  add_stage "$1-eval" "$1" eval 0 "$eval_hours"
+  table_targets+="$1:diffusion=$(steps "$2"),"
 }
-
-# The standard table: the standard dataset (1M transitions, seed 0) is its only data; Diffuser
+add_hd_row() {  # add_hd_row ROW
+  add_network_stages "$1" high "$hd_high_steps" "$(python3 -c "print($budget * $hd_high_share)")" 2
+  add_network_stages "$1" low "$hd_low_steps" "$(python3 -c "print($budget * (1 - $hd_high_share))")" 1
+  add_stage "$1-heads" "$1" heads 0 0.1
+  add_stage "$1-eval" "$1" eval 0 "$eval_hours"
+  table_targets+="$1:high=$(steps "$hd_high_steps"),$1:low=$(steps "$hd_low_steps"),"
+}
+add_hmd_row() {  # add_hmd_row ROW
+  add_network_stages "$1" diffusion "$hmd_steps" "$budget" 3
+  add_stage "$1-heads" "$1" heads 0 0.1
+  add_stage "$1-eval" "$1" eval 0 "$eval_hours"
+  table_targets+="$1:diffusion=$(steps "$hmd_steps"),"
+}
+# The standard table's only data is the standard dataset (1M transitions, seed 0); its Diffuser
 # plans the flat horizon that covers the scene, as Diffuser-X does in the extendable table.
-define_standard_stages() {
-  add_stage d0 data d0 0 0
-  add_network_stages diffuser diffusion "$diffuser_x_steps" "$budget" 3
-  add_stage diffuser-heads diffuser heads 0 0
-  add_stage diffuser-eval diffuser eval 0 "$eval_hours"
-  add_network_stages hd high "$hd_high_steps" "$(python3 -c "print($budget * $hd_high_share)")" 2
-  add_network_stages hd low "$hd_low_steps" "$(python3 -c "print($budget * (1 - $hd_high_share))")" 1
-  add_stage hd-heads hd heads 0 0.1
-  add_stage hd-eval hd eval 0 "$eval_hours"
-  add_network_stages hmd diffusion "$hmd_steps" "$budget" 3
-  add_stage hmd-heads hmd heads 0 0.1
-  add_stage hmd-eval hmd eval 0 "$eval_hours"
-  table_targets="diffuser:diffusion=$(steps "$diffuser_x_steps"),hd:high=$(steps "$hd_high_steps"),hd:low=$(steps "$hd_low_steps"),hmd:diffusion=$(steps "$hmd_steps")"
+define_stages() {
+  table_targets=""
+  if [[ "$table" == standard ]]; then
+    add_stage d0 data d0 0 0
+    add_diffuser_row diffuser "$diffuser_x_steps"
+    add_hd_row hd
+    add_hmd_row hmd
+  else
+    add_data_stages "$stitcher_stages" 0.1
+    add_diffuser_row diffuser "$diffuser_steps"
+    add_diffuser_row diffuser-x "$diffuser_x_steps"
+    add_hd_row hd-x
+    add_hmd_row hmd-x
+  fi
+  table_targets="${table_targets%,}"
 }
 
 pte_union() {  # the Linear rounds 1..R the -X planners train on
