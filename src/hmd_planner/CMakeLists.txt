@@ -33,6 +33,7 @@ add_library(hmd_diffusion
   src/diffusion/precision.cpp
   src/diffusion/lean_unet.cpp
   src/diffusion/lean_layers.cpp
+  src/diffusion/training_mish.cpp
   src/guidance/lean_value_gradient.cpp
   src/diffusion/lean_products.cpp
   src/diffusion/lean_products_avx512.cpp

@@ -2,6 +2,7 @@
 
 #include "hmd_planner/diffusion/mlp_heads.h"
 #include "hmd_planner/diffusion/temporal_unet.h"
+#include "hmd_planner/diffusion/training_mish.h"
 
 using hmd_planner::TemporalUNet;
 using hmd_planner::UNetConfig;
@@ -48,6 +49,59 @@ TEST(TemporalUNet, LevelConditioningChangesTheOutputAndChecksRange) {
   EXPECT_THROW(net->forward(x, t, torch::tensor({0, 1})), std::invalid_argument);
   EXPECT_THROW(net->forward(x, t, torch::tensor({4, 1})), std::invalid_argument);
   EXPECT_THROW(net->forward(x, t), std::invalid_argument);
+}
+
+TEST(TrainingMish, FollowsLibTorchsValuesAndGradientOverTheWholeRange) {
+  // Both tails (Mish's large-input branch above 20, underflow below -87) and the bulk between.
+  const auto x =
+      torch::cat({torch::linspace(-120, 40, 4001), 3 * torch::randn({5000})}).requires_grad_(true);
+  const auto upstream = torch::randn({x.numel()});
+  const auto expected_x = x.detach().clone().requires_grad_(true);
+  const auto expected = torch::mish(expected_x);
+  (expected * upstream).sum().backward();
+  const auto actual = hmd_planner::trainingMish(x);
+  (actual * upstream).sum().backward();
+  EXPECT_LT((actual - expected).abs().max().item<float>(),
+            2e-6f * (1 + expected.abs().max().item<float>()));
+  EXPECT_LT((x.grad() - expected_x.grad()).abs().max().item<float>(),
+            2e-6f * (1 + expected_x.grad().abs().max().item<float>()));
+  // Non-float32 input goes to LibTorch's kernel.
+  const auto doubles = torch::linspace(-5, 5, 11, torch::kFloat64);
+  EXPECT_TRUE(torch::equal(hmd_planner::trainingMish(doubles), torch::mish(doubles)));
+}
+
+TEST(TemporalUNet, TrainModeGivesEvalModesOutputAndGradient) {
+  // A training forward swaps LibTorch's Mish for trainingMish; nothing else differs between
+  // modes, and without gradients train mode keeps LibTorch's bits.
+  torch::manual_seed(0);
+  TemporalUNet net(UNetConfig{4, 32, {1, 2, 4}, 5, 3});
+  const auto x = torch::randn({8, 40, 4});
+  const auto t = torch::randint(0, 256, {8}, torch::kLong);
+  const auto levels = torch::randint(1, 4, {8}, torch::kLong);
+  auto lossAndGradients = [&](bool train) {
+    net->train(train);
+    net->zero_grad();
+    const auto loss = net->forward(x, t, levels).square().mean();
+    loss.backward();
+    std::vector<torch::Tensor> grads;
+    for (const auto& p : net->parameters()) grads.push_back(p.grad().clone());
+    return std::make_pair(loss.item<float>(), grads);
+  };
+  {
+    torch::NoGradGuard no_grad;
+    net->train(false);
+    const auto eval_out = net->forward(x, t, levels);
+    net->train(true);
+    EXPECT_TRUE(torch::equal(net->forward(x, t, levels), eval_out));
+  }
+  const auto [eval_loss, eval_grads] = lossAndGradients(false);
+  const auto [train_loss, train_grads] = lossAndGradients(true);
+  EXPECT_NEAR(train_loss, eval_loss, 1e-5 * eval_loss);
+  for (size_t i = 0; i < eval_grads.size(); ++i) {
+    const float scale = eval_grads[i].abs().max().item<float>();
+    EXPECT_LT((train_grads[i] - eval_grads[i]).abs().max().item<float>(), 1e-4f * (scale + 1e-6f))
+        << "parameter " << i;
+  }
 }
 
 TEST(MlpHeads, DepthPredictorHasThreeLayersOf256) {

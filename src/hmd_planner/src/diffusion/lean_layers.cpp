@@ -226,17 +226,25 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void affineMishEach
 // d mish(u) / du = tanh(softplus(u)) + u sech^2(softplus(u)) sigmoid(u), with e = e^u:
 // tanh(softplus(u)) = q / (q + 2) for q = e (e + 2) and sigmoid(u) = e / (1 + e). Above 20 it
 // is 1 to float precision (and q would overflow), as for mish.
+namespace {
+float mishDerivative(float x) {
+  const float e = exponential(std::max(std::min(x, 20.0f), -87.0f));
+  const float q = e * (e + 2.0f);
+  const float tanh_softplus = q / (q + 2.0f);
+  const float derivative =
+      tanh_softplus + x * (1.0f - tanh_softplus * tanh_softplus) * e / (1.0f + e);
+  return x > 20.0f ? 1.0f : derivative;
+}
+}  // namespace
+
 __attribute__((target_clones("avx512f", "avx2", "default"))) void mishDerivatives(const float* u,
                                                                                   float* d, int n) {
-  for (int i = 0; i < n; ++i) {
-    const float x = u[i];
-    const float e = exponential(std::max(std::min(x, 20.0f), -87.0f));
-    const float q = e * (e + 2.0f);
-    const float tanh_softplus = q / (q + 2.0f);
-    const float derivative =
-        tanh_softplus + x * (1.0f - tanh_softplus * tanh_softplus) * e / (1.0f + e);
-    d[i] = x > 20.0f ? 1.0f : derivative;
-  }
+  for (int i = 0; i < n; ++i) d[i] = mishDerivative(u[i]);
+}
+
+__attribute__((target_clones("avx512f", "avx2", "default"))) void mishGradient(
+    const float* u, const float* grad_out, float* grad_in, int n) {
+  for (int i = 0; i < n; ++i) grad_in[i] = grad_out[i] * mishDerivative(u[i]);
 }
 
 std::vector<float> sinusoidalEmbedding(const torch::Tensor& t, int dim) {

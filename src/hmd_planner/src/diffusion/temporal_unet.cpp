@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "hmd_planner/diffusion/training_mish.h"
+
 namespace hmd_planner {
 namespace {
 
@@ -56,7 +58,13 @@ Conv1dBlockImpl::Conv1dBlockImpl(int in_channels, int out_channels, int kernel_s
                             nn::GroupNorm(nn::GroupNormOptions(kGroupNormGroups, out_channels)))) {}
 
 torch::Tensor Conv1dBlockImpl::forward(const torch::Tensor& x, Precision precision) {
-  return torch::mish(norm_(applyConv1d(*conv_, x, precision)));
+  const torch::Tensor normed = norm_(applyConv1d(*conv_, x, precision));
+  // A training forward (train mode, recording gradients) takes the one-exponential Mish:
+  // LibTorch's is a third of a step at these widths. Every other forward keeps LibTorch's, the
+  // bits the committed rows and PTE rounds were made with where they run this forward rather
+  // than the lean one.
+  const bool training_step = is_training() && torch::GradMode::is_enabled();
+  return training_step ? trainingMish(normed) : torch::mish(normed);
 }
 
 ResidualTemporalBlockImpl::ResidualTemporalBlockImpl(int in_channels, int out_channels,

@@ -70,6 +70,9 @@ void affineMishEach(float* v, int n, const float* scale, const float* shift);
 //! d[i] = mish'(u[i]) over n values (the value head's lean gradient).
 void mishDerivatives(const float* u, float* d, int n);
 
+//! grad_in[i] = grad_out[i] mish'(u[i]) over n values (trainingMish's backward).
+void mishGradient(const float* u, const float* grad_out, float* grad_in, int n);
+
 //! Below this many columns a product streams the weights once through our own dot-product
 //! kernel; above it, OpenBLAS's sgemm (which repacks the weights on every call) is faster.
 constexpr int kStreamingColumns = 48;
