@@ -16,7 +16,9 @@ default_transitions=1000000
 # converted to steps with the rates measured here at one thread with the other core busy, as
 # when two rows train side by side (steps/s, batch 64, 300-400 steps of each recipe on the
 # Large rounds; the Giant and XXLarge rates are scaled by window length until measured): HD's
-# high and low U-Nets share it (60 / 40), the heads are apart.
+# high and low U-Nets share it (60 / 40), the heads are apart. The rates predate training's
+# one-exponential Mish (2026-12-23, ~1.6x every recipe); the steps stay as budgeted, so rows
+# trained before and after it are at equal steps, and a row now trains in ~1/1.6 of the hours.
 extendable_geometry() {
   env_scene="$1"; table=extendable; table_rows="diffuser diffuser-x hd-x hmd-x"; d0_kind=base
   if [[ "$1" == maze2d-large-standard ]]; then

@@ -24,7 +24,8 @@
 # with the rates measured here at one thread with the other core training (batch 32, hmd_train
 # on the hopper-medium rounds; docs/reproduce.md states them; Kitchen's 69 channels against
 # hopper's 14 change only the first and last convolutions); inverse dynamics and the PTE models
-# are apart.
+# are apart. The rates predate training's one-exponential Mish (2026-12-23); the steps stay as
+# budgeted, so every row of a table is at equal steps whenever it trained.
 
 extendable_geometry() {
   case "$1" in

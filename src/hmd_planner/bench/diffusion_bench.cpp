@@ -1,7 +1,7 @@
 // Diffusion-core benchmarks: denoiser forward latency over batch x length, the lean U-Net and the
 // lean value gradient against LibTorch, the data pipeline's cost relative to the bare
-// forward/backward of the same batch, and training steps/s of every shipped recipe in fp32 and
-// bf16 at one and two threads.
+// forward/backward of the same batch, a training step's Mish (LibTorch's against trainingMish),
+// and training steps/s of every shipped recipe in fp32 and bf16 at one and two threads.
 // `hmd_diffusion_bench [--benchmark_filter=...]`; ratios print after the table.
 #include <benchmark/benchmark.h>
 
@@ -11,6 +11,7 @@
 
 #include "hmd_planner/diffusion/lean_unet.h"
 #include "hmd_planner/diffusion/precision.h"
+#include "hmd_planner/diffusion/training_mish.h"
 #include "hmd_planner/guidance/lean_value_gradient.h"
 #include "hmd_planner/training/training_objective.h"
 #include "hmd_sim/scene_registry.h"
@@ -115,6 +116,36 @@ void printTrainingThroughput(int threads) {
         "x %d states, median of 3)\n",
         recipe.name, threads, fp32[1], bf16[1], bf16[1] / fp32[1], recipe.horizon);
   }
+}
+
+// A training step's Mish, forward and backward, on one block's activation of the HM-Diffuser
+// recipe (batch 64 x 32 channels x 40 states): LibTorch's kernel against trainingMish, which
+// every training forward now takes. Prints `training_mish_speedup: <x>`, medians of three.
+void printTrainingMishSpeedup() {
+  torch::set_num_threads(1);
+  const auto input = torch::randn({64, 32, 40});
+  const auto upstream = torch::randn({64, 32, 40});
+  auto secondsPerStep = [&](auto&& mish) {
+    const int reps = 200;
+    const auto start = std::chrono::steady_clock::now();
+    for (int i = 0; i < reps; ++i) {
+      const auto x = input.detach().requires_grad_(true);
+      (mish(x) * upstream).sum().backward();
+    }
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / reps;
+  };
+  std::vector<double> libtorch;
+  std::vector<double> fused;
+  for (int round = 0; round < 3; ++round) {
+    libtorch.push_back(secondsPerStep([](const torch::Tensor& x) { return torch::mish(x); }));
+    fused.push_back(secondsPerStep([](const torch::Tensor& x) { return trainingMish(x); }));
+  }
+  std::sort(libtorch.begin(), libtorch.end());
+  std::sort(fused.begin(), fused.end());
+  std::printf(
+      "training_mish: LibTorch %.3f ms, trainingMish %.3f ms per forward + backward of 64 x 32 x "
+      "40 at one thread\ntraining_mish_speedup: %.2f\n",
+      1e3 * libtorch[1], 1e3 * fused[1], libtorch[1] / fused[1]);
 }
 
 // Times the data pipeline (window sampling + conditioning) against forward/backward of the same
@@ -290,6 +321,7 @@ int main(int argc, char** argv) {
     printLeanSpeedup();
     printValueGradientSpeedup();
     printPipelineOverhead();
+    printTrainingMishSpeedup();
     printTrainingThroughput(1);
     printTrainingThroughput(2);
     benchmark::Shutdown();
