@@ -1,0 +1,9 @@
+stage: diffuser-diffusion-1
+scene: maze2d-large-standard
+artifact: src/hmd_planner/models/standard-table/maze2d-large/diffuser/diffusion
+seconds: 2534
+threads: 1
+host_cpus: 2
+git_commit: 065f3ba
+finished: 2026-12-23T19:00:58Z
+steps: 2600
