@@ -48,7 +48,7 @@ network:
       conditions:
         - [0, 38]
 trainer:
-  steps: 28400
+  steps: 56800
   batch: 64
   learning_rate: 0.00050000000000000001
   ema_decay: 0.995
@@ -63,10 +63,10 @@ trainer:
 provenance:
   datasets:
     - /work/main/data/reproduce-maze2d-large-standard/d0.bag
-  steps: 28400
+  steps: 56800
   seed: 0
-  git_commit: 56f41ad
-  train_seconds: 2501.6219164330005
-  written: 2026-12-23T18:32:02Z
+  git_commit: cf87576
+  train_seconds: 4546.761174649997
+  written: 2026-12-23T19:06:13Z
 weights_dtype: fp16
 parameters: 1001764
