@@ -48,7 +48,7 @@ network:
       conditions:
         - [0, 38]
 trainer:
-  steps: 56800
+  steps: 85200
   batch: 64
   learning_rate: 0.00050000000000000001
   ema_decay: 0.995
@@ -63,10 +63,10 @@ trainer:
 provenance:
   datasets:
     - /work/main/data/reproduce-maze2d-large-standard/d0.bag
-  steps: 56800
+  steps: 85200
   seed: 0
-  git_commit: cf87576
-  train_seconds: 4546.761174649997
-  written: 2026-12-23T19:06:13Z
+  git_commit: 17181b3
+  train_seconds: 6019.7013720689929
+  written: 2026-12-23T19:30:52Z
 weights_dtype: fp16
 parameters: 1001764

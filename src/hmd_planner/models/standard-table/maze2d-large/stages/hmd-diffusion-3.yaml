@@ -1,0 +1,9 @@
+stage: hmd-diffusion-3
+scene: maze2d-large-standard
+artifact: src/hmd_planner/models/standard-table/maze2d-large/hmd/diffusion
+seconds: 1478
+threads: 1
+host_cpus: 2
+git_commit: bfe71fe
+finished: 2026-12-23T19:30:53Z
+steps: 85200
