@@ -1,0 +1,38 @@
+format: hmd_model/1
+kind: inverse_dynamics
+scene: maze2d-large
+obs_dim: 4
+action_dim: 2
+weights: weights.pt
+normalizer:
+  kind: limits
+  offset: [-1, -1, 0.84109026193618774, 0.840861976146698, -5.2262554168701172, -5.2262554168701172]
+  scale: [1, 1, 3.1590768992900848, 4.6590539515018463, 5.2262554168701172, 5.2262554168701172]
+network:
+  mlp:
+    input_dim: 8
+    hidden: [256, 256]
+    output_dim: 2
+trainer:
+  steps: 4000
+  batch: 256
+  learning_rate: 0.001
+  ema_decay: 0.995
+  ema_start: 500
+  ema_every: 10
+  grad_clip: 0
+  log_every: 200
+  checkpoint_every: 2000
+  seed: 0
+  threads: 1
+  precision: fp32
+provenance:
+  datasets:
+    - /work/main/data/reproduce-maze2d-large-standard/d0.bag
+  steps: 4000
+  seed: 0
+  git_commit: 76af7e3
+  train_seconds: 5.6343330649999999
+  written: 2026-12-23T19:31:08Z
+weights_dtype: fp16
+parameters: 68610
