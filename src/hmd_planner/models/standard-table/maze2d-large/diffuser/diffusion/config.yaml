@@ -32,7 +32,7 @@ network:
       conditions:
         - [0, 527]
 trainer:
-  steps: 2600
+  steps: 5200
   batch: 64
   learning_rate: 0.00050000000000000001
   ema_decay: 0.995
@@ -47,10 +47,10 @@ trainer:
 provenance:
   datasets:
     - /work/main/data/reproduce-maze2d-large-standard/d0.bag
-  steps: 2600
+  steps: 5200
   seed: 0
-  git_commit: 7983339
-  train_seconds: 2530.3849520480003
-  written: 2026-12-23T19:00:56Z
+  git_commit: 2044b79
+  train_seconds: 4432.419030213
+  written: 2026-12-23T20:05:05Z
 weights_dtype: fp16
 parameters: 997574

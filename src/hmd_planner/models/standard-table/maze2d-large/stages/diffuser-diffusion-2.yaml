@@ -1,0 +1,9 @@
+stage: diffuser-diffusion-2
+scene: maze2d-large-standard
+artifact: src/hmd_planner/models/standard-table/maze2d-large/diffuser/diffusion
+seconds: 1904
+threads: 1
+host_cpus: 2
+git_commit: 3375941
+finished: 2026-12-23T20:05:06Z
+steps: 5200
