@@ -118,36 +118,6 @@ void printTrainingThroughput(int threads) {
   }
 }
 
-// A training step's Mish, forward and backward, on one block's activation of the HM-Diffuser
-// recipe (batch 64 x 32 channels x 40 states): LibTorch's kernel against trainingMish, which
-// every training forward now takes. Prints `training_mish_speedup: <x>`, medians of three.
-void printTrainingMishSpeedup() {
-  torch::set_num_threads(1);
-  const auto input = torch::randn({64, 32, 40});
-  const auto upstream = torch::randn({64, 32, 40});
-  auto secondsPerStep = [&](auto&& mish) {
-    const int reps = 200;
-    const auto start = std::chrono::steady_clock::now();
-    for (int i = 0; i < reps; ++i) {
-      const auto x = input.detach().requires_grad_(true);
-      (mish(x) * upstream).sum().backward();
-    }
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / reps;
-  };
-  std::vector<double> libtorch;
-  std::vector<double> fused;
-  for (int round = 0; round < 3; ++round) {
-    libtorch.push_back(secondsPerStep([](const torch::Tensor& x) { return torch::mish(x); }));
-    fused.push_back(secondsPerStep([](const torch::Tensor& x) { return trainingMish(x); }));
-  }
-  std::sort(libtorch.begin(), libtorch.end());
-  std::sort(fused.begin(), fused.end());
-  std::printf(
-      "training_mish: LibTorch %.3f ms, trainingMish %.3f ms per forward + backward of 64 x 32 x "
-      "40 at one thread\ntraining_mish_speedup: %.2f\n",
-      1e3 * libtorch[1], 1e3 * fused[1], libtorch[1] / fused[1]);
-}
-
 // Times the data pipeline (window sampling + conditioning) against forward/backward of the same
 // batch, each over the same number of repetitions, and prints the overhead ratio.
 void printPipelineOverhead() {
@@ -189,6 +159,27 @@ double secondsPerForward(Forward&& forward, int reps) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / reps);
   }
   return best;
+}
+
+// A training step's Mish, forward and backward, on one block's activation of the HM-Diffuser
+// recipe (batch 64 x 32 channels x 40 states): LibTorch's kernel against trainingMish, which
+// every training forward now takes. Prints `training_mish_speedup: <x>`.
+void printTrainingMishSpeedup() {
+  torch::set_num_threads(1);
+  const auto input = torch::randn({64, 32, 40});
+  const auto upstream = torch::randn({64, 32, 40});
+  auto step = [&](auto&& mish) {
+    const auto x = input.detach().requires_grad_(true);
+    (mish(x) * upstream).sum().backward();
+  };
+  const double libtorch =
+      secondsPerForward([&] { step([](const auto& x) { return torch::mish(x); }); }, 200);
+  const double fused =
+      secondsPerForward([&] { step([](const auto& x) { return trainingMish(x); }); }, 200);
+  std::printf(
+      "training_mish: LibTorch %.3f ms, trainingMish %.3f ms per forward + backward of 64 x 32 x "
+      "40 at one thread\ntraining_mish_speedup: %.2f\n",
+      1e3 * libtorch, 1e3 * fused, libtorch / fused);
 }
 
 // Lean path vs LibTorch eager (1 and 2 threads) on the same weights and inputs, for Diffuser's

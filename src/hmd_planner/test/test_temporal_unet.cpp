@@ -97,6 +97,8 @@ TEST(TemporalUNet, TrainModeGivesEvalModesOutputAndGradient) {
   const auto [eval_loss, eval_grads] = lossAndGradients(false);
   const auto [train_loss, train_grads] = lossAndGradients(true);
   EXPECT_NEAR(train_loss, eval_loss, 1e-5 * eval_loss);
+  // Different kernels: were the swap lost, the two would agree to the bit.
+  EXPECT_FALSE(torch::equal(train_grads.front(), eval_grads.front()));
   for (size_t i = 0; i < eval_grads.size(); ++i) {
     const float scale = eval_grads[i].abs().max().item<float>();
     EXPECT_LT((train_grads[i] - eval_grads[i]).abs().max().item<float>(), 1e-4f * (scale + 1e-6f))
