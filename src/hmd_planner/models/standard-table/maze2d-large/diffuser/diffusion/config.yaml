@@ -32,7 +32,7 @@ network:
       conditions:
         - [0, 527]
 trainer:
-  steps: 5200
+  steps: 7800
   batch: 64
   learning_rate: 0.00050000000000000001
   ema_decay: 0.995
@@ -47,10 +47,10 @@ trainer:
 provenance:
   datasets:
     - /work/main/data/reproduce-maze2d-large-standard/d0.bag
-  steps: 5200
+  steps: 7800
   seed: 0
-  git_commit: 2044b79
-  train_seconds: 4432.419030213
-  written: 2026-12-23T20:05:05Z
+  git_commit: 06e7e47
+  train_seconds: 6465.3181359340015
+  written: 2026-12-23T21:19:33Z
 weights_dtype: fp16
 parameters: 997574

@@ -1,0 +1,9 @@
+stage: diffuser-diffusion-3
+scene: maze2d-large-standard
+artifact: src/hmd_planner/models/standard-table/maze2d-large/diffuser/diffusion
+seconds: 1536
+threads: 1
+host_cpus: 2
+git_commit: 06e7e47
+finished: 2026-12-23T21:19:34Z
+steps: 7800
