@@ -1,0 +1,7 @@
+format: hmd_planner/1
+kind: diffuser
+scene: maze2d-large
+diffusion: diffusion
+sampler: ddim
+steps: 10
+eta: 1.0

@@ -1,0 +1,8 @@
+stage: diffuser-heads
+scene: maze2d-large-standard
+artifact: src/hmd_planner/models/standard-table/maze2d-large/diffuser
+seconds: 0
+threads: 1
+host_cpus: 2
+git_commit: cd989cf
+finished: 2026-12-23T21:19:34Z
