@@ -36,6 +36,10 @@ TEST(Maze2dAdapter, ChecksWallsRanksByClearanceAndLengthAndSetsUpEpisodes) {
   const Eigen::MatrixXd through_wall = rows({{1, 1, 0, 0}, {2, 1, 0, 0}, {3, 1, 0, 0}});
   EXPECT_DOUBLE_EQ(maze->planFeasibility(clear), 1.0);
   EXPECT_DOUBLE_EQ(maze->planFeasibility(through_wall), 0.0);
+  // A jump whose ends and midpoint are free still crosses a wall: medium's row 2 is "#OO#OOO#".
+  const auto medium = hmd_sim::makeSceneAdapter("maze2d-medium");
+  EXPECT_DOUBLE_EQ(medium->planFeasibility(rows({{2, 2, 0, 0}, {2, 6, 0, 0}})), 0.0);
+  EXPECT_DOUBLE_EQ(medium->planFeasibility(rows({{2, 4, 0, 0}, {2, 6, 0, 0}})), 1.0);
   EXPECT_DOUBLE_EQ(maze->planCost(clear), 2.0);
   EXPECT_TRUE(maze->stateFits(Eigen::Vector4d(1.0, 1.0, 0.0, 0.0)));
   EXPECT_FALSE(maze->stateFits(Eigen::Vector4d(2.0, 1.0, 0.0, 0.0)));

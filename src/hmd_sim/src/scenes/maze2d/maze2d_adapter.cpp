@@ -17,6 +17,12 @@
 #include "hmd_sim/scenes/maze2d/maze_plot.h"
 
 namespace hmd_sim {
+namespace {
+
+// Walls are whole 1 m cells: probes a quarter cell apart cannot step over one.
+constexpr double kFeasibilityProbeSpacing = 0.25;
+
+}  // namespace
 
 std::unique_ptr<MujocoEnv> Maze2dAdapter::makeEnv() const {
   return std::make_unique<Maze2dEnv>(spec_);
@@ -56,12 +62,16 @@ double Maze2dAdapter::planFeasibility(const Eigen::MatrixXd& dense) const {
   const double clearance = Maze2dPhysics::kRadius - Maze2dPhysics::kMaxContactPenetration;
   int good = 0;
   for (Eigen::Index i = 0; i + 1 < dense.rows(); ++i) {
+    const Eigen::Vector2d from = dense.row(i).head<2>().transpose();
+    const Eigen::Vector2d to = dense.row(i + 1).head<2>().transpose();
+    // Points at most kFeasibilityProbeSpacing apart: a short step's midpoint catches a segment
+    // that cuts a wall corner, a long jump (a plan too short for its goal) is probed all along.
+    const int pieces =
+        std::max(2, static_cast<int>(std::ceil((to - from).norm() / kFeasibilityProbeSpacing)));
     bool ok = true;
-    // Three points per step catch a segment that cuts a wall corner.
-    for (double f : {0.0, 0.5, 1.0}) {
-      const Eigen::Vector2d p =
-          (1 - f) * dense.row(i).head<2>().transpose() + f * dense.row(i + 1).head<2>().transpose();
-      ok = ok && spec_.layout.clearance(p) >= clearance;
+    for (int k = 0; ok && k <= pieces; ++k) {
+      const double f = static_cast<double>(k) / pieces;
+      ok = spec_.layout.clearance((1 - f) * from + f * to) >= clearance;
     }
     good += ok ? 1 : 0;
   }
