@@ -1,9 +1,0 @@
-stage: diffuser-diffusion-1
-scene: hopper-medium-expert
-artifact: src/hmd_planner/models/extendable/hopper-medium-expert/diffuser/diffusion
-seconds: 6079
-threads: 1
-host_cpus: 2
-git_commit: 0e35b8b
-finished: 2026-12-21T20:46:26Z
-steps: 71000

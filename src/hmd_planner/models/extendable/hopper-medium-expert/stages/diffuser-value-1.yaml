@@ -1,9 +1,0 @@
-stage: diffuser-value-1
-scene: hopper-medium-expert
-artifact: src/hmd_planner/models/extendable/hopper-medium-expert/diffuser/value
-seconds: 1535
-threads: 1
-host_cpus: 2
-git_commit: 0106aa3
-finished: 2026-12-21T21:12:01Z
-steps: 59500

@@ -1,9 +1,0 @@
-stage: diffuser-diffusion-1
-scene: hopper-medium
-artifact: src/hmd_planner/models/extendable/hopper-medium/diffuser/diffusion
-seconds: 4765
-threads: 1
-host_cpus: 2
-git_commit: 141dab1
-finished: 2026-12-17T22:52:14Z
-steps: 71000

@@ -1,9 +1,0 @@
-stage: diffuser-value-1
-scene: hopper-medium
-artifact: src/hmd_planner/models/extendable/hopper-medium/diffuser/value
-seconds: 1618
-threads: 1
-host_cpus: 2
-git_commit: c08310f
-finished: 2026-12-17T23:19:12Z
-steps: 59500

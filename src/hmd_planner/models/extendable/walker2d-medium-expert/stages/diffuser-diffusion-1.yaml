@@ -1,9 +1,0 @@
-stage: diffuser-diffusion-1
-scene: walker2d-medium-expert
-artifact: src/hmd_planner/models/extendable/walker2d-medium-expert/diffuser/diffusion
-seconds: 1281
-threads: 1
-host_cpus: 2
-git_commit: 343d210
-finished: 2026-12-22T15:36:57Z
-steps: 71000

@@ -1,9 +1,0 @@
-stage: diffuser-value-1
-scene: walker2d-medium-expert
-artifact: src/hmd_planner/models/extendable/walker2d-medium-expert/diffuser/value
-seconds: 1090
-threads: 1
-host_cpus: 2
-git_commit: 9357ff2
-finished: 2026-12-23T15:22:10Z
-steps: 59500

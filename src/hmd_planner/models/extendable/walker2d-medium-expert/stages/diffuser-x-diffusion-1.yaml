@@ -1,9 +1,0 @@
-stage: diffuser-x-diffusion-1
-scene: walker2d-medium-expert
-artifact: src/hmd_planner/models/extendable/walker2d-medium-expert/diffuser-x/diffusion
-seconds: 3078
-threads: 1
-host_cpus: 2
-git_commit: d90e781
-finished: 2026-12-23T16:33:08Z
-steps: 51000

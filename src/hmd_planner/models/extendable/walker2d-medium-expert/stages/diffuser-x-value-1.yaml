@@ -1,9 +1,0 @@
-stage: diffuser-x-value-1
-scene: walker2d-medium-expert
-artifact: src/hmd_planner/models/extendable/walker2d-medium-expert/diffuser-x/value
-seconds: 789
-threads: 1
-host_cpus: 2
-git_commit: 36d964f
-finished: 2026-12-23T16:46:17Z
-steps: 35500

@@ -1,9 +1,0 @@
-stage: hd-x-high-1
-scene: walker2d-medium-expert
-artifact: src/hmd_planner/models/extendable/walker2d-medium-expert/hd-x/high
-seconds: 1005
-threads: 1
-host_cpus: 2
-git_commit: 9c47dc5
-finished: 2026-12-23T15:46:32Z
-steps: 31500

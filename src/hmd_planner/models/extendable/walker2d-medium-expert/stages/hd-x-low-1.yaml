@@ -1,9 +1,0 @@
-stage: hd-x-low-1
-scene: walker2d-medium-expert
-artifact: src/hmd_planner/models/extendable/walker2d-medium-expert/hd-x/low
-seconds: 1372
-threads: 1
-host_cpus: 2
-git_commit: c530da4
-finished: 2026-12-23T16:09:24Z
-steps: 42000

@@ -1,9 +1,0 @@
-stage: hd-x-value-1
-scene: walker2d-medium-expert
-artifact: src/hmd_planner/models/extendable/walker2d-medium-expert/hd-x/value
-seconds: 1239
-threads: 1
-host_cpus: 2
-git_commit: b19f894
-finished: 2026-12-23T16:30:03Z
-steps: 67500
