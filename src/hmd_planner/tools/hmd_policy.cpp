@@ -63,7 +63,10 @@ int main(int argc, char** argv) {
                 threads, args.requiredText("out").c_str());
     std::fflush(stdout);
     trainer.run(stop_at, [&](const SacProgress& p) {
-      const double eta = p.steps_per_second > 0 ? (p.total - p.step) / p.steps_per_second : 0.0;
+      // The last episode runs past the stage's end: no negative ETA.
+      const double eta = p.steps_per_second > 0 && p.step < p.total
+                             ? static_cast<double>(p.total - p.step) / p.steps_per_second
+                             : 0.0;
       std::printf(
           "\rsac %s: step %lld/%lld (%.1f%%) %.0f steps/s, ETA %s, episodes %lld, "
           "last eval return %.1f (score %.1f)   ",

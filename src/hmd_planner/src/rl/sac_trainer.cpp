@@ -5,12 +5,14 @@
 
 #include <chrono>
 #include <cmath>
+#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <opencv2/core.hpp>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "hmd_sim/line_chart.h"
 #include "hmd_sim/seeding.h"
@@ -175,6 +177,10 @@ int64_t SacTrainer::run(int64_t stop_at, const std::function<void(const SacProgr
   const auto started = std::chrono::steady_clock::now();
   const int64_t first_step = step_;
   auto last_report = started;
+  // The rate over the last minute of the current phase: the random-action steps before learning
+  // starts run ~100x faster than the learning ones, so a rate since the start promises an ETA
+  // of seconds for a stage of half an hour.
+  std::deque<std::pair<std::chrono::steady_clock::time_point, int64_t>> recent{{started, step_}};
   while (step_ < stop_at || episode_length_ > 0) {
     Eigen::VectorXd action(action_dim);
     if (step_ < config_.random_steps) {
@@ -194,10 +200,12 @@ int64_t SacTrainer::run(int64_t stop_at, const std::function<void(const SacProgr
       obs_f[static_cast<size_t>(i)] = static_cast<float>(observation_[i]);
       next_f[static_cast<size_t>(i)] = static_cast<float>(result.observation[i]);
     }
-    for (int i = 0; i < action_dim; ++i)
+    for (int i = 0; i < action_dim; ++i) {
       action_f[static_cast<size_t>(i)] = static_cast<float>(action[i]);
-    for (int i = 0; i < state.size(); ++i)
+    }
+    for (int i = 0; i < state.size(); ++i) {
       state_f[static_cast<size_t>(i)] = static_cast<float>(state[i]);
+    }
     buffer_.add(obs_f.data(), action_f.data(), static_cast<float>(result.reward), next_f.data(),
                 state_f.data(), result.terminated, result.truncated);
     observation_ = result.observation;
@@ -265,9 +273,18 @@ int64_t SacTrainer::run(int64_t stop_at, const std::function<void(const SacProgr
     const auto now = std::chrono::steady_clock::now();
     if (progress && std::chrono::duration<double>(now - last_report).count() >= 1.0) {
       last_report = now;
-      const double seconds = std::chrono::duration<double>(now - started).count();
-      progress({step_, stop_at, static_cast<double>(step_ - first_step) / seconds,
+      if (step_ >= config_.random_steps && recent.front().second < config_.random_steps &&
+          recent.back().second >= config_.random_steps) {
+        recent.erase(recent.begin(), recent.end() - 1);  // learning started at the last report
+      }
+      while (recent.size() > 1 &&
+             std::chrono::duration<double>(now - recent.front().first).count() > 60.0) {
+        recent.pop_front();
+      }
+      const double seconds = std::chrono::duration<double>(now - recent.front().first).count();
+      progress({step_, stop_at, static_cast<double>(step_ - recent.front().second) / seconds,
                 last_eval_return_, last_eval_score_, episodes_});
+      recent.emplace_back(now, step_);
     }
   }
   return step_;
