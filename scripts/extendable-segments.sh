@@ -295,6 +295,12 @@ run_data_stage() {  # run_data_stage NAME WHAT TO STARTED
         local n_flag=()
         # medium-expert is medium then expert, N each (D4RL's 2M); the default is the dataset's own.
         if [[ "$dataset_kind" != medium-expert || -n "${D0_TRANSITIONS:-}" ]]; then n_flag=(--n "$d0_transitions"); fi
+        if [[ "$dataset_kind" == medium-replay ]]; then
+          # medium-replay is the SAC run's own buffer, which lives only on the machine that ran it.
+          local buffer="$root/data/policies/$env_scene-sac/checkpoint/buffer.bin"
+          [[ -f "$buffer" ]] || { echo "reproduce: $buffer is missing: run make policy SCENE=$env_scene STAGE=200000 first (docs/locomotion-datasets.md)" >&2; return 1; }
+          n_flag+=(--buffer "$buffer")
+        fi
         "$bin/hmd_planner/hmd_collect_policy" --scene "$env_scene" --kind "$dataset_kind-segments" \
           "${n_flag[@]}" --seed 0 --out "$work/d0.bag"
       fi
