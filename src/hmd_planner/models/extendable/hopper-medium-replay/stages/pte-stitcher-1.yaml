@@ -1,0 +1,9 @@
+stage: pte-stitcher-1
+scene: hopper-medium-replay
+artifact: src/hmd_pte/models/hopper-medium-replay-segments-pte/stitcher
+seconds: 280
+threads: 1
+host_cpus: 2
+git_commit: 88b26b9
+finished: 2026-12-23T21:44:37Z
+steps: 20000
