@@ -1,0 +1,9 @@
+stage: hd-high-1
+scene: maze2d-large-standard
+artifact: src/hmd_planner/models/standard-table/maze2d-large/hd/high
+seconds: 1156
+threads: 1
+host_cpus: 2
+git_commit: 9f61ca1
+finished: 2026-12-23T21:40:05Z
+steps: 23100

@@ -1,0 +1,9 @@
+stage: hd-high-2
+scene: maze2d-large-standard
+artifact: src/hmd_planner/models/standard-table/maze2d-large/hd/high
+seconds: 1501
+threads: 1
+host_cpus: 2
+git_commit: 6296be4
+finished: 2026-12-23T22:05:07Z
+steps: 46200
