@@ -1,0 +1,9 @@
+stage: hmd-x-diffusion-1
+scene: hopper-medium-replay
+artifact: src/hmd_planner/models/extendable/hopper-medium-replay/hmd-x/diffusion
+seconds: 2194
+threads: 1
+host_cpus: 2
+git_commit: 4378009
+finished: 2026-12-23T22:37:03Z
+steps: 79000
