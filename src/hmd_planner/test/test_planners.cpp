@@ -199,6 +199,56 @@ TEST_F(PlannerTest, ABudgetSizesTheTopPlanAndPicksTheLowestLevelThatSpansIt) {
   EXPECT_EQ(planner->plan(r).dense.rows(), 13);
 }
 
+TEST_F(PlannerTest, SeveralGoalSpansKeepTheShortestPlanAsFeasibleAsTheBest) {
+  const auto spans = [](const std::string& extra) {
+    const fs::path dir = root_ / ("spans" + std::to_string(std::hash<std::string>{}(extra)));
+    fs::remove_all(dir);
+    fs::copy(root_ / "hmd", dir, fs::copy_options::recursive);
+    write(dir / "planner.yaml",
+          "format: hmd_planner/1\nkind: hmd\nscene: maze2d-umaze\ndiffusion: diffusion\n"
+          "depth: depth\ninverse_dynamics: inverse_dynamics\nstrides: [1, 2, 4]\n"
+          "top_intervals: 6\nwindow: 8\nsampler: ddim\nsteps: 5\n" +
+              extra);
+    return loadPlanner(dir.string());
+  };
+  auto r = request({3.0, 1.0, 0.0, 0.0}, {1.0, 1.0});
+  r.level = 3;  // stride 4: 3 intervals are 13 dense states, 6 are 25
+  // Any slack: the shortest span.
+  const PlanResult shortest = spans("goal_intervals: [3, 6]\ngoal_interval_slack: 1.0\n")->plan(r);
+  ASSERT_EQ(shortest.dense.rows(), 13);
+  EXPECT_LT((shortest.dense.row(12).head<2>().transpose() - r.goal).norm(), kExact);
+  // No slack: the 3-interval plan (sampled first, so the same as a planner of that span alone)
+  // unless the 6-interval one is more feasible.
+  auto planner = spans("goal_intervals: [3, 6]\n");
+  const PlanResult kept = planner->plan(r);
+  const PlanResult first = spans("goal_intervals: [3]\n")->plan(r);
+  ASSERT_EQ(first.dense.rows(), 13);
+  const double first_feasible = planner->scene().planFeasibility(first.dense);
+  if (kept.dense.rows() == 13) {
+    EXPECT_LT((kept.dense - first.dense).norm(), kExact);
+  } else {
+    ASSERT_EQ(kept.dense.rows(), 25);
+    EXPECT_GT(planner->scene().planFeasibility(kept.dense), first_feasible);
+  }
+  // A budget sizes the plan itself, as without goal_intervals.
+  r.budget_steps = 10;
+  r.level = -1;
+  EXPECT_EQ(planner->plan(r).dense.rows(), 11);
+  for (const auto& [extra, field] : std::vector<std::pair<std::string, std::string>>{
+           {"goal_intervals: [6, 3]\n", "goal_intervals must ascend within [1, top_intervals = 6]"},
+           {"goal_intervals: [3, 7]\n", "goal_intervals must ascend within [1, top_intervals = 6]"},
+           {"goal_intervals: [3]\ngoal_interval_slack: 2\n",
+            "goal_interval_slack must be in [0, 1]"},
+           {"goal_intervals: three\n", "goal_intervals"}}) {
+    try {
+      spans(extra);
+      FAIL() << extra;
+    } catch (const ModelError& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST_F(PlannerTest, FixedHorizonPlannersRefuseABudget) {
   for (const char* kind : {"hd", "diffuser"}) {
     auto planner = loadPlanner((root_ / kind).string());
@@ -590,7 +640,7 @@ TEST_F(PlannerTest, AWarmStartIsReproducibleFollowsItsPriorAndIsChecked) {
     EXPECT_FALSE(warm.dense.isApprox(planner->plan(from_elsewhere).dense, 1e-6));
     EXPECT_NEAR(warm.dense(0, 0), 3.0, 1e-4);  // the start is still inpainted
 
-    auto refused = [&](PlanRequest bad, const std::string& field) {
+    auto refused = [&](const PlanRequest& bad, const std::string& field) {
       try {
         planner->plan(bad);
         ADD_FAILURE() << "accepted a bad " << field;

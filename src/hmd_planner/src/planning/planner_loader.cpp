@@ -107,6 +107,10 @@ std::unique_ptr<Planner> loadPlanner(const std::string& dir,
       layout.strides = requireField<std::vector<int>>(root, "strides", file);
       layout.top_intervals = requireField<int>(root, "top_intervals", file);
       layout.window = requireField<int>(root, "window", file);
+      layout.goal_intervals =
+          optionalField<std::vector<int>>(root, "goal_intervals", layout.goal_intervals, file);
+      layout.goal_interval_slack =
+          optionalField<double>(root, "goal_interval_slack", layout.goal_interval_slack, file);
       return std::make_unique<RecursivePlanner>(
           scene, model("diffusion"), optionalHead(root, "depth", "depth", dir, file),
           std::move(inverse_dynamics), layout, defaults, candidates, value(), guide);

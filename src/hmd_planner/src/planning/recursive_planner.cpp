@@ -104,6 +104,16 @@ void LevelLayout::validate() const {
   if (top_intervals < 1 || top_intervals >= window) {
     throw std::invalid_argument("levels: top_intervals must be in [1, window)");
   }
+  for (size_t i = 0; i < goal_intervals.size(); ++i) {
+    if (goal_intervals[i] < 1 || goal_intervals[i] > top_intervals ||
+        (i > 0 && goal_intervals[i] <= goal_intervals[i - 1])) {
+      throw std::invalid_argument("levels: goal_intervals must ascend within [1, top_intervals = " +
+                                  std::to_string(top_intervals) + "]");
+    }
+  }
+  if (!(goal_interval_slack >= 0.0 && goal_interval_slack <= 1.0)) {
+    throw std::invalid_argument("levels: goal_interval_slack must be in [0, 1]");
+  }
 }
 
 int LevelLayout::levelFor(int budget_steps) const {
@@ -222,15 +232,36 @@ PlanResult RecursivePlanner::sample(const ValidatedRequest& validated, at::Gener
   }
   if (validated.request.objective == "return") return sampleForReturn(validated, generator);
   const PlanRequest& request = validated.request;
-  const Eigen::VectorXd& goal = validated.goal;
-  const SamplerSettings& settings = validated.settings;
-  const int candidates = validated.candidates;
   const int budget = request.budget_steps;
   int top = request.level;
   if (top <= 0) {
-    top = budget > 0 ? layout_.levelFor(budget) : ponder(request.start.head<2>(), goal.head<2>());
+    top = budget > 0 ? layout_.levelFor(budget)
+                     : ponder(request.start.head<2>(), validated.goal.head<2>());
   }
-  const int intervals = budget > 0 ? layout_.intervalsFor(top, budget) : layout_.top_intervals;
+  if (budget > 0) {
+    return sampleForGoal(validated, top, layout_.intervalsFor(top, budget), generator);
+  }
+  if (layout_.goal_intervals.empty()) {
+    return sampleForGoal(validated, top, layout_.top_intervals, generator);
+  }
+  std::vector<PlanResult> plans;
+  std::vector<double> feasible;
+  for (const int intervals : layout_.goal_intervals) {
+    plans.push_back(sampleForGoal(validated, top, intervals, generator));
+    feasible.push_back(feasibility(plans.back().dense));
+  }
+  const double most = *std::max_element(feasible.begin(), feasible.end());
+  size_t shortest = 0;
+  while (feasible[shortest] < most - layout_.goal_interval_slack) ++shortest;
+  return std::move(plans[shortest]);
+}
+
+PlanResult RecursivePlanner::sampleForGoal(const ValidatedRequest& validated, int top,
+                                           int intervals, at::Generator& generator) {
+  const PlanRequest& request = validated.request;
+  const Eigen::VectorXd& goal = validated.goal;
+  const SamplerSettings& settings = validated.settings;
+  const int candidates = validated.candidates;
   const int64_t da = plannedActionDim(model_);
   Inpainting condition(candidates, layout_.window, da + obs_dim_);
   condition.set(0, da, normalizeObs(model_, request.start));

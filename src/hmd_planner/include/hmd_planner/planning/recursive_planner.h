@@ -18,6 +18,13 @@ struct LevelLayout {
   std::vector<int> strides{1, 5, 15};
   int top_intervals = 26;
   int window = 28;
+  //! Goal plans without a budget try these top intervals (ascending, each in [1, top_intervals])
+  //! and keep the shortest plan whose share of feasible steps is within `goal_interval_slack` of
+  //! the most feasible one's: a span long enough for the farthest goal otherwise makes every near
+  //! goal's plan take all of it (D4RL's Maze2D score counts the steps spent at the goal). Empty:
+  //! top_intervals alone.
+  std::vector<int> goal_intervals;
+  double goal_interval_slack = 0.0;
 
   int levels() const { return static_cast<int>(strides.size()); }
   int ratio(int level) const { return strides[level] / strides[level - 1]; }  // level >= 1
@@ -27,8 +34,9 @@ struct LevelLayout {
   int levelFor(int budget_steps) const;
   //! Top-plan intervals at `level` for a budget: ceil(budget / stride), in [1, top_intervals].
   int intervalsFor(int level, int budget_steps) const;
-  //! Throws std::invalid_argument unless strides start at 1, grow by integer ratios and every
-  //! level fits at least one parent segment per window.
+  //! Throws std::invalid_argument unless strides start at 1, grow by integer ratios, every
+  //! level fits at least one parent segment per window and goal_intervals ascend within
+  //! [1, top_intervals] with a slack in [0, 1].
   void validate() const;
 };
 
@@ -65,6 +73,9 @@ class RecursivePlanner : public Planner {
 
  private:
   PlanResult sample(const ValidatedRequest& request, at::Generator& generator) override;
+  //! A goal plan from level `top` with the goal pinned at top-window index `intervals`.
+  PlanResult sampleForGoal(const ValidatedRequest& request, int top, int intervals,
+                           at::Generator& generator);
   PlanResult sampleForReturn(const ValidatedRequest& request, at::Generator& generator);
   //! Refines parent states [C, Np, D] (normalised) at `level` with the request's settings and
   //! warm start; first_segment_only keeps one window.
@@ -143,6 +154,9 @@ class FlatPlanner : public Planner {
 
  private:
   PlanResult sample(const ValidatedRequest& request, at::Generator& generator) override;
+  //! A goal plan from level `top` with the goal pinned at top-window index `intervals`.
+  PlanResult sampleForGoal(const ValidatedRequest& request, int top, int intervals,
+                           at::Generator& generator);
   PlanResult sampleForReturn(const ValidatedRequest& request, at::Generator& generator);
   DiffusionModel model_;
   std::optional<ValueModel> value_;

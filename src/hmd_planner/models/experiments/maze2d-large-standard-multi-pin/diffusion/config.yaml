@@ -1,0 +1,83 @@
+format: hmd_model/1
+kind: diffusion
+scene: maze2d-large
+obs_dim: 4
+action_dim: 2
+weights: weights.pt
+normalizer:
+  kind: limits
+  offset: [-1, -1, 0.84109026193618774, 0.840861976146698, -5.2262554168701172, -5.2262554168701172]
+  scale: [1, 1, 3.1590768992900848, 4.6590539515018463, 5.2262554168701172, 5.2262554168701172]
+network:
+  unet:
+    transition_dim: 4
+    base_dim: 32
+    dim_mults: [1, 2, 4]
+    kernel_size: 5
+    num_levels: 3
+  diffusion:
+    n_steps: 256
+    predict_epsilon: false
+    clip_denoised: true
+    action_dim: 0
+    action_weight: 1
+  condition: start_goal
+  level_batches: single
+  levels:
+    - level: 1
+      window:
+        horizon: 40
+        stride: 1
+        include_actions: false
+      conditions:
+        - [0, 26]
+        - [0, 32]
+        - [0, 38]
+        - [0, 5, 10, 15, 20, 25, 30, 35]
+        - [0, 5, 10, 15, 20, 25, 30, 35]
+        - [0, 5, 10, 15, 20, 25, 30, 35]
+    - level: 2
+      window:
+        horizon: 40
+        stride: 5
+        include_actions: false
+      conditions:
+        - [0, 26]
+        - [0, 32]
+        - [0, 38]
+        - [0, 3, 6, 9, 12, 15, 18, 21, 24, 27, 30, 33, 36, 39]
+        - [0, 3, 6, 9, 12, 15, 18, 21, 24, 27, 30, 33, 36, 39]
+        - [0, 3, 6, 9, 12, 15, 18, 21, 24, 27, 30, 33, 36, 39]
+    - level: 3
+      window:
+        horizon: 40
+        stride: 15
+        include_actions: false
+      conditions:
+        - [0, 26]
+        - [0, 32]
+        - [0, 38]
+trainer:
+  steps: 95200
+  batch: 64
+  learning_rate: 0.00050000000000000001
+  ema_decay: 0.995
+  ema_start: 1000
+  ema_every: 10
+  grad_clip: 1
+  log_every: 100
+  checkpoint_every: 2000
+  seed: 0
+  threads: 1
+  precision: fp32
+provenance:
+  datasets:
+    - /work/main/data/reproduce-maze2d-large-standard/d0.bag
+  steps: 95200
+  seed: 0
+  git_commit: 255fd07
+  restarted_from_weights_at: [85200]
+  train_seconds: 6698.5612235909903
+  written: 2026-12-23T21:56:09Z
+weights_dtype: fp16
+parameters: 1001764
