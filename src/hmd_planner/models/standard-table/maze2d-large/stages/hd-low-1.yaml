@@ -1,0 +1,9 @@
+stage: hd-low-1
+scene: maze2d-large-standard
+artifact: src/hmd_planner/models/standard-table/maze2d-large/hd/low
+seconds: 2664
+threads: 1
+host_cpus: 2
+git_commit: 4697fee
+finished: 2026-12-23T22:49:31Z
+steps: 51600
