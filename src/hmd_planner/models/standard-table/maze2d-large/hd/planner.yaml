@@ -1,0 +1,11 @@
+format: hmd_planner/1
+kind: hd
+scene: maze2d-large
+high: high
+low: low
+inverse_dynamics: inverse_dynamics
+jump: 15
+top_intervals: 38
+sampler: ddim
+steps: 10
+eta: 1.0
