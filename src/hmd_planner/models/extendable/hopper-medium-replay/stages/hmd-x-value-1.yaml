@@ -1,0 +1,9 @@
+stage: hmd-x-value-1
+scene: hopper-medium-replay
+artifact: src/hmd_planner/models/extendable/hopper-medium-replay/hmd-x/value
+seconds: 1063
+threads: 1
+host_cpus: 2
+git_commit: c6ec569
+finished: 2026-12-23T22:54:47Z
+steps: 67500
