@@ -1,0 +1,59 @@
+# Experiment (issue 21, 2026-12-23): the extendable Large HM-Diffuser-X row's diffusion network
+# (85,200 steps on the 5 Linear PTE rounds) trained 10,000 steps more with a fresh optimiser, its
+# goal pinned at top-window index 26, 32 or 38 (one drawn per batch) on every level, the
+# refinement pattern kept at half of the lower levels' batches. Results: docs/reproduce.md
+# ("Several goal spans"). Run from the repository root:
+#   ROW=data scripts/reproduce maze2d-large   # regenerates D0 and the PTE rounds
+#   catkin_ws/devel/lib/hmd_planner/hmd_train --from-model \
+#     src/hmd_planner/models/extendable/maze2d-large/hmd-x/diffusion --steps 95200 \
+#     --config src/hmd_planner/config/maze2d-large-hmd-x-multi-pin.yaml
+# then a copy of the hmd-x planner with this network (and, for multi-pin, goal_intervals
+# [26, 32, 38] and candidates 4 in its planner.yaml) scored by hmd_eval --seeds 200.
+kind: diffusion
+out: data/maze2d-large-hmd-x-multi-pin/diffusion
+datasets: [data/reproduce-maze2d-large/pte-linear/round-01.bag, data/reproduce-maze2d-large/pte-linear/round-02.bag,
+  data/reproduce-maze2d-large/pte-linear/round-03.bag, data/reproduce-maze2d-large/pte-linear/round-04.bag,
+  data/reproduce-maze2d-large/pte-linear/round-05.bag]
+normalizer: limits
+trajectories: joined
+network:
+  unet:
+    base_dim: 32
+    dim_mults: [1, 2, 4]
+    kernel_size: 5
+    num_levels: 3
+  diffusion: {n_steps: 256, predict_epsilon: false, clip_denoised: true}
+  levels:
+  - level: 1
+    window: {horizon: 40, stride: 1, include_actions: false}
+    conditions:
+    - [0, 26]
+    - [0, 32]
+    - [0, 38]
+    - [0, 5, 10, 15, 20, 25, 30, 35]
+    - [0, 5, 10, 15, 20, 25, 30, 35]
+    - [0, 5, 10, 15, 20, 25, 30, 35]
+  - level: 2
+    window: {horizon: 40, stride: 5, include_actions: false}
+    conditions:
+    - [0, 26]
+    - [0, 32]
+    - [0, 38]
+    - [0, 3, 6, 9, 12, 15, 18, 21, 24, 27, 30, 33, 36, 39]
+    - [0, 3, 6, 9, 12, 15, 18, 21, 24, 27, 30, 33, 36, 39]
+    - [0, 3, 6, 9, 12, 15, 18, 21, 24, 27, 30, 33, 36, 39]
+  - level: 3
+    window: {horizon: 40, stride: 15, include_actions: false}
+    conditions:
+    - [0, 26]
+    - [0, 32]
+    - [0, 38]
+validity:
+  strides: [1, 5, 15]
+  top_intervals: 38
+  window: 40
+  pairs: 32
+  seed: 1000000
+  steps: 10
+trainer: {steps: 95200, batch: 64, learning_rate: 0.0005, ema_decay: 0.995, ema_start: 1000, ema_every: 10,
+  grad_clip: 1.0, log_every: 100, checkpoint_every: 2000, seed: 0, threads: 1}
