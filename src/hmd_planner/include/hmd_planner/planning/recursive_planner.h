@@ -21,8 +21,9 @@ struct LevelLayout {
   //! Goal plans without a budget try these top intervals (ascending, each in [1, top_intervals])
   //! and keep the shortest plan whose share of feasible steps is within `goal_interval_slack` of
   //! the most feasible one's: a span long enough for the farthest goal otherwise makes every near
-  //! goal's plan take all of it (D4RL's Maze2D score counts the steps spent at the goal). Empty:
-  //! top_intervals alone.
+  //! goal's plan take all of it (D4RL's Maze2D score counts the steps spent at the goal). The
+  //! network must have learned goals pinned at these indices (its recipe's level `conditions`):
+  //! one that saw only top_intervals plans worse at the others. Empty: top_intervals alone.
   std::vector<int> goal_intervals;
   double goal_interval_slack = 0.0;
 
