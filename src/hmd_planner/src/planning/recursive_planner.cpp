@@ -248,7 +248,9 @@ PlanResult RecursivePlanner::sample(const ValidatedRequest& validated, at::Gener
   std::vector<double> feasible;
   for (const int intervals : layout_.goal_intervals) {
     plans.push_back(sampleForGoal(validated, top, intervals, generator));
-    feasible.push_back(feasibility(plans.back().dense));
+    // pickCandidate kept the most feasible candidate of this span.
+    const std::vector<double>& scored = plans.back().candidate_feasibility;
+    feasible.push_back(*std::max_element(scored.begin(), scored.end()));
   }
   const double most = *std::max_element(feasible.begin(), feasible.end());
   size_t shortest = 0;

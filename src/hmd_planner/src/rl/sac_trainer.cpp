@@ -5,14 +5,12 @@
 
 #include <chrono>
 #include <cmath>
-#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <opencv2/core.hpp>
 #include <sstream>
 #include <stdexcept>
-#include <utility>
 
 #include "hmd_sim/line_chart.h"
 #include "hmd_sim/seeding.h"
@@ -177,11 +175,16 @@ int64_t SacTrainer::run(int64_t stop_at, const std::function<void(const SacProgr
   const auto started = std::chrono::steady_clock::now();
   const int64_t first_step = step_;
   auto last_report = started;
-  // The rate over the last minute of the current phase: the random-action steps before learning
-  // starts run ~100x faster than the learning ones, so a rate since the start promises an ETA
-  // of seconds for a stage of half an hour.
-  std::deque<std::pair<std::chrono::steady_clock::time_point, int64_t>> recent{{started, step_}};
+  // Progress reports the rate since the current phase began: the random-action steps before
+  // learning starts run ~30x faster than the learning ones, so a rate since the start promises
+  // an ETA of seconds for a stage of half an hour.
+  auto phase_started = started;
+  int64_t phase_first_step = step_;
   while (step_ < stop_at || episode_length_ > 0) {
+    if (step_ == config_.random_steps && phase_first_step < step_) {
+      phase_started = std::chrono::steady_clock::now();
+      phase_first_step = step_;
+    }
     Eigen::VectorXd action(action_dim);
     if (step_ < config_.random_steps) {
       for (int i = 0; i < action_dim; ++i) {
@@ -273,18 +276,10 @@ int64_t SacTrainer::run(int64_t stop_at, const std::function<void(const SacProgr
     const auto now = std::chrono::steady_clock::now();
     if (progress && std::chrono::duration<double>(now - last_report).count() >= 1.0) {
       last_report = now;
-      if (step_ >= config_.random_steps && recent.front().second < config_.random_steps &&
-          recent.back().second >= config_.random_steps) {
-        recent.erase(recent.begin(), recent.end() - 1);  // learning started at the last report
-      }
-      while (recent.size() > 1 &&
-             std::chrono::duration<double>(now - recent.front().first).count() > 60.0) {
-        recent.pop_front();
-      }
-      const double seconds = std::chrono::duration<double>(now - recent.front().first).count();
-      progress({step_, stop_at, static_cast<double>(step_ - recent.front().second) / seconds,
+      const double seconds = std::chrono::duration<double>(now - phase_started).count();
+      progress({step_, stop_at,
+                seconds > 0 ? static_cast<double>(step_ - phase_first_step) / seconds : 0.0,
                 last_eval_return_, last_eval_score_, episodes_});
-      recent.emplace_back(now, step_);
     }
   }
   return step_;

@@ -17,12 +17,6 @@
 #include "hmd_sim/scenes/maze2d/maze_plot.h"
 
 namespace hmd_sim {
-namespace {
-
-// Walls are whole 1 m cells: probes a quarter cell apart cannot step over one.
-constexpr double kFeasibilityProbeSpacing = 0.25;
-
-}  // namespace
 
 std::unique_ptr<MujocoEnv> Maze2dAdapter::makeEnv() const {
   return std::make_unique<Maze2dEnv>(spec_);
@@ -60,14 +54,15 @@ void Maze2dAdapter::requireValidGoal(const Eigen::VectorXd& goal, const std::str
 double Maze2dAdapter::planFeasibility(const Eigen::MatrixXd& dense) const {
   if (dense.rows() < 2) return 1.0;
   const double clearance = Maze2dPhysics::kRadius - Maze2dPhysics::kMaxContactPenetration;
+  // Walls are whole 1 m cells: probes a quarter cell apart cannot step over one.
+  constexpr double kProbeSpacing = 0.25;
   int good = 0;
   for (Eigen::Index i = 0; i + 1 < dense.rows(); ++i) {
     const Eigen::Vector2d from = dense.row(i).head<2>().transpose();
     const Eigen::Vector2d to = dense.row(i + 1).head<2>().transpose();
-    // Points at most kFeasibilityProbeSpacing apart: a short step's midpoint catches a segment
-    // that cuts a wall corner, a long jump (a plan too short for its goal) is probed all along.
-    const int pieces =
-        std::max(2, static_cast<int>(std::ceil((to - from).norm() / kFeasibilityProbeSpacing)));
+    // Points at most kProbeSpacing apart: a short step's midpoint catches a segment that cuts a
+    // wall corner, a long jump (a plan too short for its goal) is probed all along.
+    const int pieces = std::max(2, static_cast<int>(std::ceil((to - from).norm() / kProbeSpacing)));
     bool ok = true;
     for (int k = 0; ok && k <= pieces; ++k) {
       const double f = static_cast<double>(k) / pieces;
