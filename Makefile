@@ -69,11 +69,13 @@ policy: build
 	  --steps $(or $(STEPS),1000000) --threads $(or $(THREADS),1) $(if $(STAGE),--stage-steps $(STAGE))
 
 # Score a planner without ROS: make eval MODEL=<planner dir> SEEDS=200 [TASK=single|multi|return]
-#   [CONTROLLER=pd|actions|idm] [OUT=<file.json>] [PNG=<one episode.png>]; the scene comes from the
-#   model, the task defaults to the scene's first (Maze2D single, locomotion return).
+#   [CONTROLLER=pd|actions|idm] [CANDIDATES=<n>] [OUT=<file.json>] [PNG=<one episode.png>]; the
+#   scene comes from the model, the task defaults to the scene's first (Maze2D single, locomotion
+#   return), CANDIDATES (plans per request, per goal span) to the planner.yaml's.
 eval: build
 	@$(ENV) && $(DEVEL)/hmd_planner/hmd_eval --planner $(MODEL) --seeds $(SEEDS) $(if $(TASK),--task $(TASK)) \
-		$(if $(CONTROLLER),--controller $(CONTROLLER)) $(if $(PNG),--png $(PNG)) $(if $(OUT_GIVEN),--out $(OUT))
+		$(if $(CONTROLLER),--controller $(CONTROLLER)) $(if $(CANDIDATES),--candidates $(CANDIDATES)) \
+		$(if $(PNG),--png $(PNG)) $(if $(OUT_GIVEN),--out $(OUT))
 
 bench: build
 	@$(ENV) && bash $(ROOT)/scripts/bench

@@ -24,9 +24,14 @@ extendable_geometry() {
   if [[ "$1" == maze2d-large-standard ]]; then
     env_scene=maze2d-large; table=standard; table_rows="diffuser hd hmd"; d0_kind=standard
   fi
+  # goal_intervals: the spans HM-Diffuser's top level learns and plans (the shortest plan as free
+  # of walls as the best is kept; docs/reproduce.md, "Several goal spans"); plans: how many plans
+  # every row samples per request, the most feasible kept (HM-Diffuser: plans / spans per span).
+  goal_intervals=(); plans=1
   case "$env_scene" in
     maze2d-large)  # 38 x 15 = 570 >= 520
       strides=(1 5 15); top=38; hd_top=38; flat=528
+      goal_intervals=(26 32 38); plans=12
       rate_hmd=7.9; rate_hd_high=7.1; rate_hd_low=12.0; rate_diffuser_x=0.70; rate_diffuser=2.7 ;;
     maze2d-giant)  # 22 x 45 = 990 >= 848; HD 58 x 15 = 870
       strides=(1 5 15 45); top=22; hd_top=58; flat=852
@@ -38,6 +43,7 @@ extendable_geometry() {
        return 2 ;;
   esac
   window=$((top + 2)); hd_window=$((hd_top + 2)); d0_flat=128
+  ((${#goal_intervals[@]})) || goal_intervals=("$top")
   default_pte_models="$root/src/hmd_pte/models/$env_scene-pte"
   if [[ "$table" == standard ]]; then
     default_models="$root/src/hmd_planner/models/standard-table/$env_scene"
@@ -190,19 +196,29 @@ run_data_stage() {  # run_data_stage NAME WHAT TO STARTED
   esac
 }
 
-eval_tasks() { echo "single multi"; }  # eval_tasks ROW: every row is scored on both tasks
+# Every row is scored on both tasks at the table's protocol (its planner.yaml: plans per request)
+# and, where that samples several plans, at the paper's one plan per request beside it
+# ("<task>-paper"; HM-Diffuser then plans one per goal span).
+eval_tasks() {  # eval_tasks ROW
+  if ((plans > 1)); then echo "single multi single-paper multi-paper"; else echo "single multi"; fi
+}
 eval_doc_json() { echo "$docs/eval-$json_tag-$1-$2-$seeds.json"; }  # eval_doc_json ROW TASK
 eval_work_json() { echo "$work/eval-$1-$2-$seeds.json"; }  # eval_work_json ROW TASK
 
-eval_row() {  # eval_row ROW: both tasks on the committed planner, JSON and log into docs
-  local row="$1" task out
-  for task in single multi; do
+eval_row() {  # eval_row ROW: every evaluation on the committed planner, JSON and log into docs
+  local row="$1" task out protocol
+  for task in $(eval_tasks "$row"); do
     out=$(eval_work_json "$row" "$task")
-    "$bin/hmd_planner/hmd_eval" --planner "$models/$row" --seeds "$seeds" --task "$task" \
-      --threads "$threads" --out "$out.tmp" | tee "$work/eval-$row-$task.log"
+    protocol=()
+    [[ "$task" == *-paper ]] && protocol=(--candidates 1)
+    "$bin/hmd_planner/hmd_eval" --planner "$models/$row" --seeds "$seeds" --task "${task%-paper}" \
+      "${protocol[@]}" --threads "$threads" --out "$out.tmp" | tee "$work/eval-$row-$task.log"
     mv "$out.tmp" "$out"
     if (( full_scale )); then cp "$out" "$(eval_doc_json "$row" "$task")"; fi
   done
 }
 
-write_table() { "$root/scripts/extendable-table" "$scene" "$models" "$docs" "$budget" "$table_targets"; }
+write_table() {
+  "$root/scripts/extendable-table" "$scene" "$models" "$docs" "$budget" "$table_targets" \
+    "plans=$plans,spans=${#goal_intervals[@]}"
+}

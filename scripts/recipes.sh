@@ -71,14 +71,22 @@ planner_yaml() {  # planner_yaml DIR KIND BODY
   printf 'format: hmd_planner/1\nkind: %s\nscene: %s\n%s\n' "$2" "$scene" "$3" > "$1/planner.yaml"
 }
 
-# One level per stride; a level pins its parent's subgoals every ratio states.
+# One level per stride; a level pins its parent's subgoals every ratio states. The goal is pinned
+# at each of goal_intervals (one drawn per batch; top alone unless the geometry sets several), so
+# that the planner can sample the top level at each of those spans; the lower levels draw the
+# refinement pattern as often as all the goal pins together.
 hmd_levels_yaml() {
-  local count=${#strides[@]} k conditions
+  local count=${#strides[@]} k conditions goal pins="" refine
+  local goals=("${goal_intervals[@]:-$top}")
+  for goal in "${goals[@]}"; do pins+="[0, $goal], "; done
   for ((k = 1; k <= count; ++k)); do
     if ((k < count)); then
-      conditions="[[0, $top], $(list 0 "$window" $((strides[k] / strides[k - 1])))]"
+      refine=$(list 0 "$window" $((strides[k] / strides[k - 1])))
+      conditions="[$pins"
+      for goal in "${goals[@]}"; do conditions+="$refine, "; done
+      conditions="${conditions%, }]"
     else
-      conditions="[[0, $top]]"
+      conditions="[${pins%, }]"
     fi
     printf '    - level: %d\n      window: {horizon: %d, stride: %d, include_actions: false}\n      conditions: %s\n' \
       "$k" "$window" "${strides[k - 1]}" "$conditions"
@@ -126,12 +134,25 @@ write_planner_recipes() {
 # (the same geometry variables).
 # eta 1.0: every DDIM step draws DDPM's posterior noise, as the ancestral sampling of Diffuser and
 # HD does; deterministic DDIM (eta 0) scored 20 points lower single-task on Large (docs/results-maze2d-large.md).
+# Where the geometry sets several goal_intervals, HM-Diffuser plans each span; plans (1 unless
+# set) is how many plans a request samples, the most feasible kept: Diffuser and HD sample that
+# many candidates, HM-Diffuser plans / spans per span.
 write_planner_yaml() {
+  local goals=("${goal_intervals[@]:-$top}") per_plan="" per_span=""
+  local plans_per_request=${plans:-1}
+  if ((plans_per_request % ${#goals[@]})); then
+    echo "plans ($plans_per_request) must be a multiple of the goal spans (${#goals[@]})" >&2; return 2
+  fi
+  if ((plans_per_request > 1)); then per_plan=$'\n'"candidates: $plans_per_request"; fi
+  if ((${#goals[@]} > 1)); then per_span=$'\n'"goal_intervals: $(join_list "${goals[@]}")"; fi
+  if ((plans_per_request / ${#goals[@]} > 1)); then
+    per_span+=$'\n'"candidates: $((plans_per_request / ${#goals[@]}))"
+  fi
   case "$1" in
     diffuser) planner_yaml "$2" diffuser "diffusion: diffusion
 sampler: ddim
 steps: 10
-eta: 1.0" ;;
+eta: 1.0$per_plan" ;;
     hd) planner_yaml "$2" hd "high: high
 low: low
 inverse_dynamics: inverse_dynamics
@@ -139,7 +160,7 @@ jump: 15
 top_intervals: $hd_top
 sampler: ddim
 steps: 10
-eta: 1.0" ;;
+eta: 1.0$per_plan" ;;
     hmd) planner_yaml "$2" hmd "diffusion: diffusion
 depth: depth
 inverse_dynamics: inverse_dynamics
@@ -148,6 +169,6 @@ top_intervals: $top
 window: $window
 sampler: ddim
 steps: 10
-eta: 1.0" ;;
+eta: 1.0$per_span" ;;
   esac
 }
