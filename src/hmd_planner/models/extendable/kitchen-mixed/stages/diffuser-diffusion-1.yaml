@@ -1,9 +1,0 @@
-stage: diffuser-diffusion-1
-scene: kitchen-mixed
-artifact: src/hmd_planner/models/extendable/kitchen-mixed/diffuser/diffusion
-seconds: 1365
-threads: 1
-host_cpus: 2
-git_commit: 7c197e8
-finished: 2026-12-22T10:19:31Z
-steps: 71000

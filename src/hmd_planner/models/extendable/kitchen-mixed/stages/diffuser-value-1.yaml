@@ -1,9 +1,0 @@
-stage: diffuser-value-1
-scene: kitchen-mixed
-artifact: src/hmd_planner/models/extendable/kitchen-mixed/diffuser/value
-seconds: 707
-threads: 1
-host_cpus: 2
-git_commit: 352694d
-finished: 2026-12-22T10:31:18Z
-steps: 59500

@@ -1,9 +1,0 @@
-stage: diffuser-diffusion-1
-scene: kitchen-partial
-artifact: src/hmd_planner/models/extendable/kitchen-partial/diffuser/diffusion
-seconds: 1820
-threads: 1
-host_cpus: 2
-git_commit: a7362a4
-finished: 2026-12-22T07:33:16Z
-steps: 71000

@@ -1,9 +1,0 @@
-stage: diffuser-value-1
-scene: kitchen-partial
-artifact: src/hmd_planner/models/extendable/kitchen-partial/diffuser/value
-seconds: 699
-threads: 1
-host_cpus: 2
-git_commit: 6463ef2
-finished: 2026-12-22T07:44:55Z
-steps: 59500
