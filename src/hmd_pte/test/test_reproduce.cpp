@@ -159,6 +159,23 @@ TEST_F(ReproduceScript, StandardTableTrainsEveryPlannerOnTheStandardDataset) {
   // The extendable table's geometry: HM-Diffuser's three levels span 38 x 15 = 570 steps and
   // Diffuser plans 528 states.
   EXPECT_EQ(hmd_planner::loadPlanner((models / "hmd").string())->levels(), 3);
+  // Large's protocol: HM-Diffuser learned its goal pinned at 26, 32 or 38 intervals and plans 4
+  // candidates at each span, the others 12; the paper's one plan per request is scored beside.
+  const YAML::Node hmd = YAML::LoadFile((models / "hmd/diffusion/config.yaml").string());
+  EXPECT_EQ(hmd["network"]["levels"][2]["conditions"].as<std::vector<std::vector<int>>>(),
+            (std::vector<std::vector<int>>{{0, 26}, {0, 32}, {0, 38}}));
+  EXPECT_EQ(hmd["network"]["levels"][0]["conditions"].size(), 6u);
+  const YAML::Node hmd_planner_yaml = YAML::LoadFile((models / "hmd/planner.yaml").string());
+  EXPECT_EQ(hmd_planner_yaml["goal_intervals"].as<std::vector<int>>(),
+            (std::vector<int>{26, 32, 38}));
+  EXPECT_EQ(hmd_planner_yaml["candidates"].as<int>(), 4);
+  EXPECT_EQ(YAML::LoadFile((models / "hd/planner.yaml").string())["candidates"].as<int>(), 12);
+  for (const char* json : {"eval-hd-single-2.json", "eval-hd-single-paper-2.json"}) {
+    const YAML::Node eval = YAML::LoadFile((work / json).string());
+    EXPECT_EQ(eval["protocol"]["candidates"].as<int>(),
+              std::string(json).find("paper") == std::string::npos ? 12 : 1)
+        << json;
+  }
   const YAML::Node diffuser = YAML::LoadFile((models / "diffuser/diffusion/config.yaml").string());
   EXPECT_EQ(diffuser["network"]["levels"][0]["window"]["horizon"].as<int>(), 528);
   ASSERT_EQ(reproduce("WORK=" + work.string() + " MODELS=" + models.string(),
