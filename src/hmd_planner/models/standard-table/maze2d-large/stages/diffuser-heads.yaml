@@ -4,5 +4,5 @@ artifact: src/hmd_planner/models/standard-table/maze2d-large/diffuser
 seconds: 0
 threads: 1
 host_cpus: 2
-git_commit: cd989cf
-finished: 2026-12-23T21:19:34Z
+git_commit: 1e80a84
+finished: 2026-12-24T00:30:35Z
