@@ -5,3 +5,4 @@ diffusion: diffusion
 sampler: ddim
 steps: 10
 eta: 1.0
+candidates: 12

@@ -4,5 +4,5 @@ artifact: src/hmd_planner/models/extendable/maze2d-large/diffuser-x
 seconds: 0
 threads: 1
 host_cpus: 2
-git_commit: 39ba463
-finished: 2026-12-18T02:06:05Z
+git_commit: bd2dbdc
+finished: 2026-12-24T00:44:31Z
