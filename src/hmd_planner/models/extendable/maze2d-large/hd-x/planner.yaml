@@ -9,3 +9,4 @@ top_intervals: 38
 sampler: ddim
 steps: 10
 eta: 1.0
+candidates: 12
