@@ -1,0 +1,9 @@
+stage: pte-stitcher-1
+scene: walker2d-medium-replay
+artifact: src/hmd_pte/models/walker2d-medium-replay-segments-pte/stitcher
+seconds: 333
+threads: 1
+host_cpus: 2
+git_commit: d7f3749
+finished: 2026-12-24T00:56:42Z
+steps: 20000

@@ -1,0 +1,60 @@
+format: hmd_model/1
+kind: diffusion
+scene: walker2d
+obs_dim: 17
+action_dim: 6
+weights: weights.pt
+normalizer:
+  kind: gaussian
+  offset: [0.15429716402239252, 0.33081103691945574, 0.49202384406397953, 0.4496993204285662, 0.20970609183209096, 0.094063943337683545, 1.1887864177437404, 0.098677120364681972, -0.2076429058065607, -0.10750307144324275, 0.60711598622150864, -0.10783365084089837, -0.20404937518782543, 0.37106902431213079, 1.1066970447400042, -0.16220795560935922, -0.29380011682925727, -0.54016717306422313, -0.2865081935906843, 0.01884970768902924, -0.4607184931497289, -0.50832617610412067, -0.44293153537335039]
+  scale: [0.62962305540694541, 0.60957876791994148, 0.62516257735241965, 0.55199420478891503, 0.63828312882140059, 0.75525009329302839, 0.092564593379981949, 0.36011270003582951, 0.27271815200148225, 0.24220080032328231, 0.453354292498444, 0.23580444989419103, 0.35128074911461049, 0.58432669028942819, 1.4177121861192554, 0.80290825073263206, 3.9453492835438966, 4.5248510833788451, 3.8846245358150031, 5.0176307449269126, 4.4185437706264352, 4.0330232233879615, 6.0879750201222507]
+network:
+  unet:
+    transition_dim: 17
+    base_dim: 32
+    dim_mults: [1, 2]
+    kernel_size: 5
+    num_levels: 0
+  diffusion:
+    n_steps: 20
+    predict_epsilon: false
+    clip_denoised: false
+    action_dim: 0
+    action_weight: 1
+  condition: start_goal
+  level_batches: single
+  levels:
+    - level: 0
+      window:
+        horizon: 10
+        stride: 1
+        include_actions: false
+      conditions:
+        - [0]
+        - [0, 9]
+        - [0, 8, 9]
+        - [0, 7, 8, 9]
+        - [0, 6, 7, 8, 9]
+trainer:
+  steps: 20000
+  batch: 64
+  learning_rate: 0.00050000000000000001
+  ema_decay: 0.995
+  ema_start: 1000
+  ema_every: 10
+  grad_clip: 1
+  log_every: 100
+  checkpoint_every: 2000
+  seed: 0
+  threads: 1
+  precision: fp32
+provenance:
+  datasets:
+    - /work/main/data/reproduce-walker2d-medium-replay/d0.bag
+  steps: 20000
+  seed: 0
+  git_commit: d7f3749
+  train_seconds: 330.07717225799996
+  written: 2026-12-24T00:56:40Z
+weights_dtype: fp16
+parameters: 250673
