@@ -1,9 +1,9 @@
 stage: hmd-diffusion-1
 scene: maze2d-large-standard
 artifact: src/hmd_planner/models/standard-table/maze2d-large/hmd/diffusion
-seconds: 854
+seconds: 1521
 threads: 1
 host_cpus: 2
-git_commit: 369d02d
-finished: 2026-12-23T18:32:03Z
+git_commit: c65896f
+finished: 2026-12-24T00:28:08Z
 steps: 28400

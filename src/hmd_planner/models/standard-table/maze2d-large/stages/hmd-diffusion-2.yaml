@@ -1,9 +1,9 @@
 stage: hmd-diffusion-2
 scene: maze2d-large-standard
 artifact: src/hmd_planner/models/standard-table/maze2d-large/hmd/diffusion
-seconds: 2051
+seconds: 1400
 threads: 1
 host_cpus: 2
-git_commit: 15e1ad2
-finished: 2026-12-23T19:06:14Z
+git_commit: d7f3749
+finished: 2026-12-24T00:51:28Z
 steps: 56800

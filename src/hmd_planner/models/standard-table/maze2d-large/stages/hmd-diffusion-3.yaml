@@ -1,9 +1,9 @@
 stage: hmd-diffusion-3
 scene: maze2d-large-standard
 artifact: src/hmd_planner/models/standard-table/maze2d-large/hmd/diffusion
-seconds: 1478
+seconds: 1972
 threads: 1
 host_cpus: 2
-git_commit: bfe71fe
-finished: 2026-12-23T19:30:53Z
+git_commit: 462d3fc
+finished: 2026-12-24T01:24:20Z
 steps: 85200

@@ -30,7 +30,11 @@ network:
         stride: 1
         include_actions: false
       conditions:
+        - [0, 26]
+        - [0, 32]
         - [0, 38]
+        - [0, 5, 10, 15, 20, 25, 30, 35]
+        - [0, 5, 10, 15, 20, 25, 30, 35]
         - [0, 5, 10, 15, 20, 25, 30, 35]
     - level: 2
       window:
@@ -38,7 +42,11 @@ network:
         stride: 5
         include_actions: false
       conditions:
+        - [0, 26]
+        - [0, 32]
         - [0, 38]
+        - [0, 3, 6, 9, 12, 15, 18, 21, 24, 27, 30, 33, 36, 39]
+        - [0, 3, 6, 9, 12, 15, 18, 21, 24, 27, 30, 33, 36, 39]
         - [0, 3, 6, 9, 12, 15, 18, 21, 24, 27, 30, 33, 36, 39]
     - level: 3
       window:
@@ -46,6 +54,8 @@ network:
         stride: 15
         include_actions: false
       conditions:
+        - [0, 26]
+        - [0, 32]
         - [0, 38]
 trainer:
   steps: 85200
@@ -65,8 +75,8 @@ provenance:
     - /work/main/data/reproduce-maze2d-large-standard/d0.bag
   steps: 85200
   seed: 0
-  git_commit: 17181b3
-  train_seconds: 6019.7013720689929
-  written: 2026-12-23T19:30:52Z
+  git_commit: d7f3749
+  train_seconds: 4876.372876933001
+  written: 2026-12-24T01:24:19Z
 weights_dtype: fp16
 parameters: 1001764
