@@ -32,8 +32,8 @@ provenance:
     - /work/main/data/reproduce-maze2d-large-standard/d0.bag
   steps: 4000
   seed: 0
-  git_commit: 76af7e3
-  train_seconds: 5.6287827140000006
-  written: 2026-12-23T19:31:01Z
+  git_commit: 40d8aca
+  train_seconds: 6.2383028209999996
+  written: 2026-12-24T01:24:56Z
 weights_dtype: fp16
 parameters: 67843

@@ -31,8 +31,8 @@ provenance:
     - /work/main/data/reproduce-maze2d-large-standard/d0.bag
   steps: 4000
   seed: 0
-  git_commit: 76af7e3
-  train_seconds: 5.6343330649999999
-  written: 2026-12-23T19:31:08Z
+  git_commit: 40d8aca
+  train_seconds: 6.0860566489999997
+  written: 2026-12-24T01:25:04Z
 weights_dtype: fp16
 parameters: 68610
