@@ -1,0 +1,9 @@
+stage: hmd-x-diffusion-1
+scene: walker2d-medium-replay
+artifact: src/hmd_planner/models/extendable/walker2d-medium-replay/hmd-x/diffusion
+seconds: 1714
+threads: 1
+host_cpus: 2
+git_commit: 01a6c72
+finished: 2026-12-24T01:59:10Z
+steps: 79000
