@@ -1,0 +1,9 @@
+stage: hmd-x-value-1
+scene: walker2d-medium-replay
+artifact: src/hmd_planner/models/extendable/walker2d-medium-replay/hmd-x/value
+seconds: 832
+threads: 1
+host_cpus: 2
+git_commit: c18df06
+finished: 2026-12-24T02:13:03Z
+steps: 67500
