@@ -1,9 +1,9 @@
 stage: hmd-x-diffusion-1
 scene: maze2d-large
 artifact: src/hmd_planner/models/extendable/maze2d-large/hmd-x/diffusion
-seconds: 6550
+seconds: 1938
 threads: 1
 host_cpus: 2
-git_commit: 6b10945
-finished: 2026-12-17T06:02:50Z
+git_commit: 01a6c72
+finished: 2026-12-24T01:33:29Z
 steps: 28400

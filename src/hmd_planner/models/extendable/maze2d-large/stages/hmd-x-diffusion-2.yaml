@@ -1,9 +1,9 @@
 stage: hmd-x-diffusion-2
 scene: maze2d-large
 artifact: src/hmd_planner/models/extendable/maze2d-large/hmd-x/diffusion
-seconds: 7238
+seconds: 1487
 threads: 1
 host_cpus: 2
-git_commit: 1e3f966
-finished: 2026-12-17T09:04:25Z
+git_commit: 01a6c72
+finished: 2026-12-24T01:58:16Z
 steps: 56800

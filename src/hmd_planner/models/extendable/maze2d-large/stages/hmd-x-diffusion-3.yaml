@@ -1,9 +1,9 @@
 stage: hmd-x-diffusion-3
 scene: maze2d-large
 artifact: src/hmd_planner/models/extendable/maze2d-large/hmd-x/diffusion
-seconds: 4672
+seconds: 1463
 threads: 1
 host_cpus: 2
-git_commit: aa68c11
-finished: 2026-12-17T11:53:25Z
+git_commit: d21215a
+finished: 2026-12-24T02:22:39Z
 steps: 85200

@@ -6,8 +6,8 @@ action_dim: 2
 weights: weights.pt
 normalizer:
   kind: limits
-  offset: [-1, -1, 0.84112411737442017, 0.84183388948440552, -6.7228317260742188, -6.735748291015625]
-  scale: [1, 1, 3.1590239703655243, 4.6584511697292328, 6.7339181900024414, 6.7362518310546875]
+  offset: [-1, -1, 0.84112411737442017, 0.84183388948440552, -6.7228317260742188, -6.7357597351074219]
+  scale: [1, 1, 3.1590239703655243, 4.6584511697292328, 6.7339181900024414, 6.7362575531005859]
 network:
   unet:
     transition_dim: 4
@@ -30,7 +30,11 @@ network:
         stride: 1
         include_actions: false
       conditions:
+        - [0, 26]
+        - [0, 32]
         - [0, 38]
+        - [0, 5, 10, 15, 20, 25, 30, 35]
+        - [0, 5, 10, 15, 20, 25, 30, 35]
         - [0, 5, 10, 15, 20, 25, 30, 35]
     - level: 2
       window:
@@ -38,7 +42,11 @@ network:
         stride: 5
         include_actions: false
       conditions:
+        - [0, 26]
+        - [0, 32]
         - [0, 38]
+        - [0, 3, 6, 9, 12, 15, 18, 21, 24, 27, 30, 33, 36, 39]
+        - [0, 3, 6, 9, 12, 15, 18, 21, 24, 27, 30, 33, 36, 39]
         - [0, 3, 6, 9, 12, 15, 18, 21, 24, 27, 30, 33, 36, 39]
     - level: 3
       window:
@@ -46,6 +54,8 @@ network:
         stride: 15
         include_actions: false
       conditions:
+        - [0, 26]
+        - [0, 32]
         - [0, 38]
 trainer:
   steps: 85200
@@ -69,8 +79,8 @@ provenance:
     - /work/main/data/reproduce-maze2d-large/pte-linear/round-05.bag
   steps: 85200
   seed: 0
-  git_commit: c533c5f
-  train_seconds: 21685.805649594979
-  written: 2026-12-17T11:53:22Z
+  git_commit: 01a6c72
+  train_seconds: 4866.0368215710023
+  written: 2026-12-24T02:22:38Z
 weights_dtype: fp16
 parameters: 1001764
