@@ -10,3 +10,5 @@ window: 40
 sampler: ddim
 steps: 10
 eta: 1.0
+goal_intervals: [26, 32, 38]
+candidates: 4

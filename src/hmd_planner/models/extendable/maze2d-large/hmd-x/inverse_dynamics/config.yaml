@@ -6,8 +6,8 @@ action_dim: 2
 weights: weights.pt
 normalizer:
   kind: limits
-  offset: [-1, -1, 0.84112411737442017, 0.84183388948440552, -6.7228317260742188, -6.735748291015625]
-  scale: [1, 1, 3.1590239703655243, 4.6584511697292328, 6.7339181900024414, 6.7362518310546875]
+  offset: [-1, -1, 0.84112411737442017, 0.84183388948440552, -6.7228317260742188, -6.7357597351074219]
+  scale: [1, 1, 3.1590239703655243, 4.6584511697292328, 6.7339181900024414, 6.7362575531005859]
 network:
   mlp:
     input_dim: 8
@@ -35,8 +35,8 @@ provenance:
     - /work/main/data/reproduce-maze2d-large/pte-linear/round-05.bag
   steps: 4000
   seed: 0
-  git_commit: fdf3737
-  train_seconds: 24.766509397
-  written: 2026-12-17T11:54:28Z
+  git_commit: 78b97d6
+  train_seconds: 6.0085018159999999
+  written: 2026-12-24T02:23:04Z
 weights_dtype: fp16
 parameters: 68610
