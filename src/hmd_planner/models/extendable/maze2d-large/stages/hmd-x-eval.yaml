@@ -1,10 +1,12 @@
 stage: hmd-x-eval
 scene: maze2d-large
-artifact: docs/eval-maze2d-large-extendable-hmd-x-{single,multi}-200.json
-seconds: 154
+artifact: docs/eval-maze2d-large-extendable-hmd-x-single-200.json docs/eval-maze2d-large-extendable-hmd-x-multi-200.json docs/eval-maze2d-large-extendable-hmd-x-single-paper-200.json docs/eval-maze2d-large-extendable-hmd-x-multi-paper-200.json
+seconds: 376
 threads: 1
 host_cpus: 2
-git_commit: af25852
-finished: 2026-12-17T11:57:05Z
-single: 92.1 +- 6.3 over 200 seeds
-multi: 133.4 +- 6.1 over 200 seeds
+git_commit: 7a6be0d
+finished: 2026-12-24T02:29:21Z
+single: 166.4 +- 4.1 over 200 seeds
+multi: 163.4 +- 4.5 over 200 seeds
+single-paper: 142.5 +- 5.4 over 200 seeds
+multi-paper: 150.6 +- 5.3 over 200 seeds
