@@ -17,8 +17,9 @@ scene_geometry() {
        return 2 ;;
   esac
   window=$((top + 2))
-  # HD's high level and HM-Diffuser's top level share the top intervals on the standard data.
-  strides=(1 5 15); hd_top=$top; hd_window=$window
+  # HD's high level and HM-Diffuser's top level share the top intervals on the standard data;
+  # HM-Diffuser learns and plans the goal at the window's end alone, one plan per request.
+  strides=(1 5 15); hd_top=$top; hd_window=$window; goal_intervals=("$top"); plans=1
   diffuser_total=100000; hd_high_total=100000; hd_low_total=60000; hmd_total=200000
 }
 
@@ -72,18 +73,17 @@ planner_yaml() {  # planner_yaml DIR KIND BODY
 }
 
 # One level per stride; a level pins its parent's subgoals every ratio states. The goal is pinned
-# at each of goal_intervals (one drawn per batch; top alone unless the geometry sets several), so
-# that the planner can sample the top level at each of those spans; the lower levels draw the
-# refinement pattern as often as all the goal pins together.
+# at each of goal_intervals (one drawn per batch), so that the planner can sample the top level
+# at each of those spans; the lower levels draw the refinement pattern as often as all the goal
+# pins together.
 hmd_levels_yaml() {
   local count=${#strides[@]} k conditions goal pins="" refine
-  local goals=("${goal_intervals[@]:-$top}")
-  for goal in "${goals[@]}"; do pins+="[0, $goal], "; done
+  for goal in "${goal_intervals[@]}"; do pins+="[0, $goal], "; done
   for ((k = 1; k <= count; ++k)); do
     if ((k < count)); then
       refine=$(list 0 "$window" $((strides[k] / strides[k - 1])))
       conditions="[$pins"
-      for goal in "${goals[@]}"; do conditions+="$refine, "; done
+      for goal in "${goal_intervals[@]}"; do conditions+="$refine, "; done
       conditions="${conditions%, }]"
     else
       conditions="[${pins%, }]"
@@ -99,7 +99,7 @@ join_list() { local IFS=,; echo "[$*]" | sed 's/,/, /g'; }
 # their paths in training order. The geometry and step totals come from the caller's variables
 # (scene_geometry sets them for the standard data, extendable_geometry for the extendable
 # table): flat and diffuser_total (Diffuser); hd_window, hd_top, hd_high_total, hd_low_total (HD,
-# jump 15); strides, top, window and hmd_total (HM-Diffuser).
+# jump 15); strides, top, window, goal_intervals and hmd_total (HM-Diffuser).
 write_planner_recipes() {
   local planner="$1" out="$2" data="$3" r="$2/recipes" spans=() s
   mkdir -p "$r"
@@ -134,20 +134,17 @@ write_planner_recipes() {
 # (the same geometry variables).
 # eta 1.0: every DDIM step draws DDPM's posterior noise, as the ancestral sampling of Diffuser and
 # HD does; deterministic DDIM (eta 0) scored 20 points lower single-task on Large (docs/results-maze2d-large.md).
-# Where the geometry sets several goal_intervals, HM-Diffuser plans each span; plans (1 unless
-# set) is how many plans a request samples, the most feasible kept: Diffuser and HD sample that
-# many candidates, HM-Diffuser plans / spans per span.
+# Where the geometry sets several goal_intervals, HM-Diffuser plans each span; plans is how many
+# plans a request samples, the most feasible kept: Diffuser and HD sample that many candidates,
+# HM-Diffuser plans / spans per span.
 write_planner_yaml() {
-  local goals=("${goal_intervals[@]:-$top}") per_plan="" per_span=""
-  local plans_per_request=${plans:-1}
-  if ((plans_per_request % ${#goals[@]})); then
-    echo "plans ($plans_per_request) must be a multiple of the goal spans (${#goals[@]})" >&2; return 2
+  local spans=${#goal_intervals[@]} per_plan="" per_span=""
+  if ((plans % spans)); then
+    echo "plans ($plans) must be a multiple of the goal spans ($spans)" >&2; return 2
   fi
-  if ((plans_per_request > 1)); then per_plan=$'\n'"candidates: $plans_per_request"; fi
-  if ((${#goals[@]} > 1)); then per_span=$'\n'"goal_intervals: $(join_list "${goals[@]}")"; fi
-  if ((plans_per_request / ${#goals[@]} > 1)); then
-    per_span+=$'\n'"candidates: $((plans_per_request / ${#goals[@]}))"
-  fi
+  if ((plans > 1)); then per_plan=$'\n'"candidates: $plans"; fi
+  if ((spans > 1)); then per_span=$'\n'"goal_intervals: $(join_list "${goal_intervals[@]}")"; fi
+  if ((plans / spans > 1)); then per_span+=$'\n'"candidates: $((plans / spans))"; fi
   case "$1" in
     diffuser) planner_yaml "$2" diffuser "diffusion: diffusion
 sampler: ddim
