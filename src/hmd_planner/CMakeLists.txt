@@ -70,10 +70,14 @@ set_source_files_properties(src/diffusion/lean_products_avx2.cpp PROPERTIES
   COMPILE_OPTIONS "-mavx2;-mf16c;-mfma")
 # Without trapping math GCC may compute both sides of a select (Mish's large-input branch, the
 # exponential's clamps), so lean::affineMish vectorises; nothing here reads floating-point
-# exception flags, and the results are the same bits (the scalar and vector loops do the same
-# operations per value).
+# exception flags. Without contraction the scalar and vector loops do the same operations per
+# value: GCC fused different multiply-adds into FMAs in the two, and a loop takes its scalar
+# form when its input and output lie closer than one vector, so the same windows' value
+# gradient differed by a rounding with the heap's layout (a resumed evaluation did not repeat
+# its episodes). Cost within noise: hmd_locomotion_bench --repeats 50 gave HM-Diffuser-X 45.3 Hz
+# with it, 46.4 without (one run each).
 set_source_files_properties(src/diffusion/lean_layers.cpp PROPERTIES
-  COMPILE_OPTIONS "-fno-trapping-math")
+  COMPILE_OPTIONS "-fno-trapping-math;-ffp-contract=off")
 # The lean U-Net splits its larger products over LibTorch's intra-op threads with
 # at::parallel_for, whose OpenMP backend (Debian's LibTorch uses libgomp) is a pragma in the
 # header: compiled without -fopenmp (OpenMP::OpenMP_CXX, below) every split runs on the calling

@@ -188,6 +188,41 @@ TEST(LeanLayers, MishPassesMatchLibTorchsMishAndItsGradient) {
   }
 }
 
+// The passes give each value the same bits wherever their buffers lie. A vectorised loop checks
+// at run time whether input and output are closer than one vector and then takes its scalar
+// loop, so the scalar and vector code must compute alike (the value head's last Mish runs over
+// 8 values, 2 windows x 4 units, whose output was allocated just after its input).
+TEST(LeanLayers, MishPassesGiveTheSameBitsWhereverTheirBuffersLie) {
+  torch::manual_seed(5);
+  const torch::Tensor u = torch::randn({4000}) * 4.0;
+  const float* pool = u.data_ptr<float>();
+  int compared = 0;
+  for (const int n : {5, 8, 13, 40}) {
+    for (int first = 0; first + n <= 4000; first += 25 * n) {
+      // The derivatives `gap` values past the input's end; the reference's lie far past it.
+      const auto derivativesAt = [&](int gap) {
+        std::vector<float> buffer(static_cast<size_t>(2 * n + 64));
+        std::copy_n(pool + first, n, buffer.begin());
+        lean::mishDerivatives(buffer.data(), buffer.data() + n + gap, n);
+        return std::vector<float>(buffer.begin() + n + gap, buffer.begin() + 2 * n + gap);
+      };
+      const std::vector<float> reference = derivativesAt(64);
+      for (int gap = 0; gap < 20; ++gap) {
+        EXPECT_EQ(derivativesAt(gap), reference)
+            << n << " values from " << first << ", gap " << gap;
+        ++compared;
+      }
+      std::vector<float> in_place(pool + first, pool + first + n);
+      std::vector<float> shifted(static_cast<size_t>(n) + 7);
+      std::copy_n(pool + first, n, shifted.begin() + 7);
+      lean::affineMish(in_place.data(), n, 0.9F, 0.1F);
+      lean::affineMish(shifted.data() + 7, n, 0.9F, 0.1F);
+      EXPECT_EQ(std::vector<float>(shifted.begin() + 7, shifted.end()), in_place) << first;
+    }
+  }
+  EXPECT_GT(compared, 1000);
+}
+
 namespace {
 
 // A forward convolution with `in` channels, its depth padded as LeanUNet pads it.
