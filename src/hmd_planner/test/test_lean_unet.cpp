@@ -203,8 +203,9 @@ TEST(LeanLayers, MishPassesGiveTheSameBitsWhereverTheirBuffersLie) {
       const auto derivativesAt = [&](int gap) {
         std::vector<float> buffer(static_cast<size_t>(2 * n + 64));
         std::copy_n(pool + first, n, buffer.begin());
-        lean::mishDerivatives(buffer.data(), buffer.data() + n + gap, n);
-        return std::vector<float>(buffer.begin() + n + gap, buffer.begin() + 2 * n + gap);
+        float* out = buffer.data() + n + gap;
+        lean::mishDerivatives(buffer.data(), out, n);
+        return std::vector<float>(out, out + n);
       };
       const std::vector<float> reference = derivativesAt(64);
       for (int gap = 0; gap < 20; ++gap) {
