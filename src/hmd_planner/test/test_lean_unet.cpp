@@ -189,9 +189,9 @@ TEST(LeanLayers, MishPassesMatchLibTorchsMishAndItsGradient) {
 }
 
 // The passes give each value the same bits wherever their buffers lie. A vectorised loop checks
-// at run time whether input and output are closer than one vector and then takes its scalar
-// loop, so the scalar and vector code must compute alike (the value head's last Mish runs over
-// 8 values, 2 windows x 4 units, whose output was allocated just after its input).
+// at run time whether its arrays lie closer than one vector and then takes its scalar loop, so
+// the scalar and vector code must compute alike (the value head's last Mish runs over 8 values,
+// 2 windows x 4 units, whose output was allocated just after its input).
 TEST(LeanLayers, MishPassesGiveTheSameBitsWhereverTheirBuffersLie) {
   torch::manual_seed(5);
   const torch::Tensor u = torch::randn({4000}) * 4.0;
@@ -199,18 +199,28 @@ TEST(LeanLayers, MishPassesGiveTheSameBitsWhereverTheirBuffersLie) {
   int compared = 0;
   for (const int n : {5, 8, 13, 40}) {
     for (int first = 0; first + n <= 4000; first += 25 * n) {
-      // The derivatives `gap` values past the input's end; the reference's lie far past it.
-      const auto derivativesAt = [&](int gap) {
-        std::vector<float> buffer(static_cast<size_t>(2 * n + 64));
-        std::copy_n(pool + first, n, buffer.begin());
-        float* out = buffer.data() + n + gap;
-        lean::mishDerivatives(buffer.data(), out, n);
-        return std::vector<float>(out, out + n);
+      // Each pass's output (or, for the per-value affine, its scale and shift) `gap` values past
+      // the input's end; the reference's lie far past it.
+      const auto passesAt = [&](int gap) {
+        std::vector<float> buffer(static_cast<size_t>(3 * n + 64));
+        float* in = buffer.data();
+        float* out = in + n + gap;
+        std::copy_n(pool + first, n, in);
+        std::vector<float> results;
+        lean::mishDerivatives(in, out, n);
+        results.insert(results.end(), out, out + n);
+        const std::vector<float> upstream(static_cast<size_t>(n), 0.7F);
+        lean::mishGradient(in, upstream.data(), out, n);
+        results.insert(results.end(), out, out + n);
+        std::fill_n(out, n, 0.9F);  // the scale, then the shift after it
+        std::fill_n(out + n, n, 0.1F);
+        lean::affineMishEach(in, n, out, out + n);
+        results.insert(results.end(), in, in + n);
+        return results;
       };
-      const std::vector<float> reference = derivativesAt(64);
+      const std::vector<float> reference = passesAt(64);
       for (int gap = 0; gap < 20; ++gap) {
-        EXPECT_EQ(derivativesAt(gap), reference)
-            << n << " values from " << first << ", gap " << gap;
+        EXPECT_EQ(passesAt(gap), reference) << n << " values from " << first << ", gap " << gap;
         ++compared;
       }
       std::vector<float> in_place(pool + first, pool + first + n);
