@@ -10,3 +10,4 @@ window: 28
 sampler: ddim
 steps: 10
 eta: 1.0
+candidates: 12

@@ -36,8 +36,8 @@ provenance:
     - /work/main/data/reproduce-maze2d-xxlarge/pte-linear/round-05.bag
   steps: 4000
   seed: 0
-  git_commit: b721ed4
-  train_seconds: 5.7043597229999996
-  written: 2026-12-22T13:21:37Z
+  git_commit: 7a6e0b6
+  train_seconds: 9.1012424260000007
+  written: 2026-12-24T06:44:02Z
 weights_dtype: fp16
 parameters: 68100

@@ -35,8 +35,8 @@ provenance:
     - /work/main/data/reproduce-maze2d-xxlarge/pte-linear/round-05.bag
   steps: 4000
   seed: 0
-  git_commit: b721ed4
-  train_seconds: 5.5003300660000018
-  written: 2026-12-22T13:21:47Z
+  git_commit: 7a6e0b6
+  train_seconds: 8.7817280310000001
+  written: 2026-12-24T06:44:17Z
 weights_dtype: fp16
 parameters: 68610
