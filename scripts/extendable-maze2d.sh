@@ -34,10 +34,12 @@ extendable_geometry() {
       goal_intervals=(26 32 38); plans=12
       rate_hmd=7.9; rate_hd_high=7.1; rate_hd_low=12.0; rate_diffuser_x=0.70; rate_diffuser=2.7 ;;
     maze2d-giant)  # 22 x 45 = 990 >= 848; HD 58 x 15 = 870
-      strides=(1 5 15 45); top=22; hd_top=58; flat=852; plans=12
+      strides=(1 5 15 45); top=22; hd_top=58; flat=852
+      goal_intervals=(15 18 22); plans=12; default_rounds=7
       rate_hmd=12.0; rate_hd_high=5.0; rate_hd_low=12.0; rate_diffuser_x=0.43; rate_diffuser=2.7 ;;
     maze2d-xxlarge)  # 26 x 45 = 1170 >= 1065; HD 74 x 15 = 1110
-      strides=(1 5 15 45); top=26; hd_top=74; flat=1068; plans=12
+      strides=(1 5 15 45); top=26; hd_top=74; flat=1068
+      goal_intervals=(18 22 26); plans=12; default_rounds=7
       rate_hmd=10.5; rate_hd_high=3.9; rate_hd_low=12.0; rate_diffuser_x=0.35; rate_diffuser=2.7 ;;
     *) echo "scene '$1' is not an extendable Maze2D scene: expected maze2d-large, maze2d-giant or maze2d-xxlarge (or maze2d-large-standard, the standard-data table)" >&2
        return 2 ;;
@@ -220,5 +222,5 @@ eval_row() {  # eval_row ROW: every evaluation on the committed planner, JSON an
 
 write_table() {
   "$root/scripts/extendable-table" "$scene" "$models" "$docs" "$budget" "$table_targets" \
-    "plans=$plans,spans=${#goal_intervals[@]}"
+    "plans=$plans,spans=${#goal_intervals[@]},rounds=$rounds"
 }

@@ -1,9 +1,0 @@
-stage: hmd-x-diffusion-1
-scene: maze2d-xxlarge
-artifact: src/hmd_planner/models/extendable/maze2d-xxlarge/hmd-x/diffusion
-seconds: 1740
-threads: 1
-host_cpus: 2
-git_commit: 72c936e
-finished: 2026-12-22T11:31:34Z
-steps: 37800

@@ -1,9 +1,0 @@
-stage: hmd-x-diffusion-2
-scene: maze2d-xxlarge
-artifact: src/hmd_planner/models/extendable/maze2d-xxlarge/hmd-x/diffusion
-seconds: 2274
-threads: 1
-host_cpus: 2
-git_commit: c5bb743
-finished: 2026-12-22T12:09:28Z
-steps: 75600

@@ -1,9 +1,0 @@
-stage: hmd-x-diffusion-3
-scene: maze2d-xxlarge
-artifact: src/hmd_planner/models/extendable/maze2d-xxlarge/hmd-x/diffusion
-seconds: 2188
-threads: 1
-host_cpus: 2
-git_commit: de202c3
-finished: 2026-12-22T13:21:27Z
-steps: 113400
