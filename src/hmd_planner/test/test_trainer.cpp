@@ -322,6 +322,42 @@ TEST_F(TrainerTest, MixedLevelBatchesDrawEveryLevelInEveryBatch) {
   EXPECT_EQ(samplers_drawn(false), 1);
 }
 
+TEST_F(TrainerTest, LevelWindowReportCountsTheTrajectoriesEachLevelDrawsFromAndWarnsOnFew) {
+  const TrajectoryDataset dataset(records_, Normalizer::Kind::kLimits);
+  // A dense window every trajectory holds, and a jumpy one only the longest trajectory holds.
+  const int longest = dataset.maxLength();
+  const int jumpy_stride = (longest - 1) / 7;
+  const std::vector<LevelWindow> levels{{1, WindowSpec{8, 1, false}, {{0, 7}}},
+                                        {2, WindowSpec{8, jumpy_stride, false}, {{0, 7}}}};
+  const DiffusionObjective objective(dataset, UNetConfig{4, 16, {1, 2}, 5, 2},
+                                     DiffusionConfig{10, false, true, 0, 1.0}, levels,
+                                     ConditionMode::kStartGoal, 3);
+  int64_t dense_holding = 0;
+  int64_t jumpy_holding = 0;
+  for (int64_t i = 0; i < dataset.trajectories(); ++i) {
+    dense_holding += dataset.length(i) >= 8 ? 1 : 0;
+    jumpy_holding += dataset.length(i) >= 7 * jumpy_stride + 1 ? 1 : 0;
+  }
+  EXPECT_EQ(objective.trajectoriesHoldingWindows(0), dense_holding);
+  EXPECT_EQ(objective.trajectoriesHoldingWindows(1), jumpy_holding);
+  ASSERT_GE(jumpy_holding, 1);
+  ASSERT_LT(jumpy_holding, kFewWindowTrajectories);
+
+  const auto report = levelWindowReport(objective, dataset);
+  const std::string total = " of " + std::to_string(dataset.trajectories()) + " trajectories";
+  ASSERT_EQ(report.size(), dense_holding < kFewWindowTrajectories ? 4U : 3U);
+  EXPECT_NE(report[0].find("level 1 (8 states x stride 1, 8 steps): " +
+                           std::to_string(objective.validWindows(0)) + " window starts in " +
+                           std::to_string(dense_holding) + total),
+            std::string::npos)
+      << report[0];
+  const std::string& jumpy = report[report.size() - 2];
+  EXPECT_EQ(jumpy.rfind("level 2 (8 states x stride " + std::to_string(jumpy_stride), 0), 0U)
+      << jumpy;
+  EXPECT_NE(jumpy.find(std::to_string(jumpy_holding) + total), std::string::npos) << jumpy;
+  EXPECT_EQ(report.back().rfind("warning: level 2", 0), 0U) << report.back();
+}
+
 TEST_F(TrainerTest, RecipeFieldsForTrajectoriesAndLevelBatchesAreCheckedByName) {
   fs::create_directories(dir_);
   auto write = [&](const std::string& extra_top, const std::string& extra_network) {

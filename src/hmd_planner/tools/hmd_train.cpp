@@ -71,6 +71,9 @@ int main(int argc, char** argv) {
     std::cout << dataset.trajectories() << " trajectories, " << dataset.transitions()
               << " transitions (" << dataset.scene() << ")\n";
     auto objective = makeObjective(recipe, dataset, config_path);
+    if (const auto* diffusion = dynamic_cast<const DiffusionObjective*>(objective.get())) {
+      for (const auto& line : levelWindowReport(*diffusion, dataset)) std::cout << line << "\n";
+    }
     Trainer trainer(
         *objective, dataset.normalizer(), recipe.trainer,
         {dataset.scene(), dataset.obsDim(), dataset.actionDim(), recipe.datasets, gitCommit()},

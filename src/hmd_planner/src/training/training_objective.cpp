@@ -126,6 +126,29 @@ DiffusionObjective::DiffusionObjective(const TrajectoryDataset& dataset, const U
   }
 }
 
+std::vector<std::string> levelWindowReport(const DiffusionObjective& objective,
+                                           const TrajectoryDataset& dataset) {
+  std::vector<std::string> lines;
+  for (size_t i = 0; i < objective.levels().size(); ++i) {
+    const LevelWindow& level = objective.levels()[i];
+    const int64_t trajectories = level.data ? level.data->trajectories() : dataset.trajectories();
+    const int64_t holding = objective.trajectoriesHoldingWindows(i);
+    const std::string where = "level " + std::to_string(level.level) + " (" +
+                              std::to_string(level.window.horizon) + " states x stride " +
+                              std::to_string(level.window.stride) + ", " +
+                              std::to_string(level.window.span()) + " steps)";
+    lines.push_back(where + ": " + std::to_string(objective.validWindows(i)) +
+                    " window starts in " + std::to_string(holding) + " of " +
+                    std::to_string(trajectories) + " trajectories");
+    if (holding < kFewWindowTrajectories) {
+      lines.push_back("warning: " + where + " draws every window from " + std::to_string(holding) +
+                      " trajectories: it will learn those few paths; " +
+                      "longer trajectories (more PTE rounds) or a shorter window widen it");
+    }
+  }
+  return lines;
+}
+
 std::shared_ptr<torch::nn::Module> DiffusionObjective::makeTwin() const {
   return TemporalUNet(unet_).ptr();
 }

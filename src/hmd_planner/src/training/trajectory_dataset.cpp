@@ -110,7 +110,9 @@ WindowSampler::WindowSampler(const TrajectoryDataset& dataset, WindowSpec spec, 
   }
   int64_t total = 0;
   for (int64_t i = 0; i < dataset.trajectories(); ++i) {
-    total += std::max<int64_t>(0, dataset.length(i) - spec.span() + 1);
+    const int64_t windows = std::max<int64_t>(0, dataset.length(i) - spec.span() + 1);
+    total += windows;
+    holding_ += windows > 0 ? 1 : 0;
     cumulative_.push_back(total);
   }
   if (total == 0) {

@@ -78,6 +78,9 @@ class WindowSampler {
 
   const WindowSpec& spec() const { return spec_; }
   int64_t validWindows() const { return cumulative_.empty() ? 0 : cumulative_.back(); }
+  //! Trajectories long enough to hold at least one window: a level whose windows come from a
+  //! handful of them learns those few paths, however many windows they hold.
+  int64_t trajectoriesHoldingWindows() const { return holding_; }
 
   //! [batch, horizon, channels] of normalised values.
   torch::Tensor sample(int64_t batch);
@@ -99,6 +102,7 @@ class WindowSampler {
   const TrajectoryDataset& dataset_;
   WindowSpec spec_;
   std::vector<int64_t> cumulative_;  // windows in trajectories [0, i]
+  int64_t holding_ = 0;
   std::mt19937_64 rng_;
 };
 
