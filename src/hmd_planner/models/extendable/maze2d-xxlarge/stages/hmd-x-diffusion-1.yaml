@@ -1,0 +1,9 @@
+stage: hmd-x-diffusion-1
+scene: maze2d-xxlarge
+artifact: src/hmd_planner/models/extendable/maze2d-xxlarge/hmd-x/diffusion
+seconds: 1779
+threads: 1
+host_cpus: 2
+git_commit: 261356e
+finished: 2026-12-24T07:34:00Z
+steps: 37800

@@ -1,0 +1,9 @@
+stage: hmd-x-diffusion-2
+scene: maze2d-xxlarge
+artifact: src/hmd_planner/models/extendable/maze2d-xxlarge/hmd-x/diffusion
+seconds: 1865
+threads: 1
+host_cpus: 2
+git_commit: fd886d1
+finished: 2026-12-24T08:05:05Z
+steps: 75600

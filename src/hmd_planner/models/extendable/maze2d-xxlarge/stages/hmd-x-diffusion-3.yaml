@@ -1,0 +1,9 @@
+stage: hmd-x-diffusion-3
+scene: maze2d-xxlarge
+artifact: src/hmd_planner/models/extendable/maze2d-xxlarge/hmd-x/diffusion
+seconds: 1248
+threads: 1
+host_cpus: 2
+git_commit: 45c81cb
+finished: 2026-12-24T09:01:07Z
+steps: 113400
