@@ -343,7 +343,7 @@ TEST_F(TrainerTest, LevelWindowReportCountsTheTrajectoriesEachLevelDrawsFromAndW
   ASSERT_GE(jumpy_holding, 1);
   ASSERT_LT(jumpy_holding, kFewWindowTrajectories);
 
-  const auto report = levelWindowReport(objective, dataset);
+  const auto report = levelWindowReport(objective);
   const std::string total = " of " + std::to_string(dataset.trajectories()) + " trajectories";
   ASSERT_EQ(report.size(), dense_holding < kFewWindowTrajectories ? 4U : 3U);
   EXPECT_NE(report[0].find("level 1 (8 states x stride 1, 8 steps): " +

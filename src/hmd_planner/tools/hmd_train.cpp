@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
               << " transitions (" << dataset.scene() << ")\n";
     auto objective = makeObjective(recipe, dataset, config_path);
     if (const auto* diffusion = dynamic_cast<const DiffusionObjective*>(objective.get())) {
-      for (const auto& line : levelWindowReport(*diffusion, dataset)) std::cout << line << "\n";
+      for (const auto& line : levelWindowReport(*diffusion)) std::cout << line << "\n";
     }
     Trainer trainer(
         *objective, dataset.normalizer(), recipe.trainer,

@@ -126,12 +126,11 @@ DiffusionObjective::DiffusionObjective(const TrajectoryDataset& dataset, const U
   }
 }
 
-std::vector<std::string> levelWindowReport(const DiffusionObjective& objective,
-                                           const TrajectoryDataset& dataset) {
+std::vector<std::string> levelWindowReport(const DiffusionObjective& objective) {
   std::vector<std::string> lines;
   for (size_t i = 0; i < objective.levels().size(); ++i) {
     const LevelWindow& level = objective.levels()[i];
-    const int64_t trajectories = level.data ? level.data->trajectories() : dataset.trajectories();
+    const int64_t trajectories = objective.trajectories(i);
     const int64_t holding = objective.trajectoriesHoldingWindows(i);
     const std::string where = "level " + std::to_string(level.level) + " (" +
                               std::to_string(level.window.horizon) + " states x stride " +

@@ -92,6 +92,10 @@ class DiffusionObjective : public TrainingObjective {
   int64_t trajectoriesHoldingWindows(size_t level_index) const {
     return samplers_.at(level_index).trajectoriesHoldingWindows();
   }
+  //! Trajectories in the data level `level_index` draws from (its own data, when it has any).
+  int64_t trajectories(size_t level_index) const {
+    return samplers_.at(level_index).trajectories();
+  }
   const std::vector<LevelWindow>& levels() const { return levels_; }
 
  private:
@@ -110,12 +114,11 @@ class DiffusionObjective : public TrainingObjective {
 //! Fewer trajectories than this holding a level's windows earns that level a warning.
 constexpr int64_t kFewWindowTrajectories = 100;
 
-//! One line per level of `objective` (trained on `dataset`, or a level's own data): its window,
-//! how many window starts it draws from and in how many trajectories. A level whose windows
-//! come from fewer than kFewWindowTrajectories trajectories gets a line starting "warning:": its
-//! windows repeat a few paths (a top level longer than the data's trajectories, say).
-std::vector<std::string> levelWindowReport(const DiffusionObjective& objective,
-                                           const TrajectoryDataset& dataset);
+//! One line per level of `objective`: its window, how many window starts it draws from and in
+//! how many of its data's trajectories. A level whose windows come from fewer than
+//! kFewWindowTrajectories trajectories gets a line starting "warning:": its windows repeat a
+//! few paths (a top level longer than the data's trajectories, say).
+std::vector<std::string> levelWindowReport(const DiffusionObjective& objective);
 
 //! Inverse dynamics (s_t, s_t+1) -> a_t or reward (s_t, a_t) -> r_t, MSE in normalised units.
 class HeadObjective : public TrainingObjective {

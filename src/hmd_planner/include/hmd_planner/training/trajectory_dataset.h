@@ -81,6 +81,8 @@ class WindowSampler {
   //! Trajectories long enough to hold at least one window: a level whose windows come from a
   //! handful of them learns those few paths, however many windows they hold.
   int64_t trajectoriesHoldingWindows() const { return holding_; }
+  //! Trajectories in the data this sampler draws from, long enough or not.
+  int64_t trajectories() const { return dataset_.trajectories(); }
 
   //! [batch, horizon, channels] of normalised values.
   torch::Tensor sample(int64_t batch);
