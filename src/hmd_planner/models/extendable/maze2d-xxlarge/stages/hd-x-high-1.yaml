@@ -1,0 +1,9 @@
+stage: hd-x-high-1
+scene: maze2d-xxlarge
+artifact: src/hmd_planner/models/extendable/maze2d-xxlarge/hd-x/high
+seconds: 1559
+threads: 1
+host_cpus: 2
+git_commit: c627829
+finished: 2026-12-24T10:51:41Z
+steps: 12600

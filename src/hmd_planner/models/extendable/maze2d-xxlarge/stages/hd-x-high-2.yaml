@@ -1,0 +1,9 @@
+stage: hd-x-high-2
+scene: maze2d-xxlarge
+artifact: src/hmd_planner/models/extendable/maze2d-xxlarge/hd-x/high
+seconds: 1101
+threads: 1
+host_cpus: 2
+git_commit: 72e8e05
+finished: 2026-12-24T11:10:02Z
+steps: 25200
