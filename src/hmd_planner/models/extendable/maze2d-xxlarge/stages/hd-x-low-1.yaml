@@ -1,0 +1,9 @@
+stage: hd-x-low-1
+scene: maze2d-xxlarge
+artifact: src/hmd_planner/models/extendable/maze2d-xxlarge/hd-x/low
+seconds: 1784
+threads: 1
+host_cpus: 2
+git_commit: ea97e05
+finished: 2026-12-24T11:39:46Z
+steps: 51600
