@@ -249,6 +249,70 @@ TEST_F(PlannerTest, SeveralGoalSpansKeepTheShortestPlanAsFeasibleAsTheBest) {
   }
 }
 
+TEST_F(PlannerTest, EscalationPlansAnInfeasiblePlanAgainFromHigherLevelsAndKeepsTheMoreFeasible) {
+  const auto withLayout = [](const std::string& name, const std::string& extra) {
+    const fs::path dir = root_ / name;
+    fs::remove_all(dir);
+    fs::copy(root_ / "hmd", dir, fs::copy_options::recursive);
+    write(dir / "planner.yaml",
+          "format: hmd_planner/1\nkind: hmd\nscene: maze2d-umaze\ndiffusion: diffusion\n"
+          "depth: depth\ninverse_dynamics: inverse_dynamics\nstrides: [1, 2, 4]\n"
+          "top_intervals: 6\nwindow: 8\nsampler: ddim\nsteps: 5\n" +
+              extra);
+    return loadPlanner(dir.string());
+  };
+  auto plain = withLayout("no-escalation", "");
+  auto escalating = withLayout("escalation", "escalate_infeasible: true\n");
+  // The tiny model's plans often leave the maze: over near goals (where the depth head picks a
+  // level below the top) some are infeasible, and each is escalated or kept as it was.
+  int below_top = 0;
+  int infeasible = 0;
+  int escalated = 0;
+  for (const Eigen::Vector2d& goal :
+       {Eigen::Vector2d(3.0, 1.1), Eigen::Vector2d(3.0, 1.3), Eigen::Vector2d(2.9, 1.2)}) {
+    for (uint64_t seed = 0; seed < 12; ++seed) {
+      auto r = request({3.0, 1.0, 0.0, 0.0}, goal);
+      r.seed = seed;
+      const PlanResult base = plain->plan(r);
+      const PlanResult kept = escalating->plan(r);
+      if (base.start_level == 3) {
+        EXPECT_LT((kept.dense - base.dense).norm(), kExact) << "seed " << seed;
+        continue;
+      }
+      ++below_top;
+      if (base.feasibility >= 1.0) {
+        EXPECT_EQ(kept.start_level, base.start_level) << "seed " << seed;
+        EXPECT_LT((kept.dense - base.dense).norm(), kExact) << "seed " << seed;
+        continue;
+      }
+      ++infeasible;
+      if (kept.start_level == base.start_level) {
+        EXPECT_LT((kept.dense - base.dense).norm(), kExact) << "seed " << seed;
+      } else {
+        ++escalated;
+        EXPECT_GT(kept.start_level, base.start_level) << "seed " << seed;
+        EXPECT_GT(kept.feasibility, base.feasibility) << "seed " << seed;
+      }
+    }
+  }
+  const std::string counts = std::to_string(below_top) + " below the top, " +
+                             std::to_string(infeasible) + " infeasible, " +
+                             std::to_string(escalated) + " escalated";
+  EXPECT_GE(below_top, 1) << counts;
+  EXPECT_GE(infeasible, 1) << counts;
+  EXPECT_GE(escalated, 1) << counts;
+  // A forced level is the caller's: it is kept however infeasible its plan.
+  auto forced = request({3.0, 1.0, 0.0, 0.0}, {3.0, 1.6});
+  forced.level = 1;
+  EXPECT_EQ(escalating->plan(forced).start_level, 1);
+  try {
+    withLayout("bad-escalation", "escalate_infeasible: sometimes\n");
+    FAIL() << "a non-boolean escalate_infeasible was accepted";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("escalate_infeasible"), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(PlannerTest, FixedHorizonPlannersRefuseABudget) {
   for (const char* kind : {"hd", "diffuser"}) {
     auto planner = loadPlanner((root_ / kind).string());

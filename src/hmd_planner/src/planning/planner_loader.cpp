@@ -111,6 +111,8 @@ std::unique_ptr<Planner> loadPlanner(const std::string& dir,
           optionalField<std::vector<int>>(root, "goal_intervals", layout.goal_intervals, file);
       layout.goal_interval_slack =
           optionalField<double>(root, "goal_interval_slack", layout.goal_interval_slack, file);
+      layout.escalate_infeasible =
+          optionalField<bool>(root, "escalate_infeasible", layout.escalate_infeasible, file);
       return std::make_unique<RecursivePlanner>(
           scene, model("diffusion"), optionalHead(root, "depth", "depth", dir, file),
           std::move(inverse_dynamics), layout, defaults, candidates, value(), guide);

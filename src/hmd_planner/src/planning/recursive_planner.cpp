@@ -85,6 +85,13 @@ int keepMostValuable(const ValueModel& value, const torch::Tensor& x, PlanResult
   return best;
 }
 
+// The kept plan's share of feasible steps: pickCandidate kept the most feasible candidate (the
+// result's own feasibility is filled only after sampling).
+double keptFeasibility(const PlanResult& plan) {
+  const std::vector<double>& scored = plan.candidate_feasibility;
+  return *std::max_element(scored.begin(), scored.end());
+}
+
 }  // namespace
 
 void LevelLayout::validate() const {
@@ -233,14 +240,24 @@ PlanResult RecursivePlanner::sample(const ValidatedRequest& validated, at::Gener
   if (validated.request.objective == "return") return sampleForReturn(validated, generator);
   const PlanRequest& request = validated.request;
   const int budget = request.budget_steps;
-  int top = request.level;
-  if (top <= 0) {
-    top = budget > 0 ? layout_.levelFor(budget)
-                     : ponder(request.start.head<2>(), validated.goal.head<2>());
-  }
   if (budget > 0) {
+    const int top = request.level > 0 ? request.level : layout_.levelFor(budget);
     return sampleForGoal(validated, top, layout_.intervalsFor(top, budget), generator);
   }
+  if (request.level > 0) return sampleAtLevel(validated, request.level, generator);
+  PlanResult plan = sampleAtLevel(
+      validated, ponder(request.start.head<2>(), validated.goal.head<2>()), generator);
+  if (!layout_.escalate_infeasible) return plan;
+  for (int level = plan.start_level + 1; level <= layout_.levels() && keptFeasibility(plan) < 1.0;
+       ++level) {
+    PlanResult higher = sampleAtLevel(validated, level, generator);
+    if (keptFeasibility(higher) > keptFeasibility(plan)) plan = std::move(higher);
+  }
+  return plan;
+}
+
+PlanResult RecursivePlanner::sampleAtLevel(const ValidatedRequest& validated, int top,
+                                           at::Generator& generator) {
   if (layout_.goal_intervals.empty()) {
     return sampleForGoal(validated, top, layout_.top_intervals, generator);
   }
@@ -248,9 +265,7 @@ PlanResult RecursivePlanner::sample(const ValidatedRequest& validated, at::Gener
   std::vector<double> feasible;
   for (const int intervals : layout_.goal_intervals) {
     plans.push_back(sampleForGoal(validated, top, intervals, generator));
-    // pickCandidate kept the most feasible candidate of this span.
-    const std::vector<double>& scored = plans.back().candidate_feasibility;
-    feasible.push_back(*std::max_element(scored.begin(), scored.end()));
+    feasible.push_back(keptFeasibility(plans.back()));
   }
   const double most = *std::max_element(feasible.begin(), feasible.end());
   size_t shortest = 0;

@@ -26,6 +26,12 @@ struct LevelLayout {
   //! one that saw only top_intervals plans worse at the others. Empty: top_intervals alone.
   std::vector<int> goal_intervals;
   double goal_interval_slack = 0.0;
+  //! A goal plan that starts where the depth head chose (no forced level, no budget) and whose
+  //! kept plan has a step the scene refuses is planned again one level up, up to the top, and
+  //! the more feasible plan kept (the lower one on a tie). The depth head sees only the start
+  //! and goal positions, so a goal near by straight line and far by path (across a wall) gets a
+  //! level whose span cannot go round.
+  bool escalate_infeasible = false;
 
   int levels() const { return static_cast<int>(strides.size()); }
   int ratio(int level) const { return strides[level] / strides[level - 1]; }  // level >= 1
@@ -74,6 +80,9 @@ class RecursivePlanner : public Planner {
 
  private:
   PlanResult sample(const ValidatedRequest& request, at::Generator& generator) override;
+  //! A goal plan from level `top`: at top_intervals, or the shortest of goal_intervals' spans
+  //! as feasible as the best.
+  PlanResult sampleAtLevel(const ValidatedRequest& request, int top, at::Generator& generator);
   //! A goal plan from level `top` with the goal pinned at top-window index `intervals`.
   PlanResult sampleForGoal(const ValidatedRequest& request, int top, int intervals,
                            at::Generator& generator);
@@ -155,6 +164,9 @@ class FlatPlanner : public Planner {
 
  private:
   PlanResult sample(const ValidatedRequest& request, at::Generator& generator) override;
+  //! A goal plan from level `top`: at top_intervals, or the shortest of goal_intervals' spans
+  //! as feasible as the best.
+  PlanResult sampleAtLevel(const ValidatedRequest& request, int top, at::Generator& generator);
   //! A goal plan from level `top` with the goal pinned at top-window index `intervals`.
   PlanResult sampleForGoal(const ValidatedRequest& request, int top, int intervals,
                            at::Generator& generator);
