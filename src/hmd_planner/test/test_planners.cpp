@@ -94,6 +94,18 @@ class PlannerTest : public ::testing::Test {
         .run(false);
   }
   static void write(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
+  // A copy of the tiny HMD planner under `name` whose planner.yaml adds the `extra` lines.
+  static std::unique_ptr<Planner> hmdWithLayout(const std::string& name, const std::string& extra) {
+    const fs::path dir = root_ / name;
+    fs::remove_all(dir);
+    fs::copy(root_ / "hmd", dir, fs::copy_options::recursive);
+    write(dir / "planner.yaml",
+          "format: hmd_planner/1\nkind: hmd\nscene: maze2d-umaze\ndiffusion: diffusion\n"
+          "depth: depth\ninverse_dynamics: inverse_dynamics\nstrides: [1, 2, 4]\n"
+          "top_intervals: 6\nwindow: 8\nsampler: ddim\nsteps: 5\n" +
+              extra);
+    return loadPlanner(dir.string());
+  }
 
   static PlanRequest request(const Eigen::Vector4d& start, const Eigen::Vector2d& goal) {
     PlanRequest r;
@@ -201,15 +213,7 @@ TEST_F(PlannerTest, ABudgetSizesTheTopPlanAndPicksTheLowestLevelThatSpansIt) {
 
 TEST_F(PlannerTest, SeveralGoalSpansKeepTheShortestPlanAsFeasibleAsTheBest) {
   const auto spans = [](const std::string& extra) {
-    const fs::path dir = root_ / ("spans" + std::to_string(std::hash<std::string>{}(extra)));
-    fs::remove_all(dir);
-    fs::copy(root_ / "hmd", dir, fs::copy_options::recursive);
-    write(dir / "planner.yaml",
-          "format: hmd_planner/1\nkind: hmd\nscene: maze2d-umaze\ndiffusion: diffusion\n"
-          "depth: depth\ninverse_dynamics: inverse_dynamics\nstrides: [1, 2, 4]\n"
-          "top_intervals: 6\nwindow: 8\nsampler: ddim\nsteps: 5\n" +
-              extra);
-    return loadPlanner(dir.string());
+    return hmdWithLayout("spans" + std::to_string(std::hash<std::string>{}(extra)), extra);
   };
   auto r = request({3.0, 1.0, 0.0, 0.0}, {1.0, 1.0});
   r.level = 3;  // stride 4: 3 intervals are 13 dense states, 6 are 25
@@ -250,19 +254,8 @@ TEST_F(PlannerTest, SeveralGoalSpansKeepTheShortestPlanAsFeasibleAsTheBest) {
 }
 
 TEST_F(PlannerTest, EscalationPlansAnInfeasiblePlanAgainFromHigherLevelsAndKeepsTheMoreFeasible) {
-  const auto withLayout = [](const std::string& name, const std::string& extra) {
-    const fs::path dir = root_ / name;
-    fs::remove_all(dir);
-    fs::copy(root_ / "hmd", dir, fs::copy_options::recursive);
-    write(dir / "planner.yaml",
-          "format: hmd_planner/1\nkind: hmd\nscene: maze2d-umaze\ndiffusion: diffusion\n"
-          "depth: depth\ninverse_dynamics: inverse_dynamics\nstrides: [1, 2, 4]\n"
-          "top_intervals: 6\nwindow: 8\nsampler: ddim\nsteps: 5\n" +
-              extra);
-    return loadPlanner(dir.string());
-  };
-  auto plain = withLayout("no-escalation", "");
-  auto escalating = withLayout("escalation", "escalate_infeasible: true\n");
+  auto plain = hmdWithLayout("no-escalation", "");
+  auto escalating = hmdWithLayout("escalation", "escalate_infeasible: true\n");
   // The tiny model's plans often leave the maze: over near goals (where the depth head picks a
   // level below the top) some are infeasible, and each is escalated or kept as it was.
   int below_top = 0;
@@ -306,7 +299,7 @@ TEST_F(PlannerTest, EscalationPlansAnInfeasiblePlanAgainFromHigherLevelsAndKeeps
   forced.level = 1;
   EXPECT_EQ(escalating->plan(forced).start_level, 1);
   try {
-    withLayout("bad-escalation", "escalate_infeasible: sometimes\n");
+    hmdWithLayout("bad-escalation", "escalate_infeasible: sometimes\n");
     FAIL() << "a non-boolean escalate_infeasible was accepted";
   } catch (const ModelError& e) {
     EXPECT_NE(std::string(e.what()).find("escalate_infeasible"), std::string::npos) << e.what();

@@ -164,12 +164,6 @@ class FlatPlanner : public Planner {
 
  private:
   PlanResult sample(const ValidatedRequest& request, at::Generator& generator) override;
-  //! A goal plan from level `top`: at top_intervals, or the shortest of goal_intervals' spans
-  //! as feasible as the best.
-  PlanResult sampleAtLevel(const ValidatedRequest& request, int top, at::Generator& generator);
-  //! A goal plan from level `top` with the goal pinned at top-window index `intervals`.
-  PlanResult sampleForGoal(const ValidatedRequest& request, int top, int intervals,
-                           at::Generator& generator);
   PlanResult sampleForReturn(const ValidatedRequest& request, at::Generator& generator);
   DiffusionModel model_;
   std::optional<ValueModel> value_;
