@@ -7,7 +7,8 @@
 #     src/hmd_planner/models/standard-table/maze2d-large/hmd/diffusion --steps 95200 \
 #     --config src/hmd_planner/config/maze2d-large-standard-hmd-single-pin.yaml
 # then hmd_pack_model --dtype fp16 into a planner beside the row's depth and inverse-dynamics heads
-# (src/hmd_planner/models/experiments/maze2d-large-standard-multi-pin holds the multi-pin one).
+# (src/hmd_planner/models/experiments/maze2d-large-standard-multi-pin, committed in 4697fee and
+# out of the tree since 2026-12-24: git checkout 4697fee -- <that dir> restores the multi-pin one).
 kind: diffusion
 out: data/maze2d-large-standard-single-pin/diffusion
 datasets: [data/reproduce-maze2d-large-standard/d0.bag]
