@@ -1,0 +1,9 @@
+stage: diffuser-diffusion-1
+scene: maze2d-xxlarge
+artifact: src/hmd_planner/models/extendable/maze2d-xxlarge/diffuser/diffusion
+seconds: 1318
+threads: 1
+host_cpus: 2
+git_commit: ea97e05
+finished: 2026-12-24T11:14:50Z
+steps: 9800

@@ -1,0 +1,9 @@
+stage: diffuser-diffusion-2
+scene: maze2d-xxlarge
+artifact: src/hmd_planner/models/extendable/maze2d-xxlarge/diffuser/diffusion
+seconds: 1287
+threads: 1
+host_cpus: 2
+git_commit: ea97e05
+finished: 2026-12-24T11:36:17Z
+steps: 19600

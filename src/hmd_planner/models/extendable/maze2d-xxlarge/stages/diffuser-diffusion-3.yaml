@@ -1,0 +1,9 @@
+stage: diffuser-diffusion-3
+scene: maze2d-xxlarge
+artifact: src/hmd_planner/models/extendable/maze2d-xxlarge/diffuser/diffusion
+seconds: 406
+threads: 1
+host_cpus: 2
+git_commit: 68d5aac
+finished: 2026-12-24T13:02:36Z
+steps: 29400
