@@ -1,9 +1,0 @@
-stage: diffuser-x-diffusion-1
-scene: kitchen-partial
-artifact: src/hmd_planner/models/extendable/kitchen-partial/diffuser-x/diffusion
-seconds: 1919
-threads: 1
-host_cpus: 2
-git_commit: 270eca8
-finished: 2026-12-22T08:25:06Z
-steps: 51000

@@ -1,9 +1,0 @@
-stage: diffuser-x-value-1
-scene: kitchen-partial
-artifact: src/hmd_planner/models/extendable/kitchen-partial/diffuser-x/value
-seconds: 765
-threads: 1
-host_cpus: 2
-git_commit: cebc60a
-finished: 2026-12-22T08:37:51Z
-steps: 35500
