@@ -136,7 +136,9 @@ write_planner_recipes() {
 # HD does; deterministic DDIM (eta 0) scored 20 points lower single-task on Large (docs/results-maze2d-large.md).
 # Where the geometry sets several goal_intervals, HM-Diffuser plans each span; plans is how many
 # plans a request samples, the most feasible kept: Diffuser and HD sample that many candidates,
-# HM-Diffuser plans / spans per span.
+# HM-Diffuser plans / spans per span. escalate_infeasible: where the depth head's level plans
+# through a wall, HM-Diffuser plans again one level up and keeps the more feasible plan (+2.5
+# Multi2D on Large's extendable row, no change single-task; docs/reproduce.md).
 write_planner_yaml() {
   local spans=${#goal_intervals[@]} per_plan="" per_span=""
   if ((plans % spans)); then
@@ -166,6 +168,7 @@ top_intervals: $top
 window: $window
 sampler: ddim
 steps: 10
-eta: 1.0$per_span" ;;
+eta: 1.0
+escalate_infeasible: true$per_span" ;;
   esac
 }

@@ -10,5 +10,6 @@ window: 40
 sampler: ddim
 steps: 10
 eta: 1.0
+escalate_infeasible: true
 goal_intervals: [26, 32, 38]
 candidates: 4

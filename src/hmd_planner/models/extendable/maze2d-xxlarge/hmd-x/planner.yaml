@@ -10,5 +10,6 @@ window: 28
 sampler: ddim
 steps: 10
 eta: 1.0
+escalate_infeasible: true
 goal_intervals: [18, 22, 26]
 candidates: 4
