@@ -169,6 +169,9 @@ TEST_F(ReproduceScript, StandardTableTrainsEveryPlannerOnTheStandardDataset) {
   EXPECT_EQ(hmd_planner_yaml["goal_intervals"].as<std::vector<int>>(),
             (std::vector<int>{26, 32, 38}));
   EXPECT_EQ(hmd_planner_yaml["candidates"].as<int>(), 4);
+  // A plan through a wall from the depth head's level is planned again one level up.
+  ASSERT_TRUE(hmd_planner_yaml["escalate_infeasible"]);
+  EXPECT_TRUE(hmd_planner_yaml["escalate_infeasible"].as<bool>());
   EXPECT_EQ(YAML::LoadFile((models / "hd/planner.yaml").string())["candidates"].as<int>(), 12);
   for (const char* json : {"eval-hd-single-2.json", "eval-hd-single-paper-2.json"}) {
     const YAML::Node eval = YAML::LoadFile((work / json).string());
