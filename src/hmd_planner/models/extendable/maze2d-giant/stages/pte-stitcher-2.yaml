@@ -1,0 +1,9 @@
+stage: pte-stitcher-2
+scene: maze2d-giant
+artifact: src/hmd_pte/models/maze2d-giant-pte/stitcher
+seconds: 1679
+threads: 1
+host_cpus: 2
+git_commit: 672ce78
+finished: 2026-12-24T13:53:24Z
+steps: 40000
