@@ -36,7 +36,7 @@ network:
         - [0, 72, 73, 74, 75, 76, 77, 78, 79]
         - [0, 64, 65, 66, 67, 68, 69, 70, 71, 72, 73, 74, 75, 76, 77, 78, 79]
 trainer:
-  steps: 40000
+  steps: 60000
   batch: 64
   learning_rate: 0.00050000000000000001
   ema_decay: 0.995
@@ -51,11 +51,11 @@ trainer:
 provenance:
   datasets:
     - /work/main/data/reproduce-maze2d-giant/d0.bag
-  steps: 40000
+  steps: 60000
   seed: 0
-  git_commit: 20bf662
+  git_commit: 7d976e4
   restarted_from_weights_at: [20000]
-  train_seconds: 7168.0510325790019
-  written: 2026-12-24T13:53:23Z
+  train_seconds: 8892.2265346090098
+  written: 2026-12-24T14:22:11Z
 weights_dtype: fp16
 parameters: 997124

@@ -1,0 +1,9 @@
+stage: pte-stitcher-3
+scene: maze2d-giant
+artifact: src/hmd_pte/models/maze2d-giant-pte/stitcher
+seconds: 1726
+threads: 1
+host_cpus: 2
+git_commit: adca624
+finished: 2026-12-24T14:22:12Z
+steps: 60000
