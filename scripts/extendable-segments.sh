@@ -315,7 +315,7 @@ run_data_stage() {  # run_data_stage NAME WHAT TO STARTED
       recipe=$(write_stitcher_recipe "$work/models/pte" "[$work/d0.bag]")
       train_stage "$recipe" "$work/models/pte/stitcher" "$pte_models/stitcher" "$to"
       record_stage "$name" "$pte_models/stitcher" "$started" "steps: $to"
-      commit_paths "reproduce $scene: stage $name (stitcher to step $to, fp16)" "$pte_models" "$models/stages/$name.yaml" ;;
+      commit_network_stage "$name" stitcher "reproduce $scene: stage $name (stitcher to step $to, fp16)" "$pte_models" ;;
     heads)
       for recipe in $(write_pte_head_recipes "$work/models/pte" "[$work/d0.bag]"); do
         head=$(basename "$recipe" .yaml)
