@@ -1,0 +1,9 @@
+stage: diffuser-x-diffusion-1
+scene: maze2d-xxlarge
+artifact: src/hmd_planner/models/extendable/maze2d-xxlarge/diffuser-x/diffusion
+seconds: 2177
+threads: 1
+host_cpus: 2
+git_commit: 482688f
+finished: 2026-12-24T13:42:10Z
+steps: 1200

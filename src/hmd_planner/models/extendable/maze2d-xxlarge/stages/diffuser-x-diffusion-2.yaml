@@ -1,0 +1,9 @@
+stage: diffuser-x-diffusion-2
+scene: maze2d-xxlarge
+artifact: src/hmd_planner/models/extendable/maze2d-xxlarge/diffuser-x/diffusion
+seconds: 2295
+threads: 1
+host_cpus: 2
+git_commit: adca624
+finished: 2026-12-24T14:20:25Z
+steps: 2400

@@ -1,0 +1,9 @@
+stage: diffuser-x-diffusion-3
+scene: maze2d-xxlarge
+artifact: src/hmd_planner/models/extendable/maze2d-xxlarge/diffuser-x/diffusion
+seconds: 1929
+threads: 1
+host_cpus: 2
+git_commit: f36673a
+finished: 2026-12-24T14:52:34Z
+steps: 3600
