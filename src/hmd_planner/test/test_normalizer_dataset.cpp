@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "hmd_planner/planning/model_files.h"
 #include "hmd_planner/training/continuous_join.h"
 #include "hmd_planner/training/trajectory_dataset.h"
 #include "hmd_sim/scene_registry.h"
@@ -59,6 +60,51 @@ TEST(WindowSampler, WindowsAreContiguousRowsAtTheirStride) {
   const auto with_actions = WindowSampler(dataset, WindowSpec{8, 1, true}, 0).sample(2);
   EXPECT_EQ(with_actions.size(2), 6);
   EXPECT_THROW(WindowSampler(dataset, WindowSpec{100000, 1, true}, 0), std::invalid_argument);
+}
+
+TEST(WindowSampler, PaddedWindowsRunPastTheTrajectoryEndRepeatingItsLastRow) {
+  const auto records = smallData();
+  const TrajectoryDataset dataset(records, Normalizer::Kind::kLimits);
+  // Longer than every trajectory: only padding lets this window be drawn at all.
+  const int horizon = dataset.maxLength() + 5;
+  EXPECT_THROW(WindowSampler(dataset, WindowSpec{horizon, 1, false}, 0), std::invalid_argument);
+  WindowSpec padded{horizon, 1, false};
+  padded.pad_end = 10;
+  WindowSampler sampler(dataset, padded, 0);
+  int64_t expected = 0;
+  for (int64_t i = 0; i < dataset.trajectories(); ++i) {
+    // A start s is drawn when the window's first horizon - 10 rows lie in the trajectory.
+    expected += std::max<int64_t>(0, dataset.length(i) - (horizon - 10) + 1);
+  }
+  EXPECT_EQ(sampler.validWindows(), expected);
+  // Every window reaches its trajectory's end at least 5 rows before its own: those rows are all
+  // the trajectory's last row.
+  const auto windows = sampler.sample(32);
+  const auto tail = windows.narrow(1, horizon - 6, 6);
+  EXPECT_TRUE(torch::equal(tail, windows.narrow(1, horizon - 1, 1).expand_as(tail)));
+  EXPECT_FALSE(torch::equal(windows.narrow(1, 0, 1), windows.narrow(1, horizon - 1, 1)));
+
+  padded.pad_end = horizon;
+  EXPECT_THROW(WindowSampler(dataset, padded, 0), std::invalid_argument);
+  WindowSpec with_actions{horizon, 1, true};
+  with_actions.pad_end = 10;
+  try {
+    WindowSampler(dataset, with_actions, 0);
+    ADD_FAILURE() << "padding windows with actions was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("pad_end"), std::string::npos) << e.what();
+  }
+  try {
+    hmd_planner::parseWindowSpec(YAML::Load("{horizon: 8, include_actions: true, pad_end: 2}"),
+                                 "recipe.levels[0].window");
+    ADD_FAILURE() << "a recipe padding windows with actions was accepted";
+  } catch (const hmd_planner::ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("'pad_end'"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(hmd_planner::parseWindowSpec(
+                YAML::Load("{horizon: 8, include_actions: false, pad_end: 2}"), "recipe")
+                .pad_end,
+            2);
 }
 
 TEST(WindowSampler, StateRestoresTheSameDraws) {

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -356,6 +357,28 @@ TEST_F(TrainerTest, LevelWindowReportCountsTheTrajectoriesEachLevelDrawsFromAndW
       << jumpy;
   EXPECT_NE(jumpy.find(std::to_string(jumpy_holding) + total), std::string::npos) << jumpy;
   EXPECT_EQ(report.back().rfind("warning: level 2", 0), 0U) << report.back();
+
+  // Padding the jumpy window's last 3 states lets every trajectory of 4 * stride + 1 steps hold it.
+  WindowSpec padded{8, jumpy_stride, false};
+  padded.pad_end = 3;
+  const DiffusionObjective padded_objective(
+      dataset, UNetConfig{4, 16, {1, 2}, 5, 2}, DiffusionConfig{10, false, true, 0, 1.0},
+      {{1, WindowSpec{8, 1, false}, {{0, 7}}}, {2, padded, {{0, 7}}}}, ConditionMode::kStartGoal,
+      3);
+  int64_t padded_holding = 0;
+  for (int64_t i = 0; i < dataset.trajectories(); ++i) {
+    padded_holding += dataset.length(i) >= 4 * jumpy_stride + 1 ? 1 : 0;
+  }
+  EXPECT_EQ(padded_objective.trajectoriesHoldingWindows(1), padded_holding);
+  EXPECT_GT(padded_holding, jumpy_holding);
+  const auto padded_report = levelWindowReport(padded_objective);
+  const auto padded_line =
+      std::find_if(padded_report.begin(), padded_report.end(),
+                   [](const std::string& line) { return line.rfind("level 2 ", 0) == 0; });
+  ASSERT_NE(padded_line, padded_report.end());
+  EXPECT_NE(padded_line->find("its last 3 states may lie past a trajectory's end"),
+            std::string::npos)
+      << *padded_line;
 }
 
 TEST_F(TrainerTest, RecipeFieldsForTrajectoriesAndLevelBatchesAreCheckedByName) {

@@ -86,7 +86,10 @@ void emitConfig(YAML::Emitter& out, const DiffusionConfig& c) {
 void emitConfig(YAML::Emitter& out, const WindowSpec& s) {
   out << YAML::BeginMap << YAML::Key << "horizon" << YAML::Value << s.horizon << YAML::Key
       << "stride" << YAML::Value << s.stride << YAML::Key << "include_actions" << YAML::Value
-      << s.include_actions << YAML::EndMap;
+      << s.include_actions;
+  // Written only where set, so that models trained without padding keep their config.yaml.
+  if (s.pad_end > 0) out << YAML::Key << "pad_end" << YAML::Value << s.pad_end;
+  out << YAML::EndMap;
 }
 
 void emitConfig(YAML::Emitter& out, const MlpConfig& c) {
@@ -148,8 +151,16 @@ WindowSpec parseWindowSpec(const YAML::Node& node, const std::string& where) {
   s.horizon = requireField<int>(node, "horizon", where);
   s.stride = optionalField<int>(node, "stride", s.stride, where);
   s.include_actions = optionalField<bool>(node, "include_actions", s.include_actions, where);
+  s.pad_end = optionalField<int>(node, "pad_end", s.pad_end, where);
   if (s.horizon < 1) throw ModelError(where + ": field 'horizon' must be >= 1");
   if (s.stride < 1) throw ModelError(where + ": field 'stride' must be >= 1");
+  if (s.pad_end < 0 || s.pad_end >= s.horizon) {
+    throw ModelError(where + ": field 'pad_end' must be 0 to horizon - 1 (" +
+                     std::to_string(s.horizon - 1) + ")");
+  }
+  if (s.pad_end > 0 && s.include_actions) {
+    throw ModelError(where + ": field 'pad_end' must be 0 when include_actions is true");
+  }
   return s;
 }
 

@@ -132,10 +132,14 @@ std::vector<std::string> levelWindowReport(const DiffusionObjective& objective) 
     const LevelWindow& level = objective.levels()[i];
     const int64_t trajectories = objective.trajectories(i);
     const int64_t holding = objective.trajectoriesHoldingWindows(i);
-    const std::string where = "level " + std::to_string(level.level) + " (" +
-                              std::to_string(level.window.horizon) + " states x stride " +
-                              std::to_string(level.window.stride) + ", " +
-                              std::to_string(level.window.span()) + " steps)";
+    const std::string where =
+        "level " + std::to_string(level.level) + " (" + std::to_string(level.window.horizon) +
+        " states x stride " + std::to_string(level.window.stride) + ", " +
+        std::to_string(level.window.span()) + " steps" +
+        (level.window.pad_end > 0 ? ", its last " + std::to_string(level.window.pad_end) +
+                                        " states may lie past a trajectory's end"
+                                  : std::string()) +
+        ")";
     lines.push_back(where + ": " + std::to_string(objective.validWindows(i)) +
                     " window starts in " + std::to_string(holding) + " of " +
                     std::to_string(trajectories) + " trajectories");

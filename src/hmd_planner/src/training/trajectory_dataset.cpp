@@ -108,18 +108,28 @@ WindowSampler::WindowSampler(const TrajectoryDataset& dataset, WindowSpec spec, 
   if (spec.horizon < 1 || spec.stride < 1) {
     throw std::invalid_argument("window: horizon and stride must be at least 1");
   }
+  if (spec.pad_end < 0 || spec.pad_end >= spec.horizon) {
+    throw std::invalid_argument("window.pad_end: expected 0 to horizon - 1 (" +
+                                std::to_string(spec.horizon - 1) + "), got " +
+                                std::to_string(spec.pad_end));
+  }
+  if (spec.pad_end > 0 && spec.include_actions) {
+    throw std::invalid_argument(
+        "window.pad_end: expected 0 for windows with actions (a padded row would repeat an action "
+        "the agent did not take there)");
+  }
   int64_t total = 0;
   for (int64_t i = 0; i < dataset.trajectories(); ++i) {
-    const int64_t windows = std::max<int64_t>(0, dataset.length(i) - spec.span() + 1);
+    const int64_t windows = std::max<int64_t>(0, dataset.length(i) - spec.coveredSpan() + 1);
     total += windows;
     holding_ += windows > 0 ? 1 : 0;
     cumulative_.push_back(total);
   }
   if (total == 0) {
-    throw std::invalid_argument("window: no trajectory spans " + std::to_string(spec.span()) +
-                                " steps (horizon " + std::to_string(spec.horizon) + " x stride " +
-                                std::to_string(spec.stride) + "); the longest has " +
-                                std::to_string(dataset.maxLength()));
+    throw std::invalid_argument(
+        "window: no trajectory spans " + std::to_string(spec.coveredSpan()) + " steps (horizon " +
+        std::to_string(spec.horizon) + " x stride " + std::to_string(spec.stride) +
+        "); the longest has " + std::to_string(dataset.maxLength()));
   }
 }
 
@@ -142,8 +152,10 @@ torch::Tensor WindowSampler::gather(int64_t batch, int first_column, int width,
     int start = 0;
     pick(&trajectory, &start);
     if (origins != nullptr) origins->emplace_back(trajectory, start);
+    const int last = dataset_.length(trajectory) - 1;
     for (int h = 0; h < spec_.horizon; ++h, dst += width) {
-      std::memcpy(dst, dataset_.row(trajectory, start + h * spec_.stride) + first_column,
+      std::memcpy(dst,
+                  dataset_.row(trajectory, std::min(start + h * spec_.stride, last)) + first_column,
                   sizeof(float) * width);
     }
   }

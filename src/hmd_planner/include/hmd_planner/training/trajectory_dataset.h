@@ -63,15 +63,22 @@ struct WindowSpec {
   int horizon = 32;             //!< states per window
   int stride = 1;               //!< environment steps between consecutive window states
   bool include_actions = true;  //!< [actions, obs] columns, or observations only
+  //! States a window may run past its trajectory's last row, each a copy of that row: a level
+  //! whose windows are longer than most trajectories then also learns from the trajectories that
+  //! end (arrive) inside the window, as "arrive, then stay".
+  int pad_end = 0;
   int64_t span() const { return static_cast<int64_t>(horizon - 1) * stride + 1; }
+  //! Steps of a trajectory a window must cover: span() less the padded states.
+  int64_t coveredSpan() const { return static_cast<int64_t>(horizon - 1 - pad_end) * stride + 1; }
   int channels(int action_dim, int obs_dim) const {
     return include_actions ? action_dim + obs_dim : obs_dim;
   }
 };
 
 //! Draws windows uniformly over every valid (trajectory, offset) pair: `horizon` rows taken
-//! `stride` apart, starting at a random offset. Serves every planner: Diffuser (stride 1), HD's
-//! jumpy level (stride 15) and each HM-Diffuser level.
+//! `stride` apart, starting at a random offset (rows past the trajectory's end, up to `pad_end`
+//! of them, repeat its last row). Serves every planner: Diffuser (stride 1), HD's jumpy level
+//! (stride 15) and each HM-Diffuser level.
 class WindowSampler {
  public:
   WindowSampler(const TrajectoryDataset& dataset, WindowSpec spec, uint64_t seed);
