@@ -89,7 +89,7 @@ TEST(WindowSampler, PaddedWindowsRunPastTheTrajectoryEndRepeatingItsLastRow) {
   WindowSpec with_actions{horizon, 1, true};
   with_actions.pad_end = 10;
   try {
-    WindowSampler(dataset, with_actions, 0);
+    [[maybe_unused]] const WindowSampler refused(dataset, with_actions, 0);
     ADD_FAILURE() << "padding windows with actions was accepted";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("pad_end"), std::string::npos) << e.what();
