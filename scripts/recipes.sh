@@ -137,8 +137,9 @@ write_planner_recipes() {
 # Where the geometry sets several goal_intervals, HM-Diffuser plans each span; plans is how many
 # plans a request samples, the most feasible kept: Diffuser and HD sample that many candidates,
 # HM-Diffuser plans / spans per span. escalate_infeasible: where the depth head's level plans
-# through a wall, HM-Diffuser plans again one level up and keeps the more feasible plan (+2.5
-# Multi2D on Large's extendable row, no change single-task; docs/reproduce.md).
+# through a wall, HM-Diffuser plans again one level up and keeps the more feasible plan (Large's
+# extendable row: +2.5 Multi2D, single-task unchanged at 12 plans; XXLarge loses 3.1 Multi2D at
+# one plan; docs/reproduce.md, "Escalation adopted").
 write_planner_yaml() {
   local spans=${#goal_intervals[@]} per_plan="" per_span=""
   if ((plans % spans)); then
