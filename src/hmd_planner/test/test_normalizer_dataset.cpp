@@ -94,12 +94,16 @@ TEST(WindowSampler, PaddedWindowsRunPastTheTrajectoryEndRepeatingItsLastRow) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("pad_end"), std::string::npos) << e.what();
   }
+  // The recipe reader refuses with the sampler's own rule, prefixed by where the field was read.
+  const std::string rule = with_actions.validationError();
+  EXPECT_NE(rule.find("include_actions"), std::string::npos) << rule;
   try {
     hmd_planner::parseWindowSpec(YAML::Load("{horizon: 8, include_actions: true, pad_end: 2}"),
                                  "recipe.levels[0].window");
     ADD_FAILURE() << "a recipe padding windows with actions was accepted";
   } catch (const hmd_planner::ModelError& e) {
     EXPECT_NE(std::string(e.what()).find("'pad_end'"), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()), "recipe.levels[0].window: " + rule);
   }
   EXPECT_EQ(hmd_planner::parseWindowSpec(
                 YAML::Load("{horizon: 8, include_actions: false, pad_end: 2}"), "recipe")

@@ -152,14 +152,8 @@ WindowSpec parseWindowSpec(const YAML::Node& node, const std::string& where) {
   s.stride = optionalField<int>(node, "stride", s.stride, where);
   s.include_actions = optionalField<bool>(node, "include_actions", s.include_actions, where);
   s.pad_end = optionalField<int>(node, "pad_end", s.pad_end, where);
-  if (s.horizon < 1) throw ModelError(where + ": field 'horizon' must be >= 1");
-  if (s.stride < 1) throw ModelError(where + ": field 'stride' must be >= 1");
-  if (s.pad_end < 0 || s.pad_end >= s.horizon) {
-    throw ModelError(where + ": field 'pad_end' must be 0 to horizon - 1 (" +
-                     std::to_string(s.horizon - 1) + ")");
-  }
-  if (s.pad_end > 0 && s.include_actions) {
-    throw ModelError(where + ": field 'pad_end' must be 0 when include_actions is true");
+  if (const std::string error = s.validationError(); !error.empty()) {
+    throw ModelError(where + ": " + error);
   }
   return s;
 }

@@ -103,20 +103,24 @@ int TrajectoryDataset::maxLength() const {
   return lengths_.empty() ? 0 : *std::max_element(lengths_.begin(), lengths_.end());
 }
 
+std::string WindowSpec::validationError() const {
+  if (horizon < 1) return "field 'horizon' must be >= 1";
+  if (stride < 1) return "field 'stride' must be >= 1";
+  if (pad_end < 0 || pad_end >= horizon) {
+    return "field 'pad_end' must be 0 to horizon - 1 (" + std::to_string(horizon - 1) + "), got " +
+           std::to_string(pad_end);
+  }
+  if (pad_end > 0 && include_actions) {
+    // A padded row would repeat an action the agent did not take there.
+    return "field 'pad_end' must be 0 when include_actions is true";
+  }
+  return "";
+}
+
 WindowSampler::WindowSampler(const TrajectoryDataset& dataset, WindowSpec spec, uint64_t seed)
     : dataset_(dataset), spec_(spec), rng_(seed) {
-  if (spec.horizon < 1 || spec.stride < 1) {
-    throw std::invalid_argument("window: horizon and stride must be at least 1");
-  }
-  if (spec.pad_end < 0 || spec.pad_end >= spec.horizon) {
-    throw std::invalid_argument("window.pad_end: expected 0 to horizon - 1 (" +
-                                std::to_string(spec.horizon - 1) + "), got " +
-                                std::to_string(spec.pad_end));
-  }
-  if (spec.pad_end > 0 && spec.include_actions) {
-    throw std::invalid_argument(
-        "window.pad_end: expected 0 for windows with actions (a padded row would repeat an action "
-        "the agent did not take there)");
+  if (const std::string error = spec.validationError(); !error.empty()) {
+    throw std::invalid_argument("window: " + error);
   }
   int64_t total = 0;
   for (int64_t i = 0; i < dataset.trajectories(); ++i) {

@@ -73,6 +73,9 @@ struct WindowSpec {
   int channels(int action_dim, int obs_dim) const {
     return include_actions ? action_dim + obs_dim : obs_dim;
   }
+  //! Empty when the fields are consistent, else what is wrong ("field 'pad_end' must be ..."):
+  //! the recipe reader and the sampler both refuse with it, so the rules live in one place.
+  std::string validationError() const;
 };
 
 //! Draws windows uniformly over every valid (trajectory, offset) pair: `horizon` rows taken
