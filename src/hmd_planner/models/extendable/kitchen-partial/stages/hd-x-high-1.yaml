@@ -1,9 +1,0 @@
-stage: hd-x-high-1
-scene: kitchen-partial
-artifact: src/hmd_planner/models/extendable/kitchen-partial/hd-x/high
-seconds: 633
-threads: 1
-host_cpus: 2
-git_commit: 0a8e911
-finished: 2026-12-22T07:37:09Z
-steps: 31500

@@ -1,9 +1,0 @@
-stage: hd-x-low-1
-scene: kitchen-partial
-artifact: src/hmd_planner/models/extendable/kitchen-partial/hd-x/low
-seconds: 759
-threads: 1
-host_cpus: 2
-git_commit: a533ca1
-finished: 2026-12-22T07:49:48Z
-steps: 42000

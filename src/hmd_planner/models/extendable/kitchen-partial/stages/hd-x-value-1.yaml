@@ -1,9 +1,0 @@
-stage: hd-x-value-1
-scene: kitchen-partial
-artifact: src/hmd_planner/models/extendable/kitchen-partial/hd-x/value
-seconds: 803
-threads: 1
-host_cpus: 2
-git_commit: 8cfb492
-finished: 2026-12-22T08:03:11Z
-steps: 67500
