@@ -3,7 +3,9 @@
 # (`pad_end: 9`: those states repeat the trajectory's last one), so that every trajectory of at
 # least 811 steps holds top-level windows, not only the 1,377 of rounds 6-7 that hold 1,216; the
 # short ones teach "arrive, then stay" at the goal pins 18 / 22 / 26. Fine-tuned from the row's
-# network with a fresh optimiser. Run from the repository root:
+# network (113,400 steps) to step 133,400 with a fresh optimiser. Measured 2026-12-24: 29.8 / 31.3
+# at 12 plans against the row's 30.4 / 31.9, more arrivals but later (docs/reproduce.md, "Window
+# padding on XXLarge's top level"). Run from the repository root:
 #   ROW=data scripts/reproduce maze2d-xxlarge   # regenerates D0 and the 7 PTE rounds
 #   catkin_ws/devel/lib/hmd_planner/hmd_train --from-model \
 #     src/hmd_planner/models/extendable/maze2d-xxlarge/hmd-x/diffusion --steps 133400 \
