@@ -1,0 +1,9 @@
+stage: hd-x-high-1
+scene: maze2d-giant
+artifact: src/hmd_planner/models/extendable/maze2d-giant/hd-x/high
+seconds: 1130
+threads: 1
+host_cpus: 2
+git_commit: 304997d
+finished: 2026-12-24T17:14:44Z
+steps: 16200

@@ -1,0 +1,9 @@
+stage: hd-x-high-2
+scene: maze2d-giant
+artifact: src/hmd_planner/models/extendable/maze2d-giant/hd-x/high
+seconds: 1049
+threads: 1
+host_cpus: 2
+git_commit: 304997d
+finished: 2026-12-24T17:32:13Z
+steps: 32400
