@@ -1,0 +1,9 @@
+stage: hmd-x-diffusion-1
+scene: maze2d-giant
+artifact: src/hmd_planner/models/extendable/maze2d-giant/hmd-x/diffusion
+seconds: 1802
+threads: 1
+host_cpus: 2
+git_commit: 150fe74
+finished: 2026-12-24T16:53:18Z
+steps: 43200

@@ -1,0 +1,9 @@
+stage: hmd-x-diffusion-2
+scene: maze2d-giant
+artifact: src/hmd_planner/models/extendable/maze2d-giant/hmd-x/diffusion
+seconds: 1563
+threads: 1
+host_cpus: 2
+git_commit: 304997d
+finished: 2026-12-24T17:19:21Z
+steps: 86400

@@ -1,0 +1,9 @@
+stage: hmd-x-diffusion-3
+scene: maze2d-giant
+artifact: src/hmd_planner/models/extendable/maze2d-giant/hmd-x/diffusion
+seconds: 1648
+threads: 1
+host_cpus: 2
+git_commit: 294f8a0
+finished: 2026-12-24T17:46:49Z
+steps: 129600
