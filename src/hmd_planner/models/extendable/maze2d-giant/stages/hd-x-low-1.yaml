@@ -1,0 +1,9 @@
+stage: hd-x-low-1
+scene: maze2d-giant
+artifact: src/hmd_planner/models/extendable/maze2d-giant/hd-x/low
+seconds: 2088
+threads: 1
+host_cpus: 2
+git_commit: cb00e70
+finished: 2026-12-24T18:07:01Z
+steps: 51600
