@@ -1,0 +1,12 @@
+format: hmd_planner/1
+kind: hd
+scene: maze2d-giant
+high: high
+low: low
+inverse_dynamics: inverse_dynamics
+jump: 15
+top_intervals: 58
+sampler: ddim
+steps: 10
+eta: 1.0
+candidates: 12
