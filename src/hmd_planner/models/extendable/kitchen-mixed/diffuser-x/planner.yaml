@@ -1,9 +1,0 @@
-format: hmd_planner/1
-kind: diffuser
-scene: kitchen
-diffusion: diffusion
-value: value
-guide: {scale: 0.1, n_guide_steps: 2, t_stopgrad: 2, scale_grad_by_std: true}
-sampler: ddim
-steps: 5
-candidates: 16

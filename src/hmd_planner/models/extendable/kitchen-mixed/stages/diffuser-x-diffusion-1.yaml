@@ -1,9 +1,0 @@
-stage: diffuser-x-diffusion-1
-scene: kitchen-mixed
-artifact: src/hmd_planner/models/extendable/kitchen-mixed/diffuser-x/diffusion
-seconds: 2435
-threads: 1
-host_cpus: 2
-git_commit: 74479be
-finished: 2026-12-22T11:18:16Z
-steps: 51000

@@ -1,9 +1,0 @@
-stage: diffuser-x-value-1
-scene: kitchen-mixed
-artifact: src/hmd_planner/models/extendable/kitchen-mixed/diffuser-x/value
-seconds: 1
-threads: 1
-host_cpus: 2
-git_commit: 4c3541c
-finished: 2026-12-22T11:18:17Z
-steps: 35500
