@@ -478,6 +478,18 @@ TEST_F(PlannerTest, EvaluationReportsEverySeed) {
   EXPECT_NE(json.find(steps), std::string::npos) << json.substr(0, 600);
   config.task = "double";
   EXPECT_THROW(evaluate(*planner, config), std::invalid_argument);
+  config.task = "single";
+  config.seeds = 1;
+  config.controller = "progress";
+  EXPECT_EQ(evaluate(*planner, config).protocol.controller, "progress");
+  config.controller = "nearest";
+  try {
+    evaluate(*planner, config);
+    ADD_FAILURE() << "controller 'nearest' was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "controller: 'nearest' for task 'single', expected pd, progress or actions");
+  }
 }
 
 TEST_F(PlannerTest, ClosedLoopEvaluationReplansOnScheduleWithItsOwnStepCount) {
@@ -584,6 +596,29 @@ TEST(PdController, FollowsTheNextDenseStateAndAimsAtTheGoalOnlyNearIt) {
   EXPECT_EQ(planned.action(Eigen::Vector4d(0, 0, 0, 0), 1), Eigen::Vector2d(0.7, 0.1));
   EXPECT_EQ(planned.action(Eigen::Vector4d(0, 0, 0, 0), 2), Eigen::Vector2d(2.0, 0.0));
   EXPECT_NEAR(planned.action(Eigen::Vector4d(4.8, 0, 0, 0), 0)[0], 0.2, 1e-12);
+}
+
+TEST(PdController, WithProgressTrackingAimsAfterTheNearestPlanStateAndNeverBack) {
+  PlanResult plan;
+  plan.dense.resize(10, 4);
+  for (int i = 0; i < 10; ++i) plan.dense.row(i) << i, 0, 1, 0;  // along x at speed 1
+  PdController clock(Eigen::Vector2d(20.0, 0.0), 0.5);
+  PdController progress(Eigen::Vector2d(20.0, 0.0), 0.5, PlanTracking::kProgress);
+  clock.follow(plan);
+  progress.follow(plan);
+  // Behind the plan's clock at step 6: the clock aims at state 7, progress at the state after
+  // the nearest one (1), so at (2, 0) moving at 1.
+  EXPECT_NEAR(clock.action(Eigen::Vector4d(1.2, 0, 0, 0), 6)[0], 5.8 + 1.0, 1e-12);
+  const Eigen::VectorXd behind = progress.action(Eigen::Vector4d(1.2, 0, 0, 0), 6);
+  EXPECT_NEAR(behind[0], 0.8 + 1.0, 1e-12);
+  EXPECT_NEAR(behind[1], 0.0, 1e-12);
+  // Pushed back past state 0's side: the search starts at the progress made, state 1.
+  EXPECT_NEAR(progress.action(Eigen::Vector4d(0.1, 0, 0, 0), 7)[0], 1.9 + 1.0, 1e-12);
+  // Near the plan's last state: that state, at rest.
+  EXPECT_NEAR(progress.action(Eigen::Vector4d(8.9, 0, 0, 0), 8)[0], 0.1, 1e-12);
+  // A fresh plan starts the progress over.
+  progress.follow(plan);
+  EXPECT_NEAR(progress.action(Eigen::Vector4d(0.1, 0, 0, 0), 0)[0], 0.9 + 1.0, 1e-12);
 }
 
 TEST_F(PlannerTest, TheClosedLoopReplansOnItsScheduleWithDerivedSeedsAlongTheFirstRoute) {

@@ -1,6 +1,6 @@
 // Scores a planner without ROS: `hmd_eval --planner DIR [--seeds 200] [--task single|multi|return]
 // [--out FILE.json] [--png FILE.png] [--threads 2] [--candidates 1] [--sampler ddim] [--steps 20]
-// [--eta E] [--controller pd|actions|idm] [--replan-every N --replan-steps K
+// [--eta E] [--controller pd|progress|actions|idm] [--replan-every N --replan-steps K
 // [--replan-lookahead S] [--warm-start-noise F]]`. The task defaults to the scene's first (Maze2D
 // single, locomotion return). Goal tasks follow the first plan open loop unless --replan-every is
 // given (HM-Diffuser keeps its first route and replans to its state S steps ahead); return tasks

@@ -30,8 +30,7 @@ void PlanActionController::follow(const PlanResult& plan) {
   actions_ = plan.actions;
 }
 
-Eigen::VectorXd PlanActionController::action(const Eigen::VectorXd& /*observation*/,
-                                             int step) const {
+Eigen::VectorXd PlanActionController::action(const Eigen::VectorXd& /*observation*/, int step) {
   if (step < 0 || step >= actions_.rows()) throw pastThePlan(step, actions_.rows(), "actions");
   return clipToBounds(actions_.row(step).transpose(), bounds_);
 }
@@ -57,8 +56,7 @@ void InverseDynamicsController::follow(const PlanResult& plan) {
   dense_ = plan.dense;
 }
 
-Eigen::VectorXd InverseDynamicsController::action(const Eigen::VectorXd& observation,
-                                                  int step) const {
+Eigen::VectorXd InverseDynamicsController::action(const Eigen::VectorXd& observation, int step) {
   if (step < 0 || step + 1 >= dense_.rows()) throw pastThePlan(step, dense_.rows() - 1, "steps");
   const Eigen::MatrixXd from = observation.transpose();
   const Eigen::MatrixXd to = dense_.row(step + 1);

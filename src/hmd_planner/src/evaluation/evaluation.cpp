@@ -53,9 +53,10 @@ EvalConfig resolveProtocol(const Planner& planner, const EvalConfig& config) {
       throw std::invalid_argument("replan_every: 0 would follow one short plan for task '" +
                                   resolved.task + "'; expected at least 1");
     }
-  } else if (resolved.controller != "pd" && resolved.controller != "actions") {
+  } else if (resolved.controller != "pd" && resolved.controller != "progress" &&
+             resolved.controller != "actions") {
     throw std::invalid_argument("controller: '" + resolved.controller + "' for task '" +
-                                resolved.task + "', expected pd or actions");
+                                resolved.task + "', expected pd, progress or actions");
   }
   PlanRequest request;
   request.sampler = config.sampler;
@@ -125,6 +126,8 @@ EpisodeResult runGoalEpisode(Planner& planner, const EvalConfig& config, uint64_
   std::unique_ptr<Controller> controller;
   if (config.controller == "actions") {
     controller = std::make_unique<PlannedActionController>(goal, config.free_radius);
+  } else if (config.controller == "progress") {
+    controller = std::make_unique<PdController>(goal, config.free_radius, PlanTracking::kProgress);
   } else {
     controller = std::make_unique<PdController>(goal, config.free_radius);
   }

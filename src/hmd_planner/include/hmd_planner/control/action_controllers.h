@@ -16,7 +16,7 @@ class PlanActionController : public Controller {
  public:
   explicit PlanActionController(hmd_sim::Bounds action_bounds);
   void follow(const PlanResult& plan) override;
-  Eigen::VectorXd action(const Eigen::VectorXd& observation, int step) const override;
+  Eigen::VectorXd action(const Eigen::VectorXd& observation, int step) override;
 
  private:
   hmd_sim::Bounds bounds_;
@@ -33,7 +33,7 @@ class InverseDynamicsController : public Controller {
   //! its dimensions are the bounds' and `obs_dim`.
   InverseDynamicsController(const HeadModel& head, int obs_dim, hmd_sim::Bounds action_bounds);
   void follow(const PlanResult& plan) override;
-  Eigen::VectorXd action(const Eigen::VectorXd& observation, int step) const override;
+  Eigen::VectorXd action(const Eigen::VectorXd& observation, int step) override;
 
  private:
   const HeadModel& head_;

@@ -15,21 +15,24 @@ class Controller {
   virtual ~Controller() = default;
   //! Starts following a fresh plan (its first dense state is where it was planned from).
   virtual void follow(const PlanResult& plan) = 0;
-  //! The action for `observation`, `step` control steps after the current plan started.
-  virtual Eigen::VectorXd action(const Eigen::VectorXd& observation, int step) const = 0;
+  //! The action for `observation`, `step` control steps after the current plan started; a
+  //! controller may track where the agent is along the plan (PlanTracking::kProgress).
+  virtual Eigen::VectorXd action(const Eigen::VectorXd& observation, int step) = 0;
 };
 
 //! Diffuser's PD rule on the dense plan (PlanFollower), free to aim at the goal itself only
 //! within `free_radius` of it (the paper's restriction).
 class PdController : public Controller {
  public:
-  PdController(Eigen::Vector2d goal, double free_radius);
+  PdController(Eigen::Vector2d goal, double free_radius,
+               PlanTracking tracking = PlanTracking::kClock);
   void follow(const PlanResult& plan) override;
-  Eigen::VectorXd action(const Eigen::VectorXd& observation, int step) const override;
+  Eigen::VectorXd action(const Eigen::VectorXd& observation, int step) override;
 
  protected:
   Eigen::Vector2d goal_;
   double free_radius_;
+  PlanTracking tracking_;
   PlanFollower follower_;
 };
 
@@ -39,7 +42,7 @@ class PlannedActionController : public PdController {
  public:
   using PdController::PdController;
   void follow(const PlanResult& plan) override;
-  Eigen::VectorXd action(const Eigen::VectorXd& observation, int step) const override;
+  Eigen::VectorXd action(const Eigen::VectorXd& observation, int step) override;
 
  private:
   Eigen::MatrixXd actions_;

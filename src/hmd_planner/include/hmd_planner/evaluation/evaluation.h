@@ -21,7 +21,9 @@ struct EvalConfig {
   //! locomotion: return.
   std::string task;
   //! How plans become actions. Empty: the task's default, pd for goals, actions for return.
-  //! pd (goal tasks): Diffuser's PD rule; actions: the plan's own actions (return tasks; the
+  //! pd (goal tasks): Diffuser's PD rule on plan[t + 1]; progress (goal tasks): the same rule on
+  //! the state after the plan state nearest the agent (PlanTracking::kProgress, an experiment,
+  //! not the tables' protocol); actions: the plan's own actions (return tasks; the
   //! planner must plan them or carry an inverse-dynamics head); idm: a_t = IDM(observed s_t,
   //! planned s_t+1) with the planner's inverse-dynamics head (return tasks).
   std::string controller;
