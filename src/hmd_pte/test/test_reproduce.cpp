@@ -3,6 +3,7 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -311,6 +312,69 @@ TEST_F(ReproduceScript, RunsEveryLocomotionStageAndEveryRowPlansForReturn) {
                                  "rounds 1-2 | levels j = (1, 4), 8 states + actions |"),
             std::string::npos)
       << page_text.str();
+}
+
+// At full scale a committing run puts the table page into each stage's commit, written from what
+// that commit holds. A repository of its own holds a copy of Large's committed HM-Diffuser-X with
+// every stage but its evaluation done (the one stage cheap at full scale, 2 seeds), and an interim
+// record that a lane beside it has not committed.
+TEST_F(ReproduceScript, ACommittingRunCommitsTheTablePageAsItsCommitHoldsIt) {
+  const fs::path source = fs::canonical(HMD_SOURCE_DIR).parent_path().parent_path();
+  const fs::path committed = source / "src/hmd_planner/models/extendable/maze2d-large";
+  const fs::path repo = root_ / "repo";
+  const fs::path models = repo / "models";
+  fs::create_directories(repo / "docs");
+  fs::create_directories(models / "stages");
+  fs::create_directory_symlink(source / "scripts", repo / "scripts");
+  fs::create_directory_symlink(source / "catkin_ws", repo / "catkin_ws");
+  fs::copy(committed / "hmd-x", models / "hmd-x", fs::copy_options::recursive);
+  for (const char* stage :
+       {"hmd-x-diffusion-1", "hmd-x-diffusion-2", "hmd-x-diffusion-3", "hmd-x-heads"}) {
+    fs::copy_file(committed / "stages" / (std::string(stage) + ".yaml"),
+                  models / "stages" / (std::string(stage) + ".yaml"));
+  }
+  const std::string git = "git -C " + repo.string() + " ";
+  ASSERT_EQ(std::system((git + "init -q && " + git + "config user.name test && " + git +
+                         "config user.email test@example.invalid && " + git + "add models && " +
+                         git + "commit -qm models")
+                            .c_str()),
+            0);
+  std::ofstream(models / "stages" / "hd-x-high-1.yaml")
+      << "stage: hd-x-high-1\nartifact: models/hd-x/high\nseconds: 1\nthreads: 1\n"
+         "finished: 2026-01-01T00:00:00Z\nsteps: 100\n";
+  std::string log;
+  ASSERT_EQ(
+      reproduce("HMD_ROOT=" + repo.string() + " WORK=" + (root_ / "repo-work").string() +
+                    " MODELS=" + models.string() + " DOCS=" + (repo / "docs").string() +
+                    " PTE_MODELS=" + (source / "src/hmd_pte/models/maze2d-large-pte").string() +
+                    " D0_TRANSITIONS=1000000 PTE_TRANSITIONS=1000000 ROUNDS=5 STEP_SCALE=1"
+                    " ROW=hmd-x COMMIT=1",
+                "maze2d-large", &log),
+      0)
+      << log;
+  const auto output = [](const std::string& command) {
+    std::string text;
+    FILE* pipe = ::popen(command.c_str(), "r");
+    char buffer[4096];
+    while (pipe != nullptr && std::fgets(buffer, sizeof buffer, pipe) != nullptr) text += buffer;
+    if (pipe != nullptr) ::pclose(pipe);
+    return text;
+  };
+  const std::string files = output(git + "show --name-only --format= HEAD");
+  for (const char* file : {"docs/pte-table-maze2d-large.md", "models/stages/hmd-x-eval.yaml",
+                           "docs/eval-maze2d-large-extendable-hmd-x-single-2.json"}) {
+    EXPECT_NE(files.find(file), std::string::npos) << file << "\n" << files << log;
+  }
+  const std::string page = output(git + "show HEAD:docs/pte-table-maze2d-large.md");
+  EXPECT_NE(page.find("| hmd-x-eval | docs/eval-maze2d-large-extendable-hmd-x-single-2.json"),
+            std::string::npos)
+      << page;
+  EXPECT_EQ(page.find("hd-x-high-1"), std::string::npos) << page;
+  // The working tree's page shows this machine's progress, the uncommitted lane's included.
+  std::ifstream working(repo / "docs" / "pte-table-maze2d-large.md");
+  std::stringstream working_text;
+  working_text << working.rdbuf();
+  EXPECT_NE(working_text.str().find("| hd-x-high-1 |"), std::string::npos) << working_text.str();
 }
 
 TEST_F(ReproduceScript, BadArgumentsNameWhatIsWrong) {
