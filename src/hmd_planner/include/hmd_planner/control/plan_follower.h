@@ -11,6 +11,8 @@ enum class PlanTracking {
   kClock,
   //! The state after the plan state nearest the agent, searched forward from the last one found:
   //! the agent follows the route at its own pace, so falling behind costs time but not the route.
+  //! On Giant it loses more time than the clock rule loses to walls (docs/reproduce.md, "Giant's
+  //! HM-Diffuser-X"), so it is hmd_eval's experiment, not the protocol.
   kProgress,
 };
 
