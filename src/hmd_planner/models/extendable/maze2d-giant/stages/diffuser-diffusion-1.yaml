@@ -1,0 +1,9 @@
+stage: diffuser-diffusion-1
+scene: maze2d-giant
+artifact: src/hmd_planner/models/extendable/maze2d-giant/diffuser/diffusion
+seconds: 1956
+threads: 1
+host_cpus: 2
+git_commit: 205fd31
+finished: 2026-12-24T19:43:39Z
+steps: 9800

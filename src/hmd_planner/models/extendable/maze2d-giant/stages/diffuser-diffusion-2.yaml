@@ -1,0 +1,9 @@
+stage: diffuser-diffusion-2
+scene: maze2d-giant
+artifact: src/hmd_planner/models/extendable/maze2d-giant/diffuser/diffusion
+seconds: 1401
+threads: 1
+host_cpus: 2
+git_commit: 6a67b69
+finished: 2026-12-24T20:07:00Z
+steps: 19600

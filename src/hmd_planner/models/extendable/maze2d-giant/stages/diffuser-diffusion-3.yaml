@@ -1,0 +1,9 @@
+stage: diffuser-diffusion-3
+scene: maze2d-giant
+artifact: src/hmd_planner/models/extendable/maze2d-giant/diffuser/diffusion
+seconds: 1365
+threads: 1
+host_cpus: 2
+git_commit: 6a67b69
+finished: 2026-12-24T20:29:45Z
+steps: 29400
