@@ -1,0 +1,9 @@
+stage: diffuser-x-diffusion-1
+scene: maze2d-giant
+artifact: src/hmd_planner/models/extendable/maze2d-giant/diffuser-x/diffusion
+seconds: 2202
+threads: 1
+host_cpus: 2
+git_commit: e06c04c
+finished: 2026-12-24T19:47:47Z
+steps: 1600

@@ -1,0 +1,9 @@
+stage: diffuser-x-diffusion-2
+scene: maze2d-giant
+artifact: src/hmd_planner/models/extendable/maze2d-giant/diffuser-x/diffusion
+seconds: 1672
+threads: 1
+host_cpus: 2
+git_commit: 6a67b69
+finished: 2026-12-24T20:15:39Z
+steps: 3200

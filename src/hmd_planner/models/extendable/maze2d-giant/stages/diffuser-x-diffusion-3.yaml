@@ -1,0 +1,9 @@
+stage: diffuser-x-diffusion-3
+scene: maze2d-giant
+artifact: src/hmd_planner/models/extendable/maze2d-giant/diffuser-x/diffusion
+seconds: 1547
+threads: 1
+host_cpus: 2
+git_commit: 2e803ca
+finished: 2026-12-24T20:41:27Z
+steps: 4800
